@@ -1,0 +1,66 @@
+# Helpers that give every bipednav target the same flags:
+#   bipednav_library(NAME <target> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+#   bipednav_test(NAME <target> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s])
+#   bipednav_benchmark(NAME <target> SOURCES ... [DEPS ...])
+# Our own code is compiled with warnings as errors; third-party headers are SYSTEM includes.
+
+set(BIPEDNAV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+
+function(_bipednav_common target)
+  target_compile_options(${target} PRIVATE ${BIPEDNAV_WARNINGS})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+function(bipednav_library)
+  cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${A_NAME} STATIC ${A_SOURCES})
+  _bipednav_common(${A_NAME})
+  set_target_properties(${A_NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(${A_NAME} PUBLIC ${A_DEPS} PRIVATE ${A_PRIVATE_DEPS})
+endfunction()
+
+function(bipednav_test)
+  cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  _bipednav_common(${A_NAME})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  if(NOT A_LABELS)
+    set(A_LABELS unit)
+  endif()
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${A_NAME}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${A_LABELS}" TIMEOUT ${A_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+function(bipednav_benchmark)
+  cmake_parse_arguments(A "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${A_NAME} ${A_SOURCES})
+  _bipednav_common(${A_NAME})
+  target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} benchmark::benchmark)
+endfunction()
+
+# Adds every immediate sub-directory of the current source dir that has a CMakeLists.txt, in
+# the given order first, then any others alphabetically.
+function(bipednav_add_subdirectories)
+  set(done "")
+  foreach(sub ${ARGN})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+      add_subdirectory(${sub})
+      list(APPEND done ${sub})
+    endif()
+  endforeach()
+  file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT children)
+  foreach(sub ${children})
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${sub} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+      list(FIND done ${sub} seen)
+      if(seen EQUAL -1)
+        add_subdirectory(${sub})
+      endif()
+    endif()
+  endforeach()
+endfunction()

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package bipednav needs to build, test, benchmark and render.
+# Idempotent: packages already present are skipped by apt; safe to run again.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libmujoco-dev            # MuJoCo 2.2.2: world, mj_ray, rendering
+  libeigen3-dev            # linear algebra everywhere in nav/
+  libpcl-dev               # voxel grid, KD-trees, cloud containers
+  libnlopt-cxx-dev         # TEB optimisation
+  libosmesa6-dev           # headless OpenGL context for rendering
+  liburdfdom-dev           # robot description for the nav side
+  libyaml-cpp-dev          # scenario files
+  nlohmann-json3-dev       # metrics and the Digit JSON API
+  libcli11-dev             # command line
+  libgtest-dev libgmock-dev googletest
+  libbenchmark-dev         # benchmarks
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # MP4 encoding
+  libpng-dev               # figures
+  libwebsocketpp-dev libboost-system-dev libasio-dev  # Digit JSON API over WebSocket
+  ffmpeg                   # ffprobe, for video tests only
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,1 @@
+bipednav_add_subdirectories()

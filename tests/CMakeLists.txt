@@ -1,0 +1,3 @@
+# One sub-directory per area; each defines its suites with bipednav_test(... LABELS ...).
+# Labels: unit (fast, pure), sim (uses MuJoCo), scenario (closed-loop regression runs).
+bipednav_add_subdirectories()

@@ -1,0 +1,6 @@
+bipednav_add_subdirectories()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bipednav_main.cpp)
+  add_executable(bipednav bipednav_main.cpp)
+  _bipednav_common(bipednav)
+  target_link_libraries(bipednav PRIVATE bipednav_cli)
+endif()
