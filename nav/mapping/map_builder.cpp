@@ -1,0 +1,80 @@
+#include "nav/mapping/map_builder.hpp"
+
+#include <chrono>
+
+namespace bipednav::mapping {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+Result<MapBuilder> MapBuilder::Create(const MapBuilderConfig& c) {
+  auto filter = perception::CloudFilter::Create(c.depth_filter);
+  if (!filter) return MakeError(filter.error());
+  auto segmenter = perception::RansacGroundSegmenter::Create(c.ground_segmentation);
+  if (!segmenter) return MakeError(segmenter.error());
+  auto lidar = perception::LidarObstacleExtractor::Create(c.lidar);
+  if (!lidar) return MakeError(lidar.error());
+  auto global = GlobalMap::Create(c.global_map);
+  if (!global) return MakeError(global.error());
+  auto local = LocalMap::Create(c.local_map);
+  if (!local) return MakeError(local.error());
+  return MapBuilder(c, std::move(filter.value()), std::move(segmenter.value()), std::move(lidar.value()),
+                    std::move(global.value()), std::move(local.value()));
+}
+
+void MapBuilder::AddObservation(const Observation& observation) {
+  global_.AddObservation(observation);
+  local_.AddObservation(observation);
+}
+
+SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud*>& depth, const LidarSweep* lidar,
+                                              const Eigen::Isometry3d& base_in_odom) {
+  SensorFrameReport report;
+  if (config_.use_depth_cameras && !depth.empty()) {
+    Clock::time_point t0 = Clock::now();
+    perception::FilteredCloud cloud = filter_.Filter(depth, base_in_odom);
+    report.filter_ms = MsSince(t0);
+    report.filter = cloud.stats;
+    t0 = Clock::now();
+    perception::GroundSegmentation seg = segmenter_.Segment(cloud.points);
+    report.segmentation_ms = MsSince(t0);
+    report.ground_points = seg.ground.size();
+    report.obstacle_points = seg.obstacles.size();
+    report.ground_plane_found = seg.plane_found;
+    if (cloud.stats.points_in > 0) {
+      reduction_sum_ += cloud.stats.Reduction();
+      ++frames_;
+    }
+    Observation obs;
+    obs.origin = cloud.origin;
+    obs.obstacles = std::move(seg.obstacles);
+    obs.free_points = std::move(seg.ground);
+    AddObservation(obs);
+  }
+  if (config_.use_lidar && lidar != nullptr) {
+    const Clock::time_point t0 = Clock::now();
+    perception::LidarObstacles lo = lidar_.Extract(*lidar, base_in_odom);
+    report.lidar_ms = MsSince(t0);
+    report.lidar_obstacle_points = lo.obstacles.size();
+    Observation obs;
+    obs.origin = lo.origin;
+    obs.obstacles = std::move(lo.obstacles);
+    obs.free_points = std::move(lo.ground);
+    AddObservation(obs);
+  }
+  return report;
+}
+
+SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<DepthCloud>& depth, const LidarSweep* lidar,
+                                              const Eigen::Isometry3d& base_in_odom) {
+  std::vector<const DepthCloud*> ptrs;
+  ptrs.reserve(depth.size());
+  for (const DepthCloud& d : depth) ptrs.push_back(&d);
+  return AddSensorFrames(ptrs, lidar, base_in_odom);
+}
+
+}  // namespace bipednav::mapping

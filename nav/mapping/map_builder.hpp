@@ -1,0 +1,97 @@
+// MapBuilder: the entry point the executive (and the simulator integration tests) call to turn
+// sensor frames into the two costmaps. It chains
+//   depth clouds → CloudFilter (crop, transform, pass-through, fuse, voxel grid)
+//               → RansacGroundSegmenter (ground = free-space rays, obstacles = marks)
+//   LiDAR sweep → LidarObstacleExtractor (optional extra source, off by default as in the paper)
+// and buffers one Observation per source for both maps; the caller then runs
+// UpdateGlobalMap() at global_map.update_frequency (2 Hz) and UpdateLocalMap() at
+// local_map.update_frequency (10 Hz). Everything is in the odometry frame; `base_in_odom` is
+// the base (pelvis) pose at the frames' time. Stage durations are measured with
+// std::chrono::steady_clock for the metrics' timing_ms.
+//
+// Typical loop:
+//   auto mb = mapping::MapBuilder::Create({}).value();
+//   mb.AddSensorFrames({front_cloud, rear_cloud}, nullptr_or_&sweep, base_in_odom);
+//   MapChange g = mb.UpdateGlobalMap(robot_pose2d);   // → D* Lite
+//   mb.UpdateLocalMap(robot_pose2d);                 // → TEB reads mb.local_map().grid()
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "nav/common/pose2d.hpp"
+#include "nav/common/result.hpp"
+#include "nav/common/sensor_data.hpp"
+#include "nav/mapping/global_map.hpp"
+#include "nav/mapping/local_map.hpp"
+#include "nav/perception/cloud_filter.hpp"
+#include "nav/perception/lidar_obstacle_extractor.hpp"
+#include "nav/perception/ransac_ground_segmenter.hpp"
+
+namespace bipednav::mapping {
+
+struct MapBuilderConfig {
+  perception::CloudFilterConfig depth_filter;
+  perception::GroundSegmenterConfig ground_segmentation;
+  perception::LidarObstacleConfig lidar;
+  bool use_depth_cameras = true;  // paper: the depth cameras feed the maps
+  bool use_lidar = false;         // extra source (covers the cameras' side blind spots)
+  GlobalMapConfig global_map;
+  LocalMapConfig local_map;
+};
+
+/// What one AddSensorFrames() call did.
+struct SensorFrameReport {
+  perception::FilterStats filter;      // depth clouds (zeros when unused)
+  std::size_t ground_points = 0;       // depth points labelled ground
+  std::size_t obstacle_points = 0;     // depth points labelled obstacle
+  bool ground_plane_found = false;     // false: the segmenter's fallback rule was used
+  std::size_t lidar_obstacle_points = 0;
+  double filter_ms = 0.0;              // CloudFilter
+  double segmentation_ms = 0.0;        // RANSAC
+  double lidar_ms = 0.0;               // LiDAR extraction
+};
+
+class MapBuilder {
+ public:
+  /// Validates every sub-config (the first error is returned).
+  static Result<MapBuilder> Create(const MapBuilderConfig& config);
+
+  /// Processes frames taken at one base pose and buffers the observations for both maps.
+  /// `depth` may be empty; `lidar` may be null; each is ignored when its source is switched off.
+  SensorFrameReport AddSensorFrames(const std::vector<const DepthCloud*>& depth, const LidarSweep* lidar,
+                                    const Eigen::Isometry3d& base_in_odom);
+  SensorFrameReport AddSensorFrames(const std::vector<DepthCloud>& depth, const LidarSweep* lidar,
+                                    const Eigen::Isometry3d& base_in_odom);
+
+  /// Buffers an already-built observation for both maps (tests, other sources).
+  void AddObservation(const Observation& observation);
+
+  MapChange UpdateGlobalMap(const Pose2D& robot) { return global_.Update(robot); }
+  MapChange UpdateLocalMap(const Pose2D& robot) { return local_.Update(robot); }
+
+  const GlobalMap& global_map() const { return global_; }
+  const LocalMap& local_map() const { return local_; }
+  const MapBuilderConfig& config() const { return config_; }
+
+  /// Mean of FilterStats::Reduction() over all frames with depth points so far (paper: 91.07 %).
+  double average_reduction() const { return frames_ == 0 ? 0.0 : reduction_sum_ / static_cast<double>(frames_); }
+
+ private:
+  MapBuilder(const MapBuilderConfig& config, perception::CloudFilter filter,
+             perception::RansacGroundSegmenter segmenter, perception::LidarObstacleExtractor lidar,
+             GlobalMap global, LocalMap local)
+      : config_(config), filter_(std::move(filter)), segmenter_(std::move(segmenter)),
+        lidar_(std::move(lidar)), global_(std::move(global)), local_(std::move(local)) {}
+
+  MapBuilderConfig config_;
+  perception::CloudFilter filter_;
+  perception::RansacGroundSegmenter segmenter_;
+  perception::LidarObstacleExtractor lidar_;
+  GlobalMap global_;
+  LocalMap local_;
+  double reduction_sum_ = 0.0;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace bipednav::mapping

@@ -1,0 +1,109 @@
+#include "nav/mapping/obstacle_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nav/mapping/bresenham.hpp"
+#include "nav/mapping/grid_resample.hpp"
+
+namespace bipednav::mapping {
+
+Result<std::unique_ptr<ObstacleLayer>> ObstacleLayer::Create(const ObstacleLayerConfig& config) {
+  if (!(config.obstacle_max_range > 0.0)) return MakeError("ObstacleLayerConfig: obstacle_max_range must be > 0");
+  if (!(config.raytrace_max_range > 0.0)) return MakeError("ObstacleLayerConfig: raytrace_max_range must be > 0");
+  return std::unique_ptr<ObstacleLayer>(new ObstacleLayer(config));
+}
+
+void ObstacleLayer::AddObservation(const Observation& observation) { pending_.push_back(observation); }
+void ObstacleLayer::AddObservation(Observation&& observation) { pending_.push_back(std::move(observation)); }
+
+void ObstacleLayer::MatchGeometry(const GridGeometry& geometry) {
+  if (state_.empty()) {
+    state_.assign(geometry.size(), cost::kNoInformation);
+  } else {
+    state_ = ResampleWorldFixed(state_, geometry_, geometry, cost::kNoInformation);
+  }
+  geometry_ = geometry;
+  stamp_.assign(geometry.size(), 0);
+  epoch_ = 0;
+  touched_ = CellWindow{};
+}
+
+void ObstacleLayer::Set(const Cell& c, std::uint8_t state) {
+  std::uint8_t& s = state_[geometry_.Index(c)];
+  if (s == state) return;
+  s = state;
+  if (touched_.empty()) {
+    touched_ = CellWindow{c.i, c.j, c.i, c.j};
+  } else {
+    touched_.min_i = std::min(touched_.min_i, c.i);
+    touched_.min_j = std::min(touched_.min_j, c.j);
+    touched_.max_i = std::max(touched_.max_i, c.i);
+    touched_.max_j = std::max(touched_.max_j, c.j);
+  }
+}
+
+void ObstacleLayer::Process(const Observation& obs) {
+  const GridGeometry& g = geometry_;
+  const double ox = obs.origin.x();
+  const double oy = obs.origin.y();
+  const Cell origin = g.WorldToCellUnchecked(ox, oy);
+  const double max_ray = config_.raytrace_max_range;
+  const std::uint32_t tag = ++epoch_;
+  if (tag == 0) std::fill(stamp_.begin(), stamp_.end(), 0);  // wrapped: reset (practically never)
+  auto clear_ray = [&](const Eigen::Vector3f& p, bool include_end) {
+    double ex = p.x();
+    double ey = p.y();
+    const double len = std::hypot(ex - ox, ey - oy);
+    if (len > max_ray) {
+      ex = ox + (ex - ox) * max_ray / len;
+      ey = oy + (ey - oy) * max_ray / len;
+      include_end = true;
+    }
+    const Cell end = g.WorldToCellUnchecked(ex, ey);
+    if (g.Contains(end)) {
+      std::uint32_t& s = stamp_[g.Index(end)];
+      if (s == tag) return;  // this end cell's ray is traced already (a free ray covers all)
+      s = tag;
+    }
+    TraceLine(origin, end, [&](const Cell& c) {
+      if ((include_end || c != end) && g.Contains(c)) Set(c, cost::kFree);
+    });
+  };
+  for (const Eigen::Vector3f& p : obs.free_points) clear_ray(p, true);
+  for (const Eigen::Vector3f& p : obs.obstacles) clear_ray(p, false);
+}
+
+void ObstacleLayer::UpdateBounds(const Pose2D& /*robot*/, WorldBounds* bounds) {
+  const GridGeometry& g = geometry_;
+  for (const Observation& obs : pending_) Process(obs);
+  const double max_mark2 = config_.obstacle_max_range * config_.obstacle_max_range;
+  for (const Observation& obs : pending_) {
+    for (const Eigen::Vector3f& p : obs.obstacles) {
+      const double dx = p.x() - obs.origin.x();
+      const double dy = p.y() - obs.origin.y();
+      if (dx * dx + dy * dy > max_mark2) continue;
+      const Cell c = g.WorldToCellUnchecked(p.x(), p.y());
+      if (g.Contains(c)) Set(c, cost::kLethal);
+    }
+  }
+  pending_.clear();
+  if (touched_.empty()) return;
+  bounds->Expand(g.CellCenterX(touched_.min_i), g.CellCenterY(touched_.min_j));
+  bounds->Expand(g.CellCenterX(touched_.max_i), g.CellCenterY(touched_.max_j));
+  touched_ = CellWindow{};
+}
+
+void ObstacleLayer::UpdateCosts(CostGrid* master, const CellWindow& window) {
+  const GridGeometry& g = geometry_;
+  for (int j = window.min_j; j <= window.max_j; ++j) {
+    const std::size_t base = g.Index(Cell{window.min_i, j});
+    for (int i = window.min_i; i <= window.max_i; ++i) {
+      const std::size_t k = base + static_cast<std::size_t>(i - window.min_i);
+      const std::uint8_t s = state_[k];
+      master->cells[k] = s == cost::kLethal ? cost::kLethal : (s == cost::kFree ? cost::kFree : config_.unknown_cost);
+    }
+  }
+}
+
+}  // namespace bipednav::mapping

@@ -1,0 +1,96 @@
+#include "nav/perception/cloud_filter.hpp"
+
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <string>
+
+namespace bipednav::perception {
+
+Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
+  if (!(c.min_range >= 0.0) || !(c.max_range > c.min_range)) {
+    return MakeError("CloudFilterConfig: need 0 <= min_range < max_range (got min_range=" +
+                     std::to_string(c.min_range) + ", max_range=" + std::to_string(c.max_range) + ")");
+  }
+  if (!(c.max_obstacle_height > c.ground_min_z)) {
+    return MakeError("CloudFilterConfig: need ground_min_z < max_obstacle_height");
+  }
+  if (!(c.voxel_leaf_size == 0.0 || c.voxel_leaf_size >= 0.005)) {
+    return MakeError("CloudFilterConfig: voxel_leaf_size must be 0 (off) or >= 0.005 m");
+  }
+  return CloudFilter(c);
+}
+
+Eigen::Vector3f CloudFilter::CropAndTransform(const DepthCloud& cloud, const Eigen::Isometry3d& base_in_odom,
+                                              PointList* out) const {
+  const Eigen::Isometry3f t = (base_in_odom * cloud.sensor_to_base).cast<float>();
+  const Eigen::Matrix3f r = t.linear();
+  const Eigen::Vector3f o = t.translation();
+  const float min_r2 = static_cast<float>(config_.min_range * config_.min_range);
+  const float max_r2 = static_cast<float>(config_.max_range * config_.max_range);
+  const float z_lo = static_cast<float>(config_.ground_min_z);
+  const float z_hi = static_cast<float>(config_.max_obstacle_height);
+  out->reserve(out->size() + cloud.points.size());
+  for (const Eigen::Vector3f& p : cloud.points) {
+    const float r2 = p.squaredNorm();
+    if (!(r2 >= min_r2 && r2 <= max_r2)) continue;  // also drops NaN
+    const Eigen::Vector3f q = r * p + o;
+    if (q.z() < z_lo || q.z() > z_hi) continue;
+    out->push_back(q);
+  }
+  return o;
+}
+
+PointList CloudFilter::VoxelDownsample(const PointList& points) const {
+  if (config_.voxel_leaf_size == 0.0 || points.empty()) return points;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr in(new pcl::PointCloud<pcl::PointXYZ>);
+  in->resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    (*in)[k].x = points[k].x();
+    (*in)[k].y = points[k].y();
+    (*in)[k].z = points[k].z();
+  }
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  const float leaf = static_cast<float>(config_.voxel_leaf_size);
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.setInputCloud(in);
+  pcl::PointCloud<pcl::PointXYZ> filtered;
+  grid.filter(filtered);
+  PointList result;
+  result.reserve(filtered.size());
+  for (const pcl::PointXYZ& p : filtered) result.emplace_back(p.x, p.y, p.z);
+  return result;
+}
+
+FilteredCloud CloudFilter::Filter(const std::vector<const DepthCloud*>& clouds,
+                                  const Eigen::Isometry3d& base_in_odom) const {
+  FilteredCloud result;
+  PointList fused;
+  for (const DepthCloud* cloud : clouds) {
+    if (cloud == nullptr) continue;
+    result.stats.points_in += cloud->points.size();
+    result.sensor_origins.push_back(CropAndTransform(*cloud, base_in_odom, &fused));
+  }
+  result.stats.points_after_crop = fused.size();
+  result.points = VoxelDownsample(fused);
+  result.stats.points_out = result.points.size();
+  if (!result.sensor_origins.empty()) {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& o : result.sensor_origins) sum += o;
+    result.origin = sum / static_cast<float>(result.sensor_origins.size());
+  } else {
+    result.origin = base_in_odom.translation().cast<float>();
+  }
+  return result;
+}
+
+FilteredCloud CloudFilter::Filter(const std::vector<DepthCloud>& clouds, const Eigen::Isometry3d& base_in_odom) const {
+  std::vector<const DepthCloud*> ptrs;
+  ptrs.reserve(clouds.size());
+  for (const DepthCloud& c : clouds) ptrs.push_back(&c);
+  return Filter(ptrs, base_in_odom);
+}
+
+}  // namespace bipednav::perception

@@ -1,0 +1,109 @@
+// RANSAC ground segmentation exactly as the paper describes it (DESIGN.md §1, paper Sec. II-B):
+//   * a hypothesis is the plane through 3 randomly sampled points;
+//   * D_i = |n · p_i + d| is the point-plane distance of point i (unit normal n);
+//   * points with D_i < D_threshold (`distance_threshold`) are the hypothesis' inliers;
+//   * the number of hypotheses is N = round( log(1 − α) / log(1 − (1 − ε)^3) ), α the wanted
+//     probability that at least one sample is outlier-free and ε = 1 − u the outlier ratio
+//     (u = inlier probability);
+//   * the chosen plane has the most inliers; on a tie, the smallest standard deviation of the
+//     inlier distances D_i (population std-dev of the unsigned distances);
+//   * inliers of the chosen plane are ground, all other points are obstacles.
+// Additions for a walking robot (documented rules, not in the paper):
+//   * a hypothesis whose normal makes an angle > max_ground_tilt with odom +z is not ground
+//     (walls, box sides) and is skipped, as is one whose 3 sample points' mean height differs
+//     from the expected ground height `ground_z` by more than max_ground_offset (box tops);
+//     degenerate (collinear) samples are skipped too; skipped samples still count towards N;
+//   * if no hypothesis survives with at least min_ground_inliers inliers (empty, tiny or
+//     walls-only clouds), the fallback rule labels as ground exactly the points with
+//     |z − ground_z| < distance_threshold and everything else as obstacle.
+// Frame: the odometry frame (z up); clouds come from CloudFilter. The RNG is a std::mt19937_64
+// seeded from the config and advanced by every Segment() call (deterministic sequence).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "nav/common/result.hpp"
+#include "nav/perception/point_types.hpp"
+
+namespace bipednav::perception {
+
+struct GroundSegmenterConfig {
+  double distance_threshold = 0.04;  // D_threshold, m
+  double alpha = 0.99;               // α, success probability (paper: 0.90 ... 0.99), in (0, 1)
+  double epsilon = 0.5;              // ε = 1 − u, expected outlier ratio, in [0, 1)
+  int max_iterations = 1000;         // cap on N (N grows without bound as ε → 1)
+  double max_ground_tilt = 0.26;     // rad (≈ 15°), max angle of the ground normal to +z
+  double ground_z = 0.0;             // m, expected ground height in the odometry frame
+  double max_ground_offset = 0.25;   // m, see the hypothesis rule above
+  int min_ground_inliers = 10;       // fewer inliers: no ground plane, fallback rule
+  std::uint64_t seed = 1;            // RNG seed
+};
+
+/// N = round(log(1 − α) / log(1 − (1 − ε)^3)), at least 1. Requires α in (0,1), ε in [0,1).
+int RansacIterations(double alpha, double epsilon);
+
+/// Plane n · p + d = 0 with unit normal n pointing up (n.z() >= 0).
+struct Plane {
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();
+  float d = 0.0f;
+  float Distance(const Eigen::Vector3f& p) const { return normal.dot(p) + d; }  // signed, m
+};
+
+/// Plane through three points (normal flipped to point up); nullopt if they are (nearly) collinear.
+std::optional<Plane> PlaneFromPoints(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c);
+
+struct PlaneScore {
+  std::size_t inliers = 0;
+  double inlier_stddev = 0.0;  // population std-dev of the inliers' D_i, m
+};
+
+/// Counts the points with D_i < threshold and the std-dev of their D_i.
+PlaneScore ScorePlane(const PointList& points, const Plane& plane, double threshold);
+
+/// The paper's choice rule: more inliers wins; equal counts → the smaller std-dev wins.
+bool IsBetterPlane(const PlaneScore& a, const PlaneScore& b);
+
+/// Index of the best hypothesis by IsBetterPlane (first one on a full tie); nullopt if empty.
+std::optional<std::size_t> SelectBestPlane(const PointList& points, const std::vector<Plane>& hypotheses,
+                                           double threshold, PlaneScore* best_score = nullptr);
+
+struct GroundSegmentation {
+  std::vector<std::uint8_t> is_ground;  // 1 = ground, aligned with the input points
+  PointList ground;                     // odom frame
+  PointList obstacles;                  // odom frame
+  bool plane_found = false;             // false: the fallback rule labelled the points
+  Plane plane;                          // valid when plane_found
+  PlaneScore score;                     // valid when plane_found
+  int hypotheses = 0;                   // samples drawn (N, or 0 for clouds of < 3 points)
+};
+
+class RansacGroundSegmenter {
+ public:
+  /// Validates α in (0,1), ε in [0,1), thresholds > 0, 0 <= tilt < π/2, max_iterations >= 1.
+  static Result<RansacGroundSegmenter> Create(const GroundSegmenterConfig& config);
+
+  /// Splits an odometry-frame cloud into ground and obstacles.
+  GroundSegmentation Segment(const PointList& points);
+
+  /// Whether a hypothesis may be ground (tilt and height rules above).
+  bool IsGroundCandidate(const Plane& plane, const Eigen::Vector3f& sample_centroid) const;
+
+  int iterations() const { return iterations_; }  // N from (α, ε), capped by max_iterations
+  const GroundSegmenterConfig& config() const { return config_; }
+
+ private:
+  explicit RansacGroundSegmenter(const GroundSegmenterConfig& config);
+  void Label(const PointList& points, GroundSegmentation* out) const;
+
+  GroundSegmenterConfig config_;
+  int iterations_ = 1;
+  float min_normal_z_ = 1.0f;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace bipednav::perception
