@@ -1,0 +1,12 @@
+# Scenario files (DESIGN.md §3.1): the Scenario struct, the strict loader and the obstacle
+# motion schedule.
+bipednav_library(NAME bipednav_sim_scenario
+  SOURCES
+    footprint.cpp
+    obstacle_motion.cpp
+    scenario_checks.cpp
+    scenario_loader.cpp
+    scenario_reader.cpp
+    world_reader.cpp
+    yaml_reader.cpp
+  DEPS bipednav_nav_common yaml-cpp)

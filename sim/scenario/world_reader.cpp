@@ -1,0 +1,178 @@
+// Structural reading of `world`: walls, obstacles and their motion (DESIGN.md §3.1).
+#include <cmath>
+#include <string>
+
+#include "sim/scenario/scenario_reader.hpp"
+
+namespace bipednav::sim::detail {
+namespace {
+
+using yaml::Diagnostics;
+using yaml::Field;
+using yaml::MapView;
+
+/// Tolerance (m) within which an obstacle's `xy` counts as equal to its first waypoint.
+constexpr double kSamePointTolerance = 1e-9;
+
+std::optional<Eigen::Vector2d> ReadPoint(const Field& field, Diagnostics& diag) {
+  const auto v = yaml::ReadNumbers(field, 2, diag);
+  if (!v) return std::nullopt;
+  return Eigen::Vector2d((*v)[0], (*v)[1]);
+}
+
+void ReadWalls(const Field& field, Diagnostics& diag, Scenario& s) {
+  if (!field.node.IsSequence() || field.node.size() != 2) {
+    diag.Add(field.line, field.path,
+             "expected [[min_x, min_y], [max_x, max_y]], got " + yaml::Describe(field.node));
+    return;
+  }
+  const auto corners = yaml::ReadList(field, diag);
+  const auto lo = ReadPoint((*corners)[0], diag);
+  const auto hi = ReadPoint((*corners)[1], diag);
+  if (!lo || !hi) return;
+  if (!((*lo).x() < (*hi).x() && (*lo).y() < (*hi).y())) {
+    diag.Add(field.line, field.path,
+             "min corner must be below max corner in x and y, got [" +
+                 yaml::FormatNumber(lo->x()) + ", " + yaml::FormatNumber(lo->y()) + "] and [" +
+                 yaml::FormatNumber(hi->x()) + ", " + yaml::FormatNumber(hi->y()) + "]");
+    return;
+  }
+  s.walls = Walls{*lo, *hi};
+}
+
+std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) {
+  const MapView map(field, {"waypoints", "speed", "start", "mode"}, diag);
+  if (!map.is_map()) return std::nullopt;
+  ObstacleMotion m;
+  bool ok = true;
+  const Field waypoints = map.Require("waypoints");
+  if (waypoints.present()) {
+    const auto items = yaml::ReadList(waypoints, diag);
+    if (items && items->empty()) {
+      diag.Add(waypoints.line, waypoints.path, "needs at least one waypoint, got an empty list");
+    }
+    if (!items || items->empty()) ok = false;
+    for (const Field& item : items.value_or(std::vector<Field>{})) {
+      const auto p = ReadPoint(item, diag);
+      ok = ok && p.has_value();
+      if (p) m.waypoints.push_back(*p);
+    }
+  } else {
+    ok = false;
+  }
+  const Field speed = map.Require("speed");
+  if (speed.present()) {
+    const auto v = yaml::ReadPositive(speed, diag);
+    ok = ok && v.has_value();
+    m.speed = v.value_or(0.0);
+  } else {
+    ok = false;
+  }
+  const Field start = map.Get("start");
+  if (start.present()) {
+    const auto v = yaml::ReadNonNegative(start, diag);
+    ok = ok && v.has_value();
+    m.start = v.value_or(0.0);
+  }
+  const Field mode = map.Get("mode");
+  if (mode.present()) {
+    const auto i = yaml::ReadChoice(mode, {"once", "loop", "pingpong"}, diag);
+    ok = ok && i.has_value();
+    if (i) m.mode = *i == 0 ? MotionMode::kOnce : *i == 1 ? MotionMode::kLoop : MotionMode::kPingpong;
+  }
+  if (!ok) return std::nullopt;
+  return m;
+}
+
+void Forbid(const MapView& map, const std::string& key, const std::string& why,
+            Diagnostics& diag) {
+  const Field f = map.Get(key);
+  if (f.present()) diag.Add(f.line, f.path, why);
+}
+
+Obstacle ReadObstacle(const Field& field, Diagnostics& diag) {
+  Obstacle o;
+  const MapView map(field, {"shape", "xy", "radius", "size", "height", "yaw", "appear", "vanish",
+                            "motion"},
+                    diag);
+  if (!map.is_map()) return o;
+  const Field shape = map.Require("shape");
+  std::optional<std::size_t> kind;
+  if (shape.present()) kind = yaml::ReadChoice(shape, {"cylinder", "box"}, diag);
+  if (kind) o.shape = *kind == 0 ? ObstacleShape::kCylinder : ObstacleShape::kBox;
+  if (kind && o.shape == ObstacleShape::kCylinder) {
+    const Field radius = map.Require("radius");
+    if (radius.present()) o.radius = yaml::ReadPositive(radius, diag).value_or(0.0);
+    Forbid(map, "size", "only boxes have a size (a cylinder has a radius)", diag);
+    Forbid(map, "yaw", "only boxes have a yaw", diag);
+  } else if (kind) {
+    const Field size = map.Require("size");
+    if (size.present()) {
+      if (const auto v = ReadPoint(size, diag)) {
+        o.size = *v;
+        if (v->x() <= 0.0 || v->y() <= 0.0) {
+          diag.Add(size.line, size.path, "both sides must be > 0, got [" +
+                                             yaml::FormatNumber(v->x()) + ", " +
+                                             yaml::FormatNumber(v->y()) + "]");
+        }
+      }
+    }
+    Forbid(map, "radius", "only cylinders have a radius (a box has a size)", diag);
+    const Field yaw = map.Get("yaw");
+    if (yaw.present()) o.yaw = yaml::ReadNumber(yaw, diag).value_or(0.0);
+  }
+  const Field height = map.Require("height");
+  if (height.present()) o.height = yaml::ReadPositive(height, diag).value_or(0.0);
+  const Field appear = map.Get("appear");
+  std::optional<double> appear_value = 0.0;
+  if (appear.present()) appear_value = yaml::ReadNonNegative(appear, diag);
+  o.appear = appear_value.value_or(0.0);
+  const Field vanish = map.Get("vanish");
+  if (vanish.present()) {
+    if (const auto v = yaml::ReadNumber(vanish, diag)) {
+      o.vanish = *v;
+      if (appear_value && *v <= *appear_value) {
+        diag.Add(vanish.line, vanish.path,
+                 "must be > appear (" + yaml::FormatNumber(*appear_value) + "), got " +
+                     yaml::FormatNumber(*v));
+      }
+    }
+  }
+  const Field motion = map.Get("motion");
+  if (motion.present()) o.motion = ReadMotion(motion, diag);
+  const Field xy = map.Get("xy");
+  if (xy.present()) {
+    if (const auto p = ReadPoint(xy, diag)) {
+      o.xy = *p;
+      if (o.motion && (*p - o.motion->waypoints.front()).norm() > kSamePointTolerance) {
+        const Eigen::Vector2d& w = o.motion->waypoints.front();
+        diag.Add(xy.line, xy.path,
+                 "must equal the first motion waypoint [" + yaml::FormatNumber(w.x()) + ", " +
+                     yaml::FormatNumber(w.y()) + "] (or be omitted), got [" +
+                     yaml::FormatNumber(p->x()) + ", " + yaml::FormatNumber(p->y()) + "]");
+      }
+    }
+  } else if (o.motion) {
+    o.xy = o.motion->waypoints.front();
+  } else if (!motion.present()) {
+    diag.Add(map.line(), xy.path, "required key missing (a static obstacle needs its position)");
+  }
+  return o;
+}
+
+}  // namespace
+
+void ReadWorld(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& lines) {
+  const MapView world(field, {"walls", "obstacles"}, diag);
+  if (!world.is_map()) return;
+  const Field walls = world.Get("walls");
+  lines.walls = walls.line;
+  if (walls.present()) ReadWalls(walls, diag, s);
+  const Field obstacles = world.Get("obstacles");
+  if (!obstacles.present()) return;
+  const auto items = yaml::ReadList(obstacles, diag);
+  if (!items) return;
+  for (const Field& item : *items) s.obstacles.push_back(ReadObstacle(item, diag));
+}
+
+}  // namespace bipednav::sim::detail

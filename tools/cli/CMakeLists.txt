@@ -1,0 +1,8 @@
+# The bipednav command line: one source file per subcommand, registered in cli_app.cpp.
+bipednav_library(NAME bipednav_cli
+  SOURCES
+    check_command.cpp
+    cli_app.cpp
+    scenario_summary.cpp
+  DEPS bipednav_sim_scenario CLI11::CLI11)
+target_compile_definitions(bipednav_cli PRIVATE BIPEDNAV_VERSION="${PROJECT_VERSION}")
