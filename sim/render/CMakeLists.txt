@@ -1,0 +1,16 @@
+# Headless rendering (OSMesa + MuJoCo), overlays, H.264/MP4 video and PNG figures (issue #8).
+bipednav_library(NAME bipednav_sim_render
+  SOURCES
+    rgb_image.cpp
+    osmesa_context.cpp
+    offscreen_model.cpp
+    camera_control.cpp
+    overlay_scene.cpp
+    text_overlay.cpp
+    offscreen_renderer.cpp
+    video_encoder.cpp
+    png_io.cpp
+    figure_strip.cpp
+    frame_clock.cpp
+  DEPS bipednav_nav_common bipednav_mujoco Eigen3::Eigen
+  PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG)

@@ -1,0 +1,90 @@
+// OffscreenRenderer: renders a MuJoCo scene headlessly (OSMesa, software GL) into an RgbImage,
+// with navigation overlays (OverlayScene) and a text box (TextOverlay).
+//
+// Pipeline per frame: copy the caller's mjData into a private scratch mjData (mj_copyData) →
+// mjv_updateScene (all categories) → AppendOverlay (extra decor geoms, capped) → mjr_setBuffer(
+// mjFB_OFFSCREEN) → mjr_render → mjr_overlay(mjFONT_NORMAL) → mjr_readPixels → flip to top-down.
+//
+// Rendering never changes the simulation: the renderer owns a COPY of the model (mj_copyModel,
+// whose visual fields it adjusts: offscreen size, samples, shadows, far plane) and reads the
+// caller's mjData only through mj_copyData(const mjData*) into its own scratch data, so the
+// simulation's mjModel/mjData are never written (mjv_updateScene takes a non-const mjData*, which
+// is why it is given the scratch copy). The data passed to Render() must come from a model with
+// the same sizes as the one given to Create() (checked: nbuffer/nstack).
+//
+// Speed (software rendering): shadows, reflections, skybox and multisampling are off by default;
+// each costs a large share of the frame time under llvmpipe. Turn them on in RendererConfig.
+//
+// Not copyable or movable (MuJoCo and GL objects hold pointers into it): held by unique_ptr.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+
+#include "nav/common/result.hpp"
+#include "sim/render/camera_control.hpp"
+#include "sim/render/offscreen_model.hpp"
+#include "sim/render/osmesa_context.hpp"
+#include "sim/render/overlay_scene.hpp"
+#include "sim/render/rgb_image.hpp"
+#include "sim/render/text_overlay.hpp"
+
+namespace bipednav::sim::render {
+
+struct RendererConfig {
+  int width = 1280;                  // px, > 0
+  int height = 720;                  // px, > 0
+  OffscreenQuality quality;          // multisamples 0, shadows off (see offscreen_model.hpp)
+  bool reflections = false;          // mjRND_REFLECTION (floor mirror pass: doubles the work)
+  bool skybox = false;               // mjRND_SKYBOX
+  int font_scale = mjFONTSCALE_150;  // mjtFontScale: 50, 100, 150, 200, 250 or 300
+  int max_overlay_geoms = 20000;     // cap on overlay geoms per frame (beyond: dropped, counted)
+  OverlayStyle overlay_style;
+};
+
+class OffscreenRenderer {
+ public:
+  /// Copies `model`, prepares its visual settings, creates the OSMesa and MuJoCo contexts.
+  static Result<std::unique_ptr<OffscreenRenderer>> Create(const mjModel& model,
+                                                           const RendererConfig& config);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Renders one frame of `data` seen from `camera`. The returned image (width × height,
+  /// top-down RGB) is owned by the renderer and overwritten by the next call.
+  Result<const RgbImage*> Render(const mjData& data, const mjvCamera& camera,
+                                 const OverlayScene& overlay = {}, const TextOverlay& text = {});
+  Result<const RgbImage*> Render(const mjData& data, const CameraView& view,
+                                 const OverlayScene& overlay = {}, const TextOverlay& text = {}) {
+    return Render(data, view.ToMjvCamera(), overlay, text);
+  }
+
+  int width() const { return config_.width; }
+  int height() const { return config_.height; }
+  double aspect() const { return static_cast<double>(config_.width) / config_.height; }
+  /// Vertical field of view of free cameras (degrees, m->vis.global.fovy).
+  double fovy_deg() const { return model_->vis.global.fovy; }
+  /// Overlay geoms added/dropped in the last Render().
+  const OverlayStats& last_overlay_stats() const { return last_stats_; }
+  /// Visualisation options (geom groups, frames, contact points…); mjv_defaultOption initially.
+  mjvOption& options() { return option_; }
+
+ private:
+  explicit OffscreenRenderer(const RendererConfig& config, OsmesaContext context);
+
+  RendererConfig config_;
+  OsmesaContext context_;
+  mjModel* model_ = nullptr;    // private copy with adjusted visual settings
+  mjData* scratch_ = nullptr;   // private copy of the caller's data, refreshed every frame
+  mjvScene scene_;
+  mjrContext gl_;
+  mjvOption option_;
+  bool scene_made_ = false;
+  bool gl_made_ = false;
+  RgbImage image_;
+  OverlayStats last_stats_;
+};
+
+}  // namespace bipednav::sim::render

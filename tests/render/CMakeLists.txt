@@ -1,0 +1,22 @@
+# Render module suites (issue #8). OSMesa renders in software, so these need no display or GPU.
+add_library(bipednav_render_test_support STATIC test_scene.cpp video_probe.cpp)
+_bipednav_common(bipednav_render_test_support)
+target_link_libraries(bipednav_render_test_support
+  PUBLIC bipednav_mujoco Eigen3::Eigen PRIVATE PkgConfig::LIBAV)
+
+bipednav_test(NAME bipednav_render_offscreen_test
+  SOURCES offscreen_renderer_test.cpp
+  DEPS bipednav_sim_render bipednav_render_test_support
+  LABELS sim)
+bipednav_test(NAME bipednav_render_overlay_test
+  SOURCES overlay_scene_test.cpp camera_control_test.cpp
+  DEPS bipednav_sim_render bipednav_render_test_support
+  LABELS sim)
+bipednav_test(NAME bipednav_render_video_test
+  SOURCES video_encoder_test.cpp
+  DEPS bipednav_sim_render bipednav_render_test_support
+  LABELS sim)
+bipednav_test(NAME bipednav_render_png_test
+  SOURCES png_figure_test.cpp
+  DEPS bipednav_sim_render
+  LABELS unit)

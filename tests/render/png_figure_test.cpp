@@ -1,0 +1,130 @@
+// PNG round trip through libpng, figure-strip tiling, row flipping and frame/snapshot clocks.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+
+#include "sim/render/figure_strip.hpp"
+#include "sim/render/frame_clock.hpp"
+#include "sim/render/png_io.hpp"
+#include "sim/render/rgb_image.hpp"
+
+namespace bipednav::sim::render {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("bipednav_png_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+RgbImage RandomImage(int w, int h, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> byte(0, 255);
+  RgbImage img(w, h);
+  for (auto& b : img.data) b = static_cast<std::uint8_t>(byte(rng));
+  return img;
+}
+
+TEST(PngTest, WrittenFileReadsBackIdentical) {
+  const RgbImage img = RandomImage(37, 23, 1);  // odd sizes: no row padding assumptions
+  const std::string path = TempPath("roundtrip.png");
+  auto written = WritePng(path, img);
+  ASSERT_TRUE(written.ok()) << written.error();
+  auto read = ReadPng(path);
+  ASSERT_TRUE(read.ok()) << read.error();
+  EXPECT_EQ(read->width, 37);
+  EXPECT_EQ(read->height, 23);
+  EXPECT_EQ(read->data, img.data);
+  std::filesystem::remove(path);
+}
+
+TEST(PngTest, ErrorsNameTheFile) {
+  auto bad = WritePng("/nonexistent_dir_bipednav/a.png", RgbImage(4, 4));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("/nonexistent_dir_bipednav/a.png"), std::string::npos);
+  EXPECT_FALSE(WritePng(TempPath("empty.png"), RgbImage()).ok());
+  const std::string not_png = TempPath("not.png");
+  std::FILE* f = std::fopen(not_png.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fputs("definitely not a png", f);
+  std::fclose(f);
+  EXPECT_FALSE(ReadPng(not_png).ok());
+  std::filesystem::remove(not_png);
+}
+
+TEST(FigureStripTest, PanelsAreTiledInReadingOrderWithGaps) {
+  std::vector<RgbImage> panels = {RgbImage(10, 6, {255, 0, 0}), RgbImage(10, 6, {0, 255, 0}),
+                                  RgbImage(8, 4, {0, 0, 255})};
+  FigureStripConfig config;
+  config.gap_px = 2;
+  config.background = {255, 255, 255};
+  auto strip = ComposeFigureStrip(panels, config);
+  ASSERT_TRUE(strip.ok()) << strip.error();
+  EXPECT_EQ(strip->width, 3 * 10 + 4 * 2);
+  EXPECT_EQ(strip->height, 6 + 2 * 2);
+  using C = std::array<std::uint8_t, 3>;
+  EXPECT_EQ(strip->At(0, 0), (C{255, 255, 255}));
+  EXPECT_EQ(strip->At(2, 2), (C{255, 0, 0}));
+  EXPECT_EQ(strip->At(11, 7), (C{255, 0, 0}));
+  EXPECT_EQ(strip->At(12, 5), (C{255, 255, 255}));  // gap
+  EXPECT_EQ(strip->At(14, 2), (C{0, 255, 0}));
+  // The smaller third panel is centred in its 10×6 cell: x 27..34, y 3..6.
+  EXPECT_EQ(strip->At(26, 3), (C{255, 255, 255}));
+  EXPECT_EQ(strip->At(27, 3), (C{0, 0, 255}));
+  EXPECT_EQ(strip->At(34, 6), (C{0, 0, 255}));
+  EXPECT_EQ(strip->At(30, 2), (C{255, 255, 255}));
+
+  config.columns = 2;  // two rows
+  auto grid = ComposeFigureStrip(panels, config);
+  ASSERT_TRUE(grid.ok());
+  EXPECT_EQ(grid->width, 2 * 10 + 3 * 2);
+  EXPECT_EQ(grid->height, 2 * 6 + 3 * 2);
+  EXPECT_EQ(grid->At(2 + 1 + 1, 2 + 6 + 2 + 1 + 1), (C{0, 0, 255}));
+
+  const std::string path = TempPath("strip.png");
+  ASSERT_TRUE(WriteFigureStrip(path, panels, config).ok());
+  auto back = ReadPng(path);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->data, grid->data);
+  std::filesystem::remove(path);
+  EXPECT_FALSE(ComposeFigureStrip({}).ok());
+}
+
+TEST(RgbImageTest, FlipRowsReversesRowOrder) {
+  RgbImage img = RandomImage(5, 4, 2);
+  const RgbImage original = img;
+  FlipRowsInPlace(img.data.data(), img.width, img.height);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 5; ++x) EXPECT_EQ(img.At(x, y), original.At(x, 3 - y));
+  }
+}
+
+TEST(FrameClockTest, FramesFollowSimTime) {
+  auto clock = FrameClock::Create(30.0);
+  ASSERT_TRUE(clock.ok());
+  int total = 0;
+  // 10 s of 1 ms physics steps: frames at k/30 for k = 0..300.
+  for (int step = 0; step <= 10000; ++step) total += clock->Take(step * 0.001);
+  EXPECT_EQ(total, 301);
+  // Coarse steps yield several frames at once.
+  auto coarse = FrameClock::Create(30.0);
+  EXPECT_EQ(coarse->Take(0.0), 1);
+  EXPECT_EQ(coarse->Take(0.1), 3);
+  EXPECT_EQ(coarse->Take(0.1), 0);
+  EXPECT_FALSE(FrameClock::Create(0.0).ok());
+}
+
+TEST(SnapshotScheduleTest, EachTimeIsTakenOnce) {
+  auto s = SnapshotSchedule::Create({6.0, 0.0, 12.0});
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->Take(0.0), 1);
+  EXPECT_EQ(s->Take(5.9), 0);
+  EXPECT_EQ(s->Take(13.0), 2);
+  EXPECT_TRUE(s->done());
+  EXPECT_FALSE(SnapshotSchedule::Create({-1.0}).ok());
+}
+
+}  // namespace
+}  // namespace bipednav::sim::render
