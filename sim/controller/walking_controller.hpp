@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 
 #include "nav/common/pose2d.hpp"
@@ -51,6 +52,17 @@ class WalkingController {
 
   /// Best-effort stop: command zero velocity now (on failure paths too).
   virtual void Stop(double now) = 0;
+
+  /// The robot's planar pose without the gait's sway, when the controller knows it (the
+  /// stand-in does); metrics use it for the travelled path length. Default: the base pose
+  /// projected to the ground plane.
+  virtual Pose2D PlanarPose() const;
 };
+
+inline Pose2D WalkingController::PlanarPose() const {
+  const BaseState s = State();
+  const Eigen::Vector3d x_axis = s.base_in_world.linear().col(0);
+  return Pose2D{s.base_in_world.translation().x(), s.base_in_world.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
+}
 
 }  // namespace bipednav::sim

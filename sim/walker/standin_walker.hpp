@@ -44,7 +44,7 @@ class StandInWalker final : public WalkingController {
   void Stop(double now) override { SetVelocityCommand(Twist2D{}, now); }
 
   /// The gait-free planar pose (the walker's "intended" path), world frame.
-  const Pose2D& NominalPose() const { return pose_; }
+  Pose2D PlanarPose() const override { return pose_; }
   const GaitAnimator& Gait() const { return gait_; }
   const StandInWalkerConfig& config() const { return config_; }
 

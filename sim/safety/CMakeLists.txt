@@ -1,0 +1,3 @@
+bipednav_library(NAME bipednav_sim_safety
+  SOURCES planar_distance.cpp safety_monitor.cpp
+  DEPS bipednav_sim_world)

@@ -1,0 +1,54 @@
+#include "sim/safety/planar_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bipednav::sim {
+namespace {
+
+// Distance from a point to an axis-aligned rectangle centred at the origin (0 inside).
+double PointBoxDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& h) {
+  const Eigen::Vector2d d(std::max(std::abs(p.x()) - h.x(), 0.0), std::max(std::abs(p.y()) - h.y(), 0.0));
+  return d.norm();
+}
+
+bool SegmentsIntersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1,
+                       const Eigen::Vector2d& q2) {
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double d1 = cross(p2 - p1, q1 - p1), d2 = cross(p2 - p1, q2 - p1);
+  const double d3 = cross(q2 - q1, p1 - q1), d4 = cross(q2 - q1, p2 - q1);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+}  // namespace
+
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+double StadiumCircleDistance(const Stadium& s, const Eigen::Vector2d& center, double radius) {
+  return std::max(0.0, PointSegmentDistance(center, s.a, s.b) - radius - s.radius);
+}
+
+double StadiumRectDistance(const Stadium& s, const OrientedRect& r) {
+  // Work in the rectangle's frame.
+  const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
+  auto local = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = p - r.center;
+    return Eigen::Vector2d(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y());
+  };
+  const Eigen::Vector2d a = local(s.a), b = local(s.b);
+  const Eigen::Vector2d& h = r.half_size;
+  const Eigen::Vector2d corners[4] = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
+  double d = std::min(PointBoxDistance(a, h), PointBoxDistance(b, h));
+  for (int i = 0; i < 4; ++i) {
+    if (SegmentsIntersect(a, b, corners[i], corners[(i + 1) % 4])) return 0.0;
+    d = std::min(d, PointSegmentDistance(corners[i], a, b));
+  }
+  return std::max(0.0, d - s.radius);
+}
+
+}  // namespace bipednav::sim

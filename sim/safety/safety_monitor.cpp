@@ -1,0 +1,98 @@
+#include "sim/safety/safety_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/safety/planar_distance.hpp"
+#include "sim/scenario/obstacle_motion.hpp"
+#include "sim/world/collision_bits.hpp"
+#include "sim/world/world_xml.hpp"
+
+namespace bipednav::sim {
+namespace {
+
+struct GeomFootprint {
+  Stadium stadium;
+  double z_min, z_max;
+};
+
+GeomFootprint Footprint(const mjModel* m, const mjData* d, int g) {
+  const double* p = d->geom_xpos + 3 * g;
+  const double* R = d->geom_xmat + 9 * g;
+  const double* size = m->geom_size + 3 * g;
+  const Eigen::Vector3d c(p[0], p[1], p[2]);
+  const Eigen::Vector3d axis(R[2], R[5], R[8]);  // local z axis in world
+  GeomFootprint f;
+  switch (m->geom_type[g]) {
+    case mjGEOM_CAPSULE: {
+      const Eigen::Vector3d a = c - size[1] * axis, b = c + size[1] * axis;
+      f.stadium = Stadium{a.head<2>(), b.head<2>(), size[0]};
+      f.z_min = std::min(a.z(), b.z()) - size[0];
+      f.z_max = std::max(a.z(), b.z()) + size[0];
+      return f;
+    }
+    case mjGEOM_SPHERE:
+      f.stadium = Stadium{c.head<2>(), c.head<2>(), size[0]};
+      f.z_min = c.z() - size[0];
+      f.z_max = c.z() + size[0];
+      return f;
+    default: {  // box, cylinder, others: conservative bounding sphere
+      const double r = m->geom_rbound[g];
+      f.stadium = Stadium{c.head<2>(), c.head<2>(), r};
+      f.z_min = c.z() - r;
+      f.z_max = c.z() + r;
+      return f;
+    }
+  }
+}
+
+}  // namespace
+
+SafetyMonitor::SafetyMonitor(const World& world) {
+  const mjModel* m = world.model();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_group[g] == kRobotCollisionGroup && m->geom_contype[g] != 0) robot_geoms_.push_back(g);
+  }
+}
+
+double SafetyMonitor::Clearance(const World& world, double t) const {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const Scenario& s = world.scenario();
+  double best = std::numeric_limits<double>::infinity();
+  for (int g : robot_geoms_) {
+    const GeomFootprint f = Footprint(m, d, g);
+    for (const Obstacle& o : s.obstacles) {
+      if (f.z_min > o.height) continue;
+      const ObstacleState st = StateAt(o, t);
+      if (!st.present) continue;
+      const Eigen::Vector2d center(st.x, st.y);
+      const double dist = o.shape == ObstacleShape::kCylinder
+                              ? StadiumCircleDistance(f.stadium, center, o.radius)
+                              : StadiumRectDistance(f.stadium, OrientedRect{center, 0.5 * o.size, st.yaw});
+      best = std::min(best, dist);
+    }
+    if (s.walls && f.z_min <= kWallHeight) {
+      // Inside the room the nearest wall is the nearest room edge.
+      const Walls& w = *s.walls;
+      for (const Eigen::Vector2d& p : {f.stadium.a, f.stadium.b}) {
+        const double edge = std::min({p.x() - w.min.x(), w.max.x() - p.x(), p.y() - w.min.y(), w.max.y() - p.y()});
+        best = std::min(best, std::max(0.0, edge - f.stadium.radius));
+      }
+    }
+  }
+  return best;
+}
+
+void SafetyMonitor::Sample(const World& world, double t, const Pose2D& planar) {
+  const bool touching = world.RobotContacts() > 0;
+  if (touching && !in_collision_) ++collisions_;
+  in_collision_ = touching;
+  current_clearance_ = touching ? 0.0 : Clearance(world, t);
+  min_clearance_ = std::min(min_clearance_, current_clearance_);
+  if (has_last_) path_length_ += Distance(last_, planar);
+  last_ = planar;
+  has_last_ = true;
+}
+
+}  // namespace bipednav::sim

@@ -1,0 +1,45 @@
+// Safety metrics of a run, from the MuJoCo world after each World::Forward():
+// - collisions: number of collision episodes, i.e. rising edges of "the robot touches an
+//   obstacle or wall" as reported by MuJoCo's collision detection (World::RobotContacts());
+// - min clearance: the smallest planar distance between the robot's collision geometry
+//   (group-1 geoms: capsules and spheres as stadiums/circles, boxes and cylinders by their
+//   bounding circle in the plane) and any present obstacle or wall whose height overlaps the
+//   geom's height range; metres, 0 when touching;
+// - path length: the travelled length of the robot's gait-free planar pose (metres).
+#pragma once
+
+#include <limits>
+
+#include "nav/common/pose2d.hpp"
+#include "sim/world/world.hpp"
+
+namespace bipednav::sim {
+
+class SafetyMonitor {
+ public:
+  explicit SafetyMonitor(const World& world);
+
+  /// Samples the world at sim time t (obstacles posed at t, Forward() done) and the robot's
+  /// planar pose.
+  void Sample(const World& world, double t, const Pose2D& planar_pose);
+
+  int collisions() const { return collisions_; }
+  bool in_collision() const { return in_collision_; }
+  double min_clearance() const { return min_clearance_; }
+  double current_clearance() const { return current_clearance_; }
+  double path_length() const { return path_length_; }
+
+ private:
+  double Clearance(const World& world, double t) const;
+
+  std::vector<int> robot_geoms_;
+  int collisions_ = 0;
+  bool in_collision_ = false;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
+  double current_clearance_ = std::numeric_limits<double>::infinity();
+  double path_length_ = 0.0;
+  bool has_last_ = false;
+  Pose2D last_;
+};
+
+}  // namespace bipednav::sim

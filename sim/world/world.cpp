@@ -1,0 +1,125 @@
+#include "sim/world/world.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario/obstacle_motion.hpp"
+#include "sim/world/mujoco_messages.hpp"
+#include "sim/world/world_xml.hpp"
+
+namespace bipednav::sim {
+namespace {
+
+Result<std::string> ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return MakeError(path + ": cannot read the robot model");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+Result<std::unique_ptr<World>> World::Create(const Scenario& scenario, const std::string& robot_mjcf_path) {
+  InstallMujocoMessageHandlers();
+  auto robot = ReadFile(robot_mjcf_path);
+  if (!robot) return MakeError(robot.error());
+  auto xml = BuildWorldXml(scenario, *robot);
+  if (!xml) return MakeError(robot_mjcf_path + ": " + xml.error());
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const char* kName = "bipednav_world.xml";
+  if (mj_makeEmptyFileVFS(&vfs, kName, static_cast<int>(xml->size())) != 0) {
+    return MakeError("cannot allocate the MuJoCo virtual file for the world");
+  }
+  std::copy(xml->begin(), xml->end(), static_cast<char*>(vfs.filedata[vfs.nfile - 1]));
+  char error[1024] = {0};
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(kName, &vfs, error, sizeof(error));
+  } catch (const MujocoError& e) {
+    mj_deleteVFS(&vfs);
+    return MakeError(std::string("building the world of ") + scenario.source + ": " + e.what());
+  }
+  mj_deleteVFS(&vfs);
+  if (!m) return MakeError(std::string("building the world of ") + scenario.source + ": " + error);
+  mjData* d = mj_makeData(m);
+  std::unique_ptr<World> world(new World(scenario, m, d));
+  world->SetObstacleTime(0.0);
+  return world;
+}
+
+World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m), data_(d) {
+  obstacle_mocap_.assign(s.obstacles.size(), -1);
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const int body = mj_name2id(m, mjOBJ_BODY, ("obstacle_" + std::to_string(i)).c_str());
+    if (body >= 0) obstacle_mocap_[i] = m->body_mocapid[body];
+  }
+  const int joint = mj_name2id(m, mjOBJ_JOINT, "base_free");
+  base_qpos_ = joint >= 0 ? m->jnt_qposadr[joint] : 0;
+}
+
+World::~World() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void World::SetObstacleTime(double t) {
+  for (std::size_t i = 0; i < obstacle_mocap_.size(); ++i) {
+    const int mocap = obstacle_mocap_[i];
+    if (mocap < 0) continue;
+    const ObstacleState st = StateAt(scenario_.obstacles[i], t);
+    double* pos = data_->mocap_pos + 3 * mocap;
+    pos[0] = st.x;
+    pos[1] = st.y;
+    pos[2] = st.present ? 0.0 : kParkedZ;
+    double* quat = data_->mocap_quat + 4 * mocap;
+    quat[0] = std::cos(0.5 * st.yaw);
+    quat[1] = 0.0;
+    quat[2] = 0.0;
+    quat[3] = std::sin(0.5 * st.yaw);
+  }
+}
+
+void World::SetRobotPose(const Eigen::Isometry3d& base, const std::vector<std::pair<std::string, double>>& joints) {
+  double* q = data_->qpos + base_qpos_;
+  const Eigen::Quaterniond r(base.linear());
+  q[0] = base.translation().x();
+  q[1] = base.translation().y();
+  q[2] = base.translation().z();
+  q[3] = r.w();
+  q[4] = r.x();
+  q[5] = r.y();
+  q[6] = r.z();
+  for (const auto& [name, angle] : joints) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+    if (j >= 0) data_->qpos[model_->jnt_qposadr[j]] = angle;
+  }
+}
+
+void World::Forward() {
+  mj_kinematics(model_, data_);
+  mj_collision(model_, data_);
+}
+
+int World::SiteId(const std::string& name) const { return mj_name2id(model_, mjOBJ_SITE, name.c_str()); }
+
+Eigen::Isometry3d World::SitePose(int site) const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const double* p = data_->site_xpos + 3 * site;
+  const double* r = data_->site_xmat + 9 * site;
+  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  t.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r);
+  return t;
+}
+
+std::vector<std::string> World::DataWarnings() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (data_->warning[i].number > 0) out.push_back("MuJoCo data warning #" + std::to_string(i) + " raised " +
+                                                    std::to_string(data_->warning[i].number) + " times");
+  }
+  return out;
+}
+
+}  // namespace bipednav::sim

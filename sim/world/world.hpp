@@ -1,0 +1,61 @@
+// The MuJoCo world of one scenario: the Digit model with the scenario's ground, walls and
+// obstacles (see world_xml.hpp). Owns mjModel/mjData. Nothing is integrated dynamically: the
+// robot's base and joints are posed kinematically from the walking controller, obstacles are
+// posed from their schedules (a pure function of time), then Forward() runs MuJoCo's kinematics
+// and collision detection.
+// Absent obstacles (before `appear` or after `vanish`) are parked far below the floor, where no
+// sensor ray and no robot geom can reach them.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "nav/common/result.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace bipednav::sim {
+
+class World {
+ public:
+  /// Builds the world from a scenario and the robot model file (models/digit.xml).
+  static Result<std::unique_ptr<World>> Create(const Scenario& scenario, const std::string& robot_mjcf_path);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return model_; }
+  const mjData* data() const { return data_; }
+  const Scenario& scenario() const { return scenario_; }
+
+  /// Poses every obstacle at sim time t.
+  void SetObstacleTime(double t);
+  /// Poses the robot: base (pelvis) pose in the world and named joint angles (rad).
+  void SetRobotPose(const Eigen::Isometry3d& base_in_world, const std::vector<std::pair<std::string, double>>& joints);
+  /// Kinematics and collision detection; throws MujocoError on a MuJoCo error.
+  void Forward();
+
+  /// World pose of a site (sensor mount), after Forward().
+  Eigen::Isometry3d SitePose(int site_id) const;
+  int SiteId(const std::string& name) const;
+  /// Number of robot–obstacle/wall contacts after Forward() (every contact is a collision).
+  int RobotContacts() const { return data_->ncon; }
+  /// MuJoCo warnings raised by the data so far (d->warning counters), as text.
+  std::vector<std::string> DataWarnings() const;
+
+  static constexpr double kParkedZ = -100.0;  // m, where absent obstacles wait
+
+ private:
+  World(const Scenario& s, mjModel* m, mjData* d);
+  Scenario scenario_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  std::vector<int> obstacle_mocap_;  // per scenario obstacle: mocap index, or -1 if static
+  int base_qpos_ = 0;                // qpos address of the base free joint
+};
+
+}  // namespace bipednav::sim

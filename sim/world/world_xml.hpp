@@ -1,0 +1,25 @@
+// Builds the MJCF of a scenario's world around the robot model: ground, room walls, static
+// obstacles as world geoms, and every obstacle that moves, appears or vanishes as a mocap body
+// (named "obstacle_<index>") whose pose the World sets from the obstacle's schedule.
+// Walls: four boxes outside the room rectangle (inner faces on its edges), 0.1 m thick, 1.5 m
+// high. Obstacle i's geom is named "obstacle_<i>" whichever kind it is.
+#pragma once
+
+#include <string>
+
+#include "nav/common/result.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace bipednav::sim {
+
+constexpr double kWallThickness = 0.1;  // m
+constexpr double kWallHeight = 1.5;     // m
+
+/// Whether an obstacle needs a mocap body (it moves, appears late or vanishes).
+bool NeedsMocap(const Obstacle& obstacle);
+
+/// The robot MJCF text with the world spliced into its <worldbody>; fails if the robot text has
+/// no <worldbody>.
+Result<std::string> BuildWorldXml(const Scenario& scenario, const std::string& robot_mjcf);
+
+}  // namespace bipednav::sim
