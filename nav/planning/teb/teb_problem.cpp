@@ -1,0 +1,68 @@
+#include "nav/planning/teb/teb_problem.hpp"
+
+#include <algorithm>
+
+namespace bipednav::planning {
+
+std::vector<CostTerm> BuildCostTerms(const Band& band, const ProblemInputs& in, const TebConfig& c) {
+  std::vector<CostTerm> terms;
+  if (c.weight_optimaltime > 0.0) terms.push_back(TimeOptimalTerm{c.weight_optimaltime});
+  if (c.drive_mode == DriveMode::kDifferential) {
+    if (c.weight_kinematics_nh > 0.0) terms.push_back(KinematicsNhTerm{c.weight_kinematics_nh});
+    if (c.weight_kinematics_forward_drive > 0.0) {
+      terms.push_back(ForwardDriveTerm{c.weight_kinematics_forward_drive});
+    }
+  }
+  const VelocityTerm vel = VelocityTerm::FromConfig(c);
+  if (vel.weight_x > 0.0 || vel.weight_theta > 0.0 ||
+      (c.drive_mode == DriveMode::kOmnidirectional && vel.weight_y > 0.0)) {
+    terms.push_back(vel);
+  }
+  const AccelerationTerm acc = AccelerationTerm::FromConfig(c, in.start_velocity,
+                                                            in.goal_is_final && !c.free_goal_vel);
+  if (acc.weight_x > 0.0 || acc.weight_theta > 0.0 ||
+      (c.drive_mode == DriveMode::kOmnidirectional && acc.weight_y > 0.0)) {
+    terms.push_back(acc);
+  }
+  if (in.obstacles && !in.obstacles->empty()) {
+    const double reach = std::max(c.min_obstacle_dist + c.penalty_epsilon, c.inflation_dist) +
+                         c.obstacle_association_margin;
+    std::vector<PoseObstaclePair> pairs = AttachObstacles(band, *in.obstacles, reach);
+    if (!pairs.empty() && c.weight_inflation > 0.0 && c.inflation_dist > 0.0) {
+      terms.push_back(InflationTerm{c.weight_inflation, c.inflation_dist, pairs});
+    }
+    if (!pairs.empty() && c.weight_obstacle > 0.0) {
+      terms.push_back(ObstacleTerm{c.weight_obstacle, c.min_obstacle_dist, c.penalty_epsilon,
+                                   std::move(pairs)});
+    }
+    DynamicObstacleTerm dyn{c.weight_dynamic_obstacle, c.weight_dynamic_obstacle_inflation,
+                            c.min_obstacle_dist, c.inflation_dist, c.penalty_epsilon, {}};
+    for (const Obstacle& o : *in.obstacles) {
+      if (o.IsDynamic()) dyn.obstacles.push_back(o);
+    }
+    if (!dyn.obstacles.empty() && (dyn.weight > 0.0 || dyn.weight_inflation > 0.0)) {
+      terms.push_back(std::move(dyn));
+    }
+  }
+  if (in.via_points && !in.via_points->empty() && c.weight_viapoint > 0.0) {
+    std::vector<ViaPointPair> pairs = AttachViaPoints(band, *in.via_points);
+    if (!pairs.empty()) terms.push_back(ViaPointTerm{c.weight_viapoint, std::move(pairs)});
+  }
+  return terms;
+}
+
+double EvaluateTerm(const CostTerm& term, const Band& band, Eigen::VectorXd* grad) {
+  if (grad) grad->setZero(band.b.size());
+  return std::visit([&](const auto& t) { return t.Evaluate(band, grad); }, term);
+}
+
+double EvaluateObjective(const std::vector<CostTerm>& terms, const Band& band, Eigen::VectorXd* grad) {
+  if (grad) grad->setZero(band.b.size());
+  double f = 0.0;
+  for (const CostTerm& t : terms) {
+    f += std::visit([&](const auto& term) { return term.Evaluate(band, grad); }, t);
+  }
+  return f;
+}
+
+}  // namespace bipednav::planning
