@@ -20,6 +20,12 @@ std::string Describe(const Obstacle& o, std::size_t index, const Eigen::Vector2d
          Point(at) + ")";
 }
 
+/// "(0.05 m from its surface)", or "(the point is inside it)" for a gap of 0.
+std::string GapText(double gap) {
+  if (gap <= 0.0) return "(the point is inside it)";
+  return "(" + FormatNumber(gap) + " m from its surface)";
+}
+
 std::string FootprintText() {
   return "the robot footprint (radius " + FormatNumber(kRobotFootprintRadius) + " m)";
 }
@@ -56,8 +62,7 @@ void CheckStart(const Scenario& s, const SourceLines& lines, yaml::Diagnostics& 
     if (gap < kRobotFootprintRadius) {
       diag.Add(lines.start, "robot.start",
                FootprintText() + " at the start " + Point(start) + " overlaps " +
-                   Describe(o, i, at) + " at t = 0 (" + FormatNumber(gap) +
-                   " m from its surface)");
+                   Describe(o, i, at) + " at t = 0 " + GapText(gap));
     }
   }
 }
@@ -77,7 +82,7 @@ void CheckGoals(const Scenario& s, const SourceLines& lines, yaml::Diagnostics& 
       if (gap < kRobotFootprintRadius) {
         diag.Add(line, path,
                  FootprintText() + " at the goal " + Point(p) + " overlaps static " +
-                     Describe(o, i, o.xy) + " (" + FormatNumber(gap) + " m from its surface)");
+                     Describe(o, i, o.xy) + " " + GapText(gap));
       }
     }
   }

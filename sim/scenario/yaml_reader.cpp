@@ -35,7 +35,7 @@ std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing";
   switch (node.Type()) {
     case YAML::NodeType::Sequence:
-      return "a list";
+      return "a list of " + std::to_string(node.size());
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Scalar:
@@ -151,8 +151,8 @@ std::optional<std::vector<double>> ReadNumbers(const Field& field, std::size_t c
   }
   if (field.node.size() != count) {
     diag.Add(field.line, field.path,
-             "expected a list of " + std::to_string(count) + " numbers, got a list of " +
-                 std::to_string(field.node.size()));
+             "expected a list of " + std::to_string(count) + " numbers, got " +
+                 Describe(field.node));
     return std::nullopt;
   }
   const auto items = ReadList(field, diag);

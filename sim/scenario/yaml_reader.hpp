@@ -41,8 +41,8 @@ struct Field {
   bool present() const { return node.IsDefined(); }
 };
 
-/// A short description of a node's kind for messages: "a list", "a map", "nothing (null)", or
-/// the scalar quoted.
+/// A short description of a node's kind for messages: "a list of 3", "a map", "nothing (null)",
+/// or the scalar quoted.
 std::string Describe(const YAML::Node& node);
 
 /// Formats a number for messages (shortest round-trip-ish form, e.g. -0.1, 1e+09).

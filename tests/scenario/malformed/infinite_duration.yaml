@@ -1,0 +1,5 @@
+# Malformed: an infinite duration
+name: bad
+duration: .inf
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [1, 1, 0]}]

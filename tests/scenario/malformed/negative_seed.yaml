@@ -1,0 +1,6 @@
+# Malformed: a negative seed
+name: bad
+seed: -3
+duration: 10
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [1, 1, 0]}]

@@ -1,0 +1,5 @@
+# Malformed: broken YAML (an unclosed flow list)
+name: bad
+duration: 10
+robot: {start: [0, 0, 0}
+goals: [{time: 0, pose: [1, 1, 0]}]

@@ -1,0 +1,8 @@
+# Malformed: text where a number is expected
+name: bad
+duration: 10
+world:
+  obstacles:
+    - {shape: cylinder, xy: [3, 3], radius: wide, height: 1.0}
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [1, 1, 0]}]

@@ -1,0 +1,8 @@
+# Malformed: an obstacle with a misspelt key
+name: bad
+duration: 10
+world:
+  obstacles:
+    - {shape: cylinder, xy: [3, 3], radius: 0.2, height: 1.0, colour: red}
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [1, 1, 0]}]

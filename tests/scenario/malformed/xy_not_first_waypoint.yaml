@@ -1,0 +1,12 @@
+# Malformed: an xy that differs from the first motion waypoint
+name: bad
+duration: 10
+world:
+  obstacles:
+    - shape: cylinder
+      xy: [3, 4]
+      radius: 0.2
+      height: 1.0
+      motion: {waypoints: [[3, 3], [3, 6]], speed: 0.5}
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [1, 1, 0]}]
