@@ -1,0 +1,102 @@
+// D* Lite global planner (Koenig & Likhachev 2002, the optimized version) on an 8-connected
+// CostGrid, as in the paper's global planner (DESIGN.md §1).
+//
+// The search runs from the goal to the start. Keys (paper, Fig. "D* Lite optimized"):
+//   k(s) = [min(g(s), rhs(s)) + h(s, s_start) + k_m ; min(g(s), rhs(s))]
+// with h the octile heuristic and k_m += h(s_last, s_start) whenever the start cell changes.
+// Edge costs follow traversal_cost.hpp. A map change triggers vertex updates only for the changed
+// cells and their 8 neighbours (every edge whose cost can depend on a changed cell joins two of
+// those vertices), never a rebuild. A new goal, SetMap or a change of grid geometry restarts the
+// search (reported in PlanStats::search_restarted / geometry_changed).
+//
+// Typical use at 5 Hz: SetStart(robot x, y); ApplyMapChange(map, change); ComputePlan(). Calls with
+// nothing changed cost a path comparison only (the previous path is returned).
+// Frame: the CostGrid's world frame; all positions in metres.
+#pragma once
+
+#include <cstdint>
+#include <cstdlib>
+#include <optional>
+#include <vector>
+
+#include "nav/common/cost_grid.hpp"
+#include "nav/common/result.hpp"
+#include "nav/planning/dstar/indexed_heap.hpp"
+#include "nav/planning/dstar/plan_result.hpp"
+#include "nav/planning/dstar/traversal_cost.hpp"
+
+namespace bipednav::planning {
+
+struct DStarLiteConfig {
+  TraversalCostConfig cost;        // lethal threshold, unknown handling, inflation weight
+  double max_snap_distance = 0.5;  // m: how far a blocked start/goal may be moved to a free cell
+};
+
+class DStarLite {
+ public:
+  static Result<DStarLite> Create(const DStarLiteConfig& config);
+
+  /// Replaces the whole map (copied). Restarts the search.
+  void SetMap(const CostGrid& map);
+  /// Incremental update: `map_after` is the full new map, `change` what differs from the map this
+  /// planner holds. With change.geometry_changed (or a geometry mismatch) the map is re-copied and
+  /// the search restarts on the new geometry; otherwise only change.changed_cells are read.
+  void ApplyMapChange(const CostGrid& map_after, const MapChange& change);
+  /// A new goal (world x, y) starts a new search at the next ComputePlan.
+  void SetGoal(double x, double y);
+  /// The robot position (world x, y). If its cell changed, k_m grows at the next ComputePlan.
+  void SetStart(double x, double y);
+  /// Repairs the search (ComputeShortestPath) and extracts the path start -> goal.
+  PlanResult ComputePlan();
+
+  const DStarLiteConfig& config() const { return config_; }
+  const TraversalCostModel& cost_model() const { return model_; }
+  /// The map the planner currently holds.
+  const CostGrid& map() const { return map_; }
+
+ private:
+  DStarLite(const DStarLiteConfig& config, const TraversalCostModel& model);
+
+  Cell CellOfIndex(std::uint32_t v) const { return map_.geometry.CellOf(v); }
+  std::uint32_t IndexOf(Cell c) const { return static_cast<std::uint32_t>(map_.geometry.Index(c)); }
+  double Edge(Cell u, int d) const { return model_.EdgeCost(map_.cells.data(), map_.geometry, u, d); }
+  double H(Cell a, Cell b) const {
+    return TraversalCostModel::Octile(std::abs(a.i - b.i), std::abs(a.j - b.j), h_side_, h_diag_);
+  }
+  DStarKey CalculateKey(std::uint32_t v) const;
+  void UpdateVertex(std::uint32_t v);
+  double MinSuccessorRhs(std::uint32_t v) const;
+  void InitializeSearch(Cell start, Cell goal);
+  void ComputeShortestPath(std::size_t* expansions);
+  bool ExtractPath(PlanResult* out) const;
+  /// Resolves a world position to a traversable cell (snapping); sets `status` on failure.
+  std::optional<Cell> ResolveCell(double x, double y, bool* snapped, PlanStatus outside,
+                                  PlanStatus blocked, PlanStatus* status) const;
+
+  DStarLiteConfig config_;
+  TraversalCostModel model_;
+  CostGrid map_;
+  bool have_map_ = false;
+  double h_side_ = 0.0, h_diag_ = 0.0;  // quantized heuristic step costs for map_'s resolution
+  std::optional<std::pair<double, double>> goal_xy_;
+  std::optional<std::pair<double, double>> start_xy_;
+
+  // Search state (valid when search_active_).
+  bool search_active_ = false;
+  Cell s_start_, s_goal_, s_last_;
+  double k_m_ = 0.0;
+  std::vector<double> g_, rhs_;
+  IndexedHeap queue_;
+
+  // Per-call bookkeeping.
+  std::vector<std::uint32_t> stamp_;  // dedup of affected vertices in ApplyMapChange
+  std::uint32_t stamp_counter_ = 0;
+  std::size_t total_expansions_ = 0;
+  std::size_t pending_vertex_updates_ = 0;
+  bool pending_geometry_change_ = false;
+  bool pending_restart_ = false;
+  bool path_dirty_ = true;
+  PlanResult last_;
+};
+
+}  // namespace bipednav::planning

@@ -1,0 +1,307 @@
+// D* Lite hard cases (snapping, unreachable goal, map growth, statuses, corner cutting) and the
+// incremental-work property (a small local change costs far fewer expansions than a new search).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "nav/planning/dstar/cell_snap.hpp"
+#include "nav/planning/dstar/dstar_lite.hpp"
+#include "tests/dstar/reference_grid.hpp"
+
+namespace bipednav::planning {
+namespace {
+
+using testing::DijkstraCost;
+using testing::RefCostModel;
+using testing::ValidatePath;
+
+CostGrid FreeGrid(int w, int h, double res = 0.1, double ox = 0.0, double oy = 0.0) {
+  GridGeometry g;
+  g.resolution = res;
+  g.origin_x = ox;
+  g.origin_y = oy;
+  g.width = w;
+  g.height = h;
+  return CostGrid(g, cost::kFree);
+}
+
+DStarLite MakePlanner(double snap = 0.5, double weight = 2.0) {
+  DStarLiteConfig cfg;
+  cfg.max_snap_distance = snap;
+  cfg.cost.cost_travel_multiplier = weight;
+  auto p = DStarLite::Create(cfg);
+  EXPECT_TRUE(p.ok());
+  return std::move(p).value();
+}
+
+double Cx(const CostGrid& m, int i) { return m.geometry.CellCenterX(i); }
+double Cy(const CostGrid& m, int j) { return m.geometry.CellCenterY(j); }
+
+TEST(DStarLiteConfigTest, RejectsInvalidConfig) {
+  DStarLiteConfig cfg;
+  cfg.max_snap_distance = -1.0;
+  EXPECT_FALSE(DStarLite::Create(cfg).ok());
+  cfg = DStarLiteConfig{};
+  cfg.cost.cost_travel_multiplier = -0.5;
+  EXPECT_FALSE(DStarLite::Create(cfg).ok());
+  cfg = DStarLiteConfig{};
+  cfg.cost.lethal_threshold = 0;
+  EXPECT_FALSE(DStarLite::Create(cfg).ok());
+  EXPECT_TRUE(DStarLite::Create(DStarLiteConfig{}).ok());
+}
+
+TEST(DStarLiteCasesTest, StatusesWithoutInputs) {
+  DStarLite p = MakePlanner();
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kNoMap);
+  const CostGrid m = FreeGrid(10, 10);
+  p.SetMap(m);
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kNoGoal);
+  p.SetGoal(0.55, 0.55);
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kNoStart);
+  p.SetStart(-0.2, 0.5);
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kStartOutsideMap);
+  p.SetStart(0.05, 0.05);
+  p.SetGoal(5.0, 0.5);
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kGoalOutsideMap);
+  p.SetGoal(0.05, 0.05);  // start == goal
+  const PlanResult r = p.ComputePlan();
+  ASSERT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_EQ(r.cells.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.cost, 0.0);
+}
+
+TEST(DStarLiteCasesTest, StraightLineOnFreeGridAndCheapRepeat) {
+  DStarLite p = MakePlanner();
+  const CostGrid m = FreeGrid(30, 20);
+  p.SetMap(m);
+  p.SetStart(Cx(m, 2), Cy(m, 5));
+  p.SetGoal(Cx(m, 22), Cy(m, 5));
+  const PlanResult r = p.ComputePlan();
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.cells.size(), 21u);
+  EXPECT_NEAR(r.cost, 2.0, 1e-9);  // edge costs are quantized to 2^-36 m
+  EXPECT_NEAR(r.length, 2.0, 1e-12);
+  EXPECT_NEAR(r.waypoints.front().x(), Cx(m, 2), 1e-12);
+  EXPECT_NEAR(r.waypoints.back().x(), Cx(m, 22), 1e-12);
+  EXPECT_TRUE(r.stats.search_restarted);
+  // Same inputs again (even a new position inside the same cell): no work, same path.
+  p.SetStart(Cx(m, 2) + 0.02, Cy(m, 5) - 0.03);
+  const PlanResult again = p.ComputePlan();
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again.stats.expansions, 0u);
+  EXPECT_FALSE(again.stats.search_restarted);
+  EXPECT_EQ(again.cells, r.cells);
+}
+
+TEST(DStarLiteCasesTest, NoCornerCuttingBetweenLethalCells) {
+  DStarLite p = MakePlanner(0.5, 0.0);
+  CostGrid m = FreeGrid(3, 3);
+  // . X G
+  // . S X     the diagonal S -> G squeezes between two lethal cells: not allowed
+  // . . .
+  m.At(Cell{1, 2}) = cost::kLethal;
+  m.At(Cell{2, 1}) = cost::kLethal;
+  p.SetMap(m);
+  p.SetStart(Cx(m, 1), Cy(m, 1));
+  p.SetGoal(Cx(m, 2), Cy(m, 2));
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kNoPath);
+}
+
+TEST(DStarLiteCasesTest, InflationCostKeepsPathAwayWhenItCan) {
+  // A band of inflated cells on the straight line; with weight > 0 the path detours around it.
+  CostGrid m = FreeGrid(30, 30);
+  for (int j = 12; j < 18; ++j) m.At(Cell{15, j}) = 250;
+  for (double w : {0.0, 5.0}) {
+    DStarLite p = MakePlanner(0.5, w);
+    p.SetMap(m);
+    p.SetStart(Cx(m, 5), Cy(m, 15));
+    p.SetGoal(Cx(m, 25), Cy(m, 15));
+    const PlanResult r = p.ComputePlan();
+    ASSERT_TRUE(r.ok());
+    bool crosses_band = false;
+    for (const Cell& c : r.cells) crosses_band = crosses_band || m.At(c) == 250;
+    EXPECT_EQ(crosses_band, w == 0.0) << "weight " << w;
+    EXPECT_NEAR(r.cost, DijkstraCost(m, RefCostModel{253, true, w}, r.start_cell, r.goal_cell), 1e-9);
+  }
+}
+
+TEST(DStarLiteCasesTest, BlockedStartAndGoalSnapOrReport) {
+  CostGrid m = FreeGrid(40, 40);
+  for (int j = 10; j < 15; ++j) {
+    for (int i = 10; i < 15; ++i) m.At(Cell{i, j}) = cost::kLethal;
+  }
+  const RefCostModel ref;
+  auto model = TraversalCostModel::Create(TraversalCostConfig{});
+  ASSERT_TRUE(model.ok());
+  // Start in the block's centre (2 cells from its edge = 0.3 m to the nearest free centre).
+  for (bool blocked_is_goal : {false, true}) {
+    for (double snap : {0.0, 0.2, 0.35}) {
+      DStarLite p = MakePlanner(snap);
+      p.SetMap(m);
+      const double bx = Cx(m, 12), by = Cy(m, 12);
+      if (blocked_is_goal) {
+        p.SetGoal(bx, by);
+        p.SetStart(Cx(m, 35), Cy(m, 30));
+      } else {
+        p.SetStart(bx, by);
+        p.SetGoal(Cx(m, 35), Cy(m, 30));
+      }
+      const PlanResult r = p.ComputePlan();
+      if (snap < 0.3) {
+        EXPECT_EQ(r.status, blocked_is_goal ? PlanStatus::kGoalBlocked : PlanStatus::kStartBlocked);
+        continue;
+      }
+      ASSERT_TRUE(r.ok()) << ToString(r.status);
+      EXPECT_EQ(blocked_is_goal ? r.goal_snapped : r.start_snapped, true);
+      EXPECT_EQ(blocked_is_goal ? r.start_snapped : r.goal_snapped, false);
+      const Cell snapped = blocked_is_goal ? r.goal_cell : r.start_cell;
+      // Brute force: the snapped cell is a nearest traversable cell.
+      double best = 1e9;
+      for (int j = 0; j < 40; ++j) {
+        for (int i = 0; i < 40; ++i) {
+          if (ref.Free(m, Cell{i, j})) best = std::min(best, std::hypot(i - 12.0, j - 12.0));
+        }
+      }
+      EXPECT_NEAR(std::hypot(snapped.i - 12.0, snapped.j - 12.0), best, 1e-12);
+      EXPECT_TRUE(ref.Free(m, snapped));
+      EXPECT_EQ(ValidatePath(m, ref, r.cells, r.start_cell, r.goal_cell, r.cost), "");
+    }
+  }
+}
+
+TEST(DStarLiteCasesTest, UnreachableGoalThenOpened) {
+  CostGrid m = FreeGrid(30, 30);
+  for (int k = 8; k <= 16; ++k) {  // a closed ring around (12, 12)
+    m.At(Cell{k, 8}) = m.At(Cell{k, 16}) = m.At(Cell{8, k}) = m.At(Cell{16, k}) = cost::kLethal;
+  }
+  DStarLite p = MakePlanner();
+  p.SetMap(m);
+  p.SetStart(Cx(m, 2), Cy(m, 2));
+  p.SetGoal(Cx(m, 12), Cy(m, 12));
+  const PlanResult r = p.ComputePlan();
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_TRUE(r.cells.empty());
+  // Repeated calls stay cheap and consistent.
+  EXPECT_EQ(p.ComputePlan().status, PlanStatus::kNoPath);
+  // Open a door in the ring.
+  m.At(Cell{12, 16}) = cost::kFree;
+  MapChange change;
+  change.changed_cells = {Cell{12, 16}};
+  p.ApplyMapChange(m, change);
+  const PlanResult opened = p.ComputePlan();
+  ASSERT_TRUE(opened.ok());
+  EXPECT_FALSE(opened.stats.search_restarted);
+  EXPECT_GT(opened.stats.vertex_updates, 0u);
+  const RefCostModel ref;
+  EXPECT_NEAR(opened.cost, DijkstraCost(m, ref, opened.start_cell, opened.goal_cell), 1e-9);
+  EXPECT_EQ(ValidatePath(m, ref, opened.cells, opened.start_cell, opened.goal_cell, opened.cost), "");
+}
+
+TEST(DStarLiteCasesTest, MapGrowthRestartsOnNewGeometry) {
+  CostGrid m = FreeGrid(20, 20, 0.1, 0.0, 0.0);
+  for (int j = 0; j < 15; ++j) m.At(Cell{10, j}) = cost::kLethal;
+  DStarLite p = MakePlanner();
+  p.SetMap(m);
+  p.SetStart(0.25, 0.25);
+  p.SetGoal(1.85, 0.25);
+  const PlanResult before = p.ComputePlan();
+  ASSERT_TRUE(before.ok());
+  // The map grows by 10 cells on every side; the wall now also spans the old top edge, and the
+  // new bottom area offers a shorter way around.
+  CostGrid grown = FreeGrid(40, 40, 0.1, -1.0, -1.0);
+  for (int j = 0; j < 20; ++j) {
+    for (int i = 0; i < 20; ++i) grown.At(Cell{i + 10, j + 10}) = m.At(Cell{i, j});
+  }
+  for (int j = 25; j < 40; ++j) grown.At(Cell{20, j}) = cost::kLethal;
+  MapChange change;
+  change.geometry_changed = true;
+  change.old_geometry = m.geometry;
+  p.ApplyMapChange(grown, change);
+  const PlanResult after = p.ComputePlan();
+  ASSERT_TRUE(after.ok()) << ToString(after.status);
+  EXPECT_TRUE(after.stats.geometry_changed);
+  EXPECT_TRUE(after.stats.search_restarted);
+  EXPECT_EQ(after.start_cell, (Cell{12, 12}));
+  EXPECT_EQ(after.goal_cell, (Cell{28, 12}));
+  const RefCostModel ref;
+  EXPECT_NEAR(after.cost, DijkstraCost(grown, ref, after.start_cell, after.goal_cell), 1e-9);
+  EXPECT_EQ(ValidatePath(grown, ref, after.cells, after.start_cell, after.goal_cell, after.cost), "");
+  EXPECT_LT(after.cost, before.cost);
+  EXPECT_NEAR(after.waypoints.front().x(), 0.25, 1e-12);
+  EXPECT_NEAR(after.waypoints.back().x(), 1.85, 1e-12);
+}
+
+TEST(DStarLiteCasesTest, SmallLocalChangeExpandsFarFewerVerticesThanFreshSearch) {
+  std::mt19937_64 rng(42);
+  CostGrid m = testing::RandomGrid(rng, 200, 200, 0.08);
+  const RefCostModel ref;
+  DStarLite p = MakePlanner();
+  p.SetMap(m);
+  const double sx = Cx(m, 20), sy = Cy(m, 100), gx = Cx(m, 180), gy = Cy(m, 100);
+  p.SetStart(sx, sy);
+  p.SetGoal(gx, gy);
+  PlanResult r = p.ComputePlan();
+  ASSERT_TRUE(r.ok()) << ToString(r.status);
+  std::size_t repair_total = 0, fresh_total = 0;
+  for (int step = 0; step < 5; ++step) {
+    // The robot advances 4 cells, then discovers a 3x3 obstacle on its path 10 cells ahead.
+    const Cell now = r.cells[std::min<std::size_t>(4, r.cells.size() - 1)];
+    const Cell hit = r.cells[std::min<std::size_t>(14, r.cells.size() - 1)];
+    MapChange change;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const Cell q{hit.i + di, hit.j + dj};
+        m.At(q) = cost::kLethal;
+        change.changed_cells.push_back(q);
+      }
+    }
+    p.SetStart(Cx(m, now.i), Cy(m, now.j));
+    p.ApplyMapChange(m, change);
+    r = p.ComputePlan();
+    ASSERT_TRUE(r.ok());
+    EXPECT_FALSE(r.stats.search_restarted);
+    EXPECT_NEAR(r.cost, DijkstraCost(m, ref, r.start_cell, r.goal_cell), 1e-9 * r.cost);
+
+    DStarLite fresh = MakePlanner();
+    fresh.SetMap(m);
+    fresh.SetStart(Cx(m, now.i), Cy(m, now.j));
+    fresh.SetGoal(gx, gy);
+    const PlanResult f = fresh.ComputePlan();
+    ASSERT_TRUE(f.ok());
+    EXPECT_NEAR(f.cost, r.cost, 1e-9 * r.cost);
+    EXPECT_LT(r.stats.expansions * 5, f.stats.expansions) << "step " << step;
+    repair_total += r.stats.expansions;
+    fresh_total += f.stats.expansions;
+  }
+  EXPECT_LT(repair_total * 5, fresh_total);
+}
+
+TEST(CellSnapTest, MatchesBruteForceOnRandomGrids) {
+  std::mt19937_64 rng(7);
+  auto model = TraversalCostModel::Create(TraversalCostConfig{});
+  ASSERT_TRUE(model.ok());
+  const RefCostModel ref;
+  for (int trial = 0; trial < 200; ++trial) {
+    const CostGrid m = testing::RandomGrid(rng, 15, 12, 0.6);
+    const Cell c{static_cast<int>(rng() % 19) - 2, static_cast<int>(rng() % 16) - 2};
+    const double max_d = 0.05 * static_cast<double>(rng() % 8);
+    double best = 1e9;
+    for (int j = 0; j < 12; ++j) {
+      for (int i = 0; i < 15; ++i) {
+        if (ref.Free(m, Cell{i, j})) best = std::min(best, 0.1 * std::hypot(i - c.i, j - c.j));
+      }
+    }
+    const auto snapped = NearestTraversableCell(m, *model, c, max_d);
+    if (best <= max_d + 1e-9) {
+      ASSERT_TRUE(snapped.has_value()) << "trial " << trial;
+      EXPECT_NEAR(0.1 * std::hypot(snapped->i - c.i, snapped->j - c.j), best, 1e-9);
+      EXPECT_TRUE(ref.Free(m, *snapped));
+    } else {
+      EXPECT_FALSE(snapped.has_value()) << "trial " << trial;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bipednav::planning
