@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace bipednav::sim {
 namespace {
@@ -49,6 +51,27 @@ double StadiumRectDistance(const Stadium& s, const OrientedRect& r) {
     d = std::min(d, PointSegmentDistance(corners[i], a, b));
   }
   return std::max(0.0, d - s.radius);
+}
+
+std::vector<Eigen::Vector2d> Corners(const OrientedRect& r) {
+  const double c = std::cos(r.yaw), s = std::sin(r.yaw);
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& [sx, sy] : {std::pair{-1.0, -1.0}, std::pair{1.0, -1.0}, std::pair{1.0, 1.0}, std::pair{-1.0, 1.0}}) {
+    const double x = sx * r.half_size.x(), y = sy * r.half_size.y();
+    out.emplace_back(r.center.x() + c * x - s * y, r.center.y() + s * x + c * y);
+  }
+  return out;
+}
+
+double RectRectDistance(const OrientedRect& a, const OrientedRect& b) {
+  // Convex polygons: the distance is reached between an edge of one and the other polygon.
+  const std::vector<Eigen::Vector2d> ca = Corners(a), cb = Corners(b);
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    d = std::min(d, StadiumRectDistance(Stadium{ca[i], ca[(i + 1) % 4], 0.0}, b));
+    d = std::min(d, StadiumRectDistance(Stadium{cb[i], cb[(i + 1) % 4], 0.0}, a));
+  }
+  return d;
 }
 
 }  // namespace bipednav::sim

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace bipednav::sim {
 
@@ -23,5 +24,8 @@ struct OrientedRect {
 double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 double StadiumCircleDistance(const Stadium& s, const Eigen::Vector2d& center, double radius);
 double StadiumRectDistance(const Stadium& s, const OrientedRect& rect);
+double RectRectDistance(const OrientedRect& a, const OrientedRect& b);
+/// The four corners of a rectangle, counter-clockwise.
+std::vector<Eigen::Vector2d> Corners(const OrientedRect& r);
 
 }  // namespace bipednav::sim

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/safety/planar_distance.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
@@ -12,7 +13,8 @@ namespace bipednav::sim {
 namespace {
 
 struct GeomFootprint {
-  Stadium stadium;
+  Stadium stadium;          // capsules, spheres, bounding circles
+  std::optional<OrientedRect> rect;  // boxes: their planar footprint (boxes stay near upright)
   double z_min, z_max;
 };
 
@@ -36,7 +38,15 @@ GeomFootprint Footprint(const mjModel* m, const mjData* d, int g) {
       f.z_min = c.z() - size[0];
       f.z_max = c.z() + size[0];
       return f;
-    default: {  // box, cylinder, others: conservative bounding sphere
+    case mjGEOM_BOX: {
+      const double yaw = std::atan2(R[3], R[0]);
+      f.rect = OrientedRect{c.head<2>(), Eigen::Vector2d(size[0], size[1]), yaw};
+      f.stadium = Stadium{c.head<2>(), c.head<2>(), m->geom_rbound[g]};
+      f.z_min = c.z() - size[2];
+      f.z_max = c.z() + size[2];
+      return f;
+    }
+    default: {  // cylinder and others: conservative bounding sphere
       const double r = m->geom_rbound[g];
       f.stadium = Stadium{c.head<2>(), c.head<2>(), r};
       f.z_min = c.z() - r;
@@ -67,17 +77,29 @@ double SafetyMonitor::Clearance(const World& world, double t) const {
       const ObstacleState st = StateAt(o, t);
       if (!st.present) continue;
       const Eigen::Vector2d center(st.x, st.y);
-      const double dist = o.shape == ObstacleShape::kCylinder
-                              ? StadiumCircleDistance(f.stadium, center, o.radius)
-                              : StadiumRectDistance(f.stadium, OrientedRect{center, 0.5 * o.size, st.yaw});
+      const OrientedRect obstacle_rect{center, 0.5 * o.size, st.yaw};
+      double dist = 0.0;
+      if (f.rect) {
+        dist = o.shape == ObstacleShape::kCylinder ? StadiumRectDistance(Stadium{center, center, o.radius}, *f.rect)
+                                                   : RectRectDistance(*f.rect, obstacle_rect);
+      } else {
+        dist = o.shape == ObstacleShape::kCylinder ? StadiumCircleDistance(f.stadium, center, o.radius)
+                                                   : StadiumRectDistance(f.stadium, obstacle_rect);
+      }
       best = std::min(best, dist);
     }
     if (s.walls && f.z_min <= kWallHeight) {
       // Inside the room the nearest wall is the nearest room edge.
       const Walls& w = *s.walls;
-      for (const Eigen::Vector2d& p : {f.stadium.a, f.stadium.b}) {
+      std::vector<Eigen::Vector2d> points = {f.stadium.a, f.stadium.b};
+      double radius = f.stadium.radius;
+      if (f.rect) {
+        points = Corners(*f.rect);
+        radius = 0.0;
+      }
+      for (const Eigen::Vector2d& p : points) {
         const double edge = std::min({p.x() - w.min.x(), w.max.x() - p.x(), p.y() - w.min.y(), w.max.y() - p.y()});
-        best = std::min(best, std::max(0.0, edge - f.stadium.radius));
+        best = std::min(best, std::max(0.0, edge - radius));
       }
     }
   }
@@ -86,7 +108,10 @@ double SafetyMonitor::Clearance(const World& world, double t) const {
 
 void SafetyMonitor::Sample(const World& world, double t, const Pose2D& planar) {
   const bool touching = world.RobotContacts() > 0;
-  if (touching && !in_collision_) ++collisions_;
+  if (touching) {
+    if (t - last_contact_time_ > kEpisodeGap) ++collisions_;
+    last_contact_time_ = t;
+  }
   in_collision_ = touching;
   current_clearance_ = touching ? 0.0 : Clearance(world, t);
   min_clearance_ = std::min(min_clearance_, current_clearance_);

@@ -1,6 +1,8 @@
 // Safety metrics of a run, from the MuJoCo world after each World::Forward():
-// - collisions: number of collision episodes, i.e. rising edges of "the robot touches an
-//   obstacle or wall" as reported by MuJoCo's collision detection (World::RobotContacts());
+// - collisions: number of collision episodes: "the robot touches an obstacle or wall" as
+//   reported by MuJoCo's collision detection (World::RobotContacts()); contacts less than
+//   kEpisodeGap seconds after the last one belong to the same episode (swinging arms touch and
+//   release a wall several times while the robot pushes against it);
 // - min clearance: the smallest planar distance between the robot's collision geometry
 //   (group-1 geoms: capsules and spheres as stadiums/circles, boxes and cylinders by their
 //   bounding circle in the plane) and any present obstacle or wall whose height overlaps the
@@ -17,6 +19,7 @@ namespace bipednav::sim {
 
 class SafetyMonitor {
  public:
+  static constexpr double kEpisodeGap = 1.0;  // s
   explicit SafetyMonitor(const World& world);
 
   /// Samples the world at sim time t (obstacles posed at t, Forward() done) and the robot's
@@ -39,6 +42,7 @@ class SafetyMonitor {
   double current_clearance_ = std::numeric_limits<double>::infinity();
   double path_length_ = 0.0;
   bool has_last_ = false;
+  double last_contact_time_ = -1e18;
   Pose2D last_;
 };
 

@@ -1,0 +1,8 @@
+bipednav_test(NAME sim_model_test SOURCES model_test.cpp
+  DEPS bipednav_sim_core bipednav_sim_robot LABELS sim)
+bipednav_test(NAME sim_sensors_test SOURCES sensors_test.cpp
+  DEPS bipednav_sim_core LABELS sim)
+bipednav_test(NAME sim_walker_test SOURCES walker_test.cpp
+  DEPS bipednav_sim_walker LABELS unit)
+bipednav_test(NAME sim_world_test SOURCES world_test.cpp
+  DEPS bipednav_sim_core LABELS sim)

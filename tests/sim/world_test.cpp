@@ -1,0 +1,122 @@
+// The world: mocap obstacles follow their waypoint schedules (once, loop, pingpong), appear and
+// vanish on time (also for the sensors), and the safety monitor counts collisions from MuJoCo's
+// contacts and measures clearance against analytic distances.
+#include <cmath>
+
+#include "sim/core/simulation.hpp"
+#include "sim/walker/standin_walker.hpp"
+#include "sim_test_util.hpp"
+
+namespace bipednav::sim {
+namespace {
+
+using testing::kModelPath;
+using testing::ScenarioFromYaml;
+
+constexpr const char* kMovers = R"(
+name: movers
+duration: 60
+world:
+  obstacles:
+    - {shape: cylinder, radius: 0.2, height: 1.0, motion: {waypoints: [[2, 0], [4, 0]], speed: 0.5, start: 1.0, mode: once}}
+    - {shape: cylinder, radius: 0.2, height: 1.0, motion: {waypoints: [[0, 4], [2, 4], [2, 6]], speed: 1.0, mode: loop}}
+    - {shape: box, size: [0.4, 0.4], height: 1.0, motion: {waypoints: [[-3, 0], [-3, 2]], speed: 0.5, mode: pingpong}}
+    - {shape: cylinder, xy: [6, 6], radius: 0.3, height: 1.0, appear: 2.0, vanish: 5.0}
+robot: {start: [0.0, -3.0, 0.0]}
+goals: [{time: 0, pose: [1.0, -3.0, 0.0]}]
+)";
+
+class WorldTest : public testing::MujocoTest {};
+
+Eigen::Vector3d GeomPos(const World& w, const std::string& name) {
+  const int g = mj_name2id(w.model(), mjOBJ_GEOM, name.c_str());
+  EXPECT_GE(g, 0) << name;
+  const double* p = w.data()->geom_xpos + 3 * g;
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+TEST_F(WorldTest, MocapObstaclesFollowTheirSchedules) {
+  auto world = World::Create(ScenarioFromYaml(kMovers), kModelPath);
+  ASSERT_TRUE(world.ok()) << world.error();
+  World& w = **world;
+  struct Expect { double t; int obstacle; double x, y; };
+  // Hand-computed from the schedules above.
+  const Expect cases[] = {
+      {0.0, 0, 2.0, 0.0}, {1.0, 0, 2.0, 0.0}, {3.0, 0, 3.0, 0.0}, {5.0, 0, 4.0, 0.0}, {50.0, 0, 4.0, 0.0},
+      // loop: closed length 2 + 2 + sqrt(8) = 6.828; at t = 3: on the 2nd segment (2, 5)
+      {1.0, 1, 1.0, 4.0}, {3.0, 1, 2.0, 5.0}, {6.828427125 + 1.0, 1, 1.0, 4.0},
+      // pingpong: period 8 s; t = 2 -> (−3, 1); t = 5 -> going back, at (−3, 1.5)
+      {2.0, 2, -3.0, 1.0}, {5.0, 2, -3.0, 1.5}, {8.0, 2, -3.0, 0.0}, {12.0, 2, -3.0, 2.0},
+  };
+  for (const Expect& e : cases) {
+    w.SetObstacleTime(e.t);
+    w.Forward();
+    const Eigen::Vector3d p = GeomPos(w, "obstacle_" + std::to_string(e.obstacle));
+    EXPECT_NEAR(p.x(), e.x, 1e-6) << "t=" << e.t << " obstacle " << e.obstacle;
+    EXPECT_NEAR(p.y(), e.y, 1e-6) << "t=" << e.t << " obstacle " << e.obstacle;
+    EXPECT_NEAR(p.z(), 0.5, 1e-9);
+  }
+}
+
+TEST_F(WorldTest, ObstaclesAppearAndVanishForTheSensorsToo) {
+  auto world = World::Create(ScenarioFromYaml(kMovers), kModelPath);
+  ASSERT_TRUE(world.ok()) << world.error();
+  World& w = **world;
+  MujocoRayCaster caster(w.model(), w.data(), 1);
+  const std::vector<Ray> ray = {Ray{Eigen::Vector3d(6.0, 3.0, 0.5), Eigen::Vector3d(0.0, 1.0, 0.0)}};
+  std::vector<double> range;
+  for (double t : {0.0, 1.99, 2.0, 4.99, 5.0, 9.0}) {
+    w.SetObstacleTime(t);
+    w.Forward();
+    caster.Cast(ray, 100.0, range);
+    const bool present = t >= 2.0 && t < 5.0;
+    if (present) {
+      EXPECT_NEAR(range[0], 2.7, 1e-6) << "t=" << t;
+    } else {
+      EXPECT_EQ(range[0], kNoHit) << "t=" << t;
+    }
+  }
+}
+
+TEST_F(WorldTest, WalkingIntoAWallIsOneCollisionAndClearanceShrinksToZero) {
+  const Scenario s = ScenarioFromYaml(R"(
+name: wall_ahead
+duration: 30
+world: {walls: [[-3, -3], [1.5, 3]]}
+robot: {start: [0.0, 0.0, 0.0]}
+goals: [{time: 0, pose: [1.0, 0.0, 0.0]}]
+)");
+  StandInWalkerConfig wc;
+  wc.gait.sway_amplitude = wc.gait.bob_amplitude = wc.gait.roll_amplitude = 0.0;
+  auto walker = StandInWalker::Create(wc, s.robot.start, 0.0);
+  SimulationConfig c;
+  c.robot_mjcf = kModelPath;
+  c.sensors.lidar.enabled = c.sensors.depth_front.enabled = c.sensors.depth_rear.enabled = false;
+  auto sim = Simulation::Create(s, c, std::make_unique<StandInWalker>(*walker));
+  ASSERT_TRUE(sim.ok()) << sim.error();
+  Simulation& S = **sim;
+  // Standing still at the origin, the nearest wall is x = 1.5: the front-most collision geometry
+  // (forearm capsule tip at x = 0.15 + 0.035 when the arms hang) is 1.5 - 0.185 = 1.315 m away.
+  S.Step(Twist2D{});
+  EXPECT_NEAR(S.safety().current_clearance(), 1.315, 0.01);
+  EXPECT_EQ(S.safety().collisions(), 0);
+  double before_contact = S.safety().current_clearance();
+  for (int k = 0; k < 2000 && S.safety().collisions() == 0; ++k) {
+    before_contact = S.safety().current_clearance();
+    S.Step(Twist2D{0.5, 0.0, 0.0});
+  }
+  EXPECT_EQ(S.safety().collisions(), 1);
+  EXPECT_EQ(S.safety().min_clearance(), 0.0);
+  // MuJoCo's contact and the analytic clearance agree: one step (2.5 mm) before the contact the
+  // clearance was already within a few millimetres of zero. The swinging arms reach further
+  // forward than the hanging ones, so the contact happens a little before x = 1.315.
+  EXPECT_LT(before_contact, 0.01);
+  EXPECT_GT(S.controller().PlanarPose().x, 1.315 - 0.15);
+  EXPECT_LT(S.controller().PlanarPose().x, 1.315 + 0.005);
+  EXPECT_NEAR(S.safety().path_length(), S.controller().PlanarPose().x, 1e-6);
+  for (int k = 0; k < 50; ++k) S.Step(Twist2D{0.5, 0.0, 0.0});  // pushing on (arms swinging in and out): same episode
+  EXPECT_EQ(S.safety().collisions(), 1);
+}
+
+}  // namespace
+}  // namespace bipednav::sim
