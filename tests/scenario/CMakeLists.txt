@@ -6,5 +6,7 @@ bipednav_test(NAME bipednav_scenario_tests
     test_scenario_loader.cpp
   DEPS bipednav_sim_scenario
   LABELS unit)
-target_compile_definitions(bipednav_scenario_tests PRIVATE
-  BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET bipednav_scenario_tests)
+  target_compile_definitions(bipednav_scenario_tests PRIVATE
+    BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

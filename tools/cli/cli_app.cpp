@@ -60,7 +60,14 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     } catch (const CLI::Success& e) {  // --help, --help-all, --version
       return app.exit(e, out, err) == 0 ? kExitSuccess : kExitBadInput;
     } catch (const CLI::ParseError& e) {
-      err << "bipednav: " << e.what() << "\n" << kUsageHint << "\n";
+      err << "bipednav: " << e.what() << "\n";
+      // CLI11 reports a missing requirement before arguments it did not recognise: name them.
+      if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) {
+        std::string extras;
+        for (const std::string& arg : app.remaining(true)) extras += " " + arg;
+        if (!extras.empty()) err << "bipednav: unexpected arguments:" << extras << "\n";
+      }
+      err << kUsageHint << "\n";
       return kExitBadInput;
     }
     for (const Command& c : commands) {
