@@ -6,9 +6,10 @@
 namespace bipednav::mapping {
 
 std::uint8_t InflationCost(double d, const InflationLayerConfig& c) {
+  constexpr double kEps = 1e-9;  // so that d = 11 cells x 0.05 m counts as 0.55 m
   if (d <= 0.0) return cost::kLethal;
-  if (d <= c.robot_radius) return cost::kInscribed;
-  if (d > c.inflation_radius) return cost::kFree;
+  if (d <= c.robot_radius + kEps) return cost::kInscribed;
+  if (d > c.inflation_radius + kEps) return cost::kFree;
   const double v = 252.0 * std::exp(-c.cost_scaling_factor * (d - c.robot_radius));
   return static_cast<std::uint8_t>(std::clamp(std::floor(v), 0.0, 252.0));
 }

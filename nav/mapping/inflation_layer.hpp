@@ -5,7 +5,9 @@
 //   inscribed_radius < d <= inflation_radius
 //                                   → floor(252 · exp(−cost_scaling_factor · (d − inscribed_radius)))
 //   d > inflation_radius            → nothing (the cell keeps the lower layers' cost)
-// which is costmap_2d's computeCost(). inscribed_radius is the footprint radius (`robot_radius`).
+// which is costmap_2d's computeCost() (comparisons with 1e-9 m slack, so whole-cell distances
+// such as 11 × 0.05 m land on the intended side). inscribed_radius is the footprint radius
+// (`robot_radius`).
 // The layer writes max(current, inflated) into the master, except that never-observed cells
 // (255) are overwritten by inflated costs >= 253 only, as costmap_2d does.
 // Implementation: a precomputed kernel of costs by cell offset is stamped around every lethal

@@ -49,8 +49,13 @@ void ObstacleLayer::Process(const Observation& obs) {
   const double oy = obs.origin.y();
   const Cell origin = g.WorldToCellUnchecked(ox, oy);
   const double max_ray = config_.raytrace_max_range;
-  const std::uint32_t tag = ++epoch_;
-  if (tag == 0) std::fill(stamp_.begin(), stamp_.end(), 0);  // wrapped: reset (practically never)
+  if (epoch_ >= 0x7FFFFFF0u) {  // tags would wrap: reset (practically never)
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    epoch_ = 0;
+  }
+  ++epoch_;
+  const std::uint32_t tag_exclusive = 2 * epoch_;     // a ray excluding its end cell is traced
+  const std::uint32_t tag_inclusive = 2 * epoch_ + 1;  // a ray including its end cell is traced
   auto clear_ray = [&](const Eigen::Vector3f& p, bool include_end) {
     double ex = p.x();
     double ey = p.y();
@@ -62,9 +67,11 @@ void ObstacleLayer::Process(const Observation& obs) {
     }
     const Cell end = g.WorldToCellUnchecked(ex, ey);
     if (g.Contains(end)) {
+      // Rays from one origin cell to one end cell are identical: trace each once (an inclusive
+      // ray covers an exclusive one).
       std::uint32_t& s = stamp_[g.Index(end)];
-      if (s == tag) return;  // this end cell's ray is traced already (a free ray covers all)
-      s = tag;
+      if (s == tag_inclusive || (s == tag_exclusive && !include_end)) return;
+      s = include_end ? tag_inclusive : tag_exclusive;
     }
     TraceLine(origin, end, [&](const Cell& c) {
       if ((include_end || c != end) && g.Contains(c)) Set(c, cost::kFree);
