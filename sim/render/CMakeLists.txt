@@ -12,5 +12,7 @@ bipednav_library(NAME bipednav_sim_render
     png_io.cpp
     figure_strip.cpp
     frame_clock.cpp
+    video_recorder.cpp
+    figure_recorder.cpp
   DEPS bipednav_nav_common bipednav_mujoco Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG)

@@ -3,6 +3,9 @@
 // for figures (--figure-times).
 #pragma once
 
+#include <cstddef>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "nav/common/result.hpp"
@@ -36,6 +39,10 @@ class SnapshotSchedule {
   static Result<SnapshotSchedule> Create(std::vector<double> times_s);
   int Take(double t);
   bool done() const { return next_ >= times_.size(); }
+  /// The next time not yet taken (s); +infinity when done.
+  double next_time() const {
+    return done() ? std::numeric_limits<double>::infinity() : times_[next_];
+  }
   const std::vector<double>& times() const { return times_; }
 
  private:

@@ -20,3 +20,7 @@ bipednav_test(NAME bipednav_render_png_test
   SOURCES png_figure_test.cpp
   DEPS bipednav_sim_render
   LABELS unit)
+bipednav_test(NAME bipednav_render_recorder_test
+  SOURCES recorder_test.cpp
+  DEPS bipednav_sim_render bipednav_render_test_support
+  LABELS sim)

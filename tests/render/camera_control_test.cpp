@@ -11,7 +11,7 @@
 namespace bipednav::sim::render {
 namespace {
 
-TEST(ChaseCameraTest, FirstUpdateSnapsBehindTheHeading) {
+TEST(RenderChaseCameraTest, FirstUpdateSnapsBehindTheHeading) {
   auto cam = ChaseCamera::Create(ChaseCameraConfig{});
   ASSERT_TRUE(cam.ok()) << cam.error();
   const CameraView v = cam->Update({2.0, -1.0, 1.0}, M_PI / 2, 0.01);
@@ -30,7 +30,7 @@ TEST(ChaseCameraTest, FirstUpdateSnapsBehindTheHeading) {
   EXPECT_GT(eye.z(), v.lookat.z());
 }
 
-TEST(ChaseCameraTest, SmoothingIsFirstOrderWithTheConfiguredTimeConstant) {
+TEST(RenderChaseCameraTest, SmoothingIsFirstOrderWithTheConfiguredTimeConstant) {
   ChaseCameraConfig config;
   config.smoothing_time_s = 0.5;
   auto cam = ChaseCamera::Create(config);
@@ -46,7 +46,7 @@ TEST(ChaseCameraTest, SmoothingIsFirstOrderWithTheConfiguredTimeConstant) {
   EXPECT_GT(std::abs(v.azimuth_deg), 170.0);
 }
 
-TEST(ChaseCameraTest, RejectsBadConfig) {
+TEST(RenderChaseCameraTest, RejectsBadConfig) {
   ChaseCameraConfig c;
   c.distance = 0.0;
   EXPECT_FALSE(ChaseCamera::Create(c).ok());
@@ -58,7 +58,7 @@ TEST(ChaseCameraTest, RejectsBadConfig) {
   EXPECT_FALSE(ChaseCamera::Create(c).ok());
 }
 
-TEST(TopDownViewTest, BoundsTouchTheLimitingImageEdge) {
+TEST(RenderTopDownViewTest, BoundsTouchTheLimitingImageEdge) {
   const int w = 640;
   const int h = 480;
   const double fovy = 45.0;
@@ -86,7 +86,7 @@ TEST(TopDownViewTest, BoundsTouchTheLimitingImageEdge) {
   EXPECT_NEAR(far->y(), 0.0, 1e-6);
 }
 
-TEST(TopDownViewTest, RejectsDegenerateInput) {
+TEST(RenderTopDownViewTest, RejectsDegenerateInput) {
   EXPECT_FALSE(TopDownView({{0.0, 0.0}, {0.0, 1.0}}, 1.0, 45.0).ok());
   EXPECT_FALSE(TopDownView({{0.0, 0.0}, {1.0, 1.0}}, 0.0, 45.0).ok());
   EXPECT_FALSE(TopDownView({{0.0, 0.0}, {1.0, 1.0}}, 1.0, 180.0).ok());

@@ -39,7 +39,7 @@ bool IsGrey(Rgb c) {
   return std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12 && c.r > 30;
 }
 
-class RendererTest : public ::testing::Test {
+class RenderOffscreenTest : public ::testing::Test {
  protected:
   void SetUp() override {
     std::string error;
@@ -82,7 +82,7 @@ CameraView ObliqueView() {
   return v;
 }
 
-TEST_F(RendererTest, ObjectsAppearWhereTheyProject) {
+TEST_F(RenderOffscreenTest, ObjectsAppearWhereTheyProject) {
   const CameraView v = ObliqueView();
   const RgbImage& img = RenderOk(v);
   ASSERT_EQ(img.width, kW);
@@ -100,7 +100,7 @@ TEST_F(RendererTest, ObjectsAppearWhereTheyProject) {
   EXPECT_FALSE(IsRed(PixelAt(img, *beside)));
 }
 
-TEST_F(RendererTest, TopDownViewPutsWorldXRightAndYUp) {
+TEST_F(RenderOffscreenTest, TopDownViewPutsWorldXRightAndYUp) {
   auto v = TopDownView({{-2.0, -2.0}, {2.0, 2.0}}, static_cast<double>(kW) / kH,
                        renderer_->fovy_deg(), 0.0);
   ASSERT_TRUE(v.ok()) << v.error();
@@ -116,7 +116,7 @@ TEST_F(RendererTest, TopDownViewPutsWorldXRightAndYUp) {
   EXPECT_TRUE(IsBlue(PixelAt(img, *ball_top)));
 }
 
-TEST_F(RendererTest, OverlayShapesAppearWhereTheyProject) {
+TEST_F(RenderOffscreenTest, OverlayShapesAppearWhereTheyProject) {
   auto v = TopDownView({{-2.0, -2.0}, {2.0, 2.0}}, static_cast<double>(kW) / kH,
                        renderer_->fovy_deg(), 0.0);
   ASSERT_TRUE(v.ok());
@@ -153,7 +153,7 @@ TEST_F(RendererTest, OverlayShapesAppearWhereTheyProject) {
   EXPECT_EQ(renderer_->last_overlay_stats().geoms_dropped, 0);
 }
 
-TEST_F(RendererTest, RingGoalIsHollowAndArrowPointsAlongYaw) {
+TEST_F(RenderOffscreenTest, RingGoalIsHollowAndArrowPointsAlongYaw) {
   auto v = TopDownView({{-2.0, -2.0}, {2.0, 2.0}}, static_cast<double>(kW) / kH,
                        renderer_->fovy_deg(), 0.0);
   ASSERT_TRUE(v.ok());
@@ -183,7 +183,7 @@ TEST_F(RendererTest, RingGoalIsHollowAndArrowPointsAlongYaw) {
   EXPECT_TRUE(IsGrey(PixelAt(img, *side)));
 }
 
-TEST_F(RendererTest, OverlayCapDropsAndCounts) {
+TEST_F(RenderOffscreenTest, OverlayCapDropsAndCounts) {
   RendererConfig config;
   config.width = kW;
   config.height = kH;
@@ -201,7 +201,7 @@ TEST_F(RendererTest, OverlayCapDropsAndCounts) {
   EXPECT_EQ((*capped)->last_overlay_stats().geoms_dropped, 6);
 }
 
-TEST_F(RendererTest, RenderingNeverChangesTheSimulation) {
+TEST_F(RenderOffscreenTest, RenderingNeverChangesTheSimulation) {
   data_->qvel[0] = 0.3;  // a non-trivial state
   mj_forward(model_.get(), data_.get());
   const int offwidth = model_->vis.global.offwidth;
@@ -217,7 +217,7 @@ TEST_F(RendererTest, RenderingNeverChangesTheSimulation) {
   EXPECT_EQ(offwidth, model_->vis.global.offwidth);
 }
 
-TEST_F(RendererTest, TextOverlayDrawsInTheTopLeftCorner) {
+TEST_F(RenderOffscreenTest, TextOverlayDrawsInTheTopLeftCorner) {
   const RgbImage plain = RenderOk(ObliqueView());
   const RgbImage& text = RenderOk(ObliqueView(), {}, MakeStatusText(12.3, "FOLLOWING", 0.3, -0.1));
   int changed_top_left = 0;
@@ -232,7 +232,7 @@ TEST_F(RendererTest, TextOverlayDrawsInTheTopLeftCorner) {
   EXPECT_EQ(changed_bottom_right, 0);
 }
 
-TEST_F(RendererTest, FramesLargerThanTheModelDefaultBufferWork) {
+TEST_F(RenderOffscreenTest, FramesLargerThanTheModelDefaultBufferWork) {
   ASSERT_EQ(model_->vis.global.offwidth, 640);
   RendererConfig config;
   config.width = 800;
@@ -251,7 +251,7 @@ TEST_F(RendererTest, FramesLargerThanTheModelDefaultBufferWork) {
   EXPECT_TRUE(IsRed(PixelAt(RenderOk(v), *ProjectFor(v, {0.0, 0.0, 0.3}))));
 }
 
-TEST_F(RendererTest, RejectsDataOfAnotherModelAndBadConfig) {
+TEST_F(RenderOffscreenTest, RejectsDataOfAnotherModelAndBadConfig) {
   std::string error;
   ModelPtr other = LoadMjcf("<mujoco><worldbody><geom type='sphere' size='1'/></worldbody></mujoco>",
                             &error);
@@ -266,7 +266,7 @@ TEST_F(RendererTest, RejectsDataOfAnotherModelAndBadConfig) {
   EXPECT_FALSE(OffscreenRenderer::Create(*model_, bad).ok());
 }
 
-TEST(OffscreenModelTest, EnsureOffscreenSizeOnlyGrows) {
+TEST(RenderOffscreenModelTest, EnsureOffscreenSizeOnlyGrows) {
   std::string error;
   ModelPtr m = LoadMjcf(TinyWorldXml(), &error);
   ASSERT_TRUE(m) << error;

@@ -24,7 +24,7 @@ struct SceneBuffer {
   mjvScene scene;
 };
 
-TEST(OverlaySceneTest, CellRunsCoverExactlyTheInputCells) {
+TEST(RenderOverlaySceneTest, CellRunsCoverExactlyTheInputCells) {
   std::mt19937_64 rng(42);
   std::bernoulli_distribution occupied(0.4);
   CellLayer layer;
@@ -40,7 +40,6 @@ TEST(OverlaySceneTest, CellRunsCoverExactlyTheInputCells) {
     }
   }
   std::shuffle(layer.centers.begin(), layer.centers.end(), rng);
-  const Eigen::Vector2d first = layer.centers.front();
   std::set<std::pair<int, int>> covered;
   int cells_in_runs = 0;
   for (const CellRun& run : MergeCellRuns(layer)) {
@@ -53,10 +52,9 @@ TEST(OverlaySceneTest, CellRunsCoverExactlyTheInputCells) {
   }
   EXPECT_EQ(covered, truth);
   EXPECT_EQ(cells_in_runs, static_cast<int>(truth.size()));  // no overlap between runs
-  (void)first;
 }
 
-TEST(OverlaySceneTest, GeomsHaveTheRequestedPlacement) {
+TEST(RenderOverlaySceneTest, GeomsHaveTheRequestedPlacement) {
   SceneBuffer buf(100);
   OverlayScene overlay;
   CellLayer cells;
@@ -115,7 +113,7 @@ TEST(OverlaySceneTest, GeomsHaveTheRequestedPlacement) {
   }
 }
 
-TEST(OverlaySceneTest, RingUsesConfiguredSegmentsOnTheCircle) {
+TEST(RenderOverlaySceneTest, RingUsesConfiguredSegmentsOnTheCircle) {
   SceneBuffer buf(100);
   OverlayScene overlay;
   Circle ring;
@@ -132,7 +130,7 @@ TEST(OverlaySceneTest, RingUsesConfiguredSegmentsOnTheCircle) {
   }
 }
 
-TEST(OverlaySceneTest, CapKeepsMarkersFirstAndNeverOverflows) {
+TEST(RenderOverlaySceneTest, CapKeepsMarkersFirstAndNeverOverflows) {
   SceneBuffer buf(10);
   buf.scene.ngeom = 4;  // pretend the model used some geoms
   OverlayScene overlay;
@@ -153,7 +151,7 @@ TEST(OverlaySceneTest, CapKeepsMarkersFirstAndNeverOverflows) {
   EXPECT_EQ(roomy.scene.ngeom, 3);
 }
 
-TEST(OverlaySceneTest, DegenerateInputsAddNothing) {
+TEST(RenderOverlaySceneTest, DegenerateInputsAddNothing) {
   SceneBuffer buf(10);
   OverlayScene overlay;
   Polyline p;

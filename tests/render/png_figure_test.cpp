@@ -27,7 +27,7 @@ RgbImage RandomImage(int w, int h, std::uint64_t seed) {
   return img;
 }
 
-TEST(PngTest, WrittenFileReadsBackIdentical) {
+TEST(RenderPngTest, WrittenFileReadsBackIdentical) {
   const RgbImage img = RandomImage(37, 23, 1);  // odd sizes: no row padding assumptions
   const std::string path = TempPath("roundtrip.png");
   auto written = WritePng(path, img);
@@ -40,7 +40,7 @@ TEST(PngTest, WrittenFileReadsBackIdentical) {
   std::filesystem::remove(path);
 }
 
-TEST(PngTest, ErrorsNameTheFile) {
+TEST(RenderPngTest, ErrorsNameTheFile) {
   auto bad = WritePng("/nonexistent_dir_bipednav/a.png", RgbImage(4, 4));
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().find("/nonexistent_dir_bipednav/a.png"), std::string::npos);
@@ -54,7 +54,7 @@ TEST(PngTest, ErrorsNameTheFile) {
   std::filesystem::remove(not_png);
 }
 
-TEST(FigureStripTest, PanelsAreTiledInReadingOrderWithGaps) {
+TEST(RenderFigureStripTest, PanelsAreTiledInReadingOrderWithGaps) {
   std::vector<RgbImage> panels = {RgbImage(10, 6, {255, 0, 0}), RgbImage(10, 6, {0, 255, 0}),
                                   RgbImage(8, 4, {0, 0, 255})};
   FigureStripConfig config;
@@ -92,7 +92,7 @@ TEST(FigureStripTest, PanelsAreTiledInReadingOrderWithGaps) {
   EXPECT_FALSE(ComposeFigureStrip({}).ok());
 }
 
-TEST(RgbImageTest, FlipRowsReversesRowOrder) {
+TEST(RenderRgbImageTest, FlipRowsReversesRowOrder) {
   RgbImage img = RandomImage(5, 4, 2);
   const RgbImage original = img;
   FlipRowsInPlace(img.data.data(), img.width, img.height);
@@ -101,7 +101,7 @@ TEST(RgbImageTest, FlipRowsReversesRowOrder) {
   }
 }
 
-TEST(FrameClockTest, FramesFollowSimTime) {
+TEST(RenderFrameClockTest, FramesFollowSimTime) {
   auto clock = FrameClock::Create(30.0);
   ASSERT_TRUE(clock.ok());
   int total = 0;
@@ -116,7 +116,7 @@ TEST(FrameClockTest, FramesFollowSimTime) {
   EXPECT_FALSE(FrameClock::Create(0.0).ok());
 }
 
-TEST(SnapshotScheduleTest, EachTimeIsTakenOnce) {
+TEST(RenderSnapshotScheduleTest, EachTimeIsTakenOnce) {
   auto s = SnapshotSchedule::Create({6.0, 0.0, 12.0});
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->Take(0.0), 1);

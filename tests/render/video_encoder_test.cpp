@@ -51,7 +51,7 @@ void ExpectColoursMatch(const testing::VideoProbe& probe) {
   }
 }
 
-TEST(VideoEncoderTest, EncodesH264ThatDecodesWithSizeAndFrameCount) {
+TEST(RenderVideoEncoderTest, EncodesH264ThatDecodesWithSizeAndFrameCount) {
   const std::string path = TempPath("h264.mp4");
   auto enc = VideoEncoder::Create(SmallConfig(path));
   ASSERT_TRUE(enc.ok()) << enc.error();
@@ -72,7 +72,7 @@ TEST(VideoEncoderTest, EncodesH264ThatDecodesWithSizeAndFrameCount) {
   std::filesystem::remove(path);
 }
 
-TEST(VideoEncoderTest, Mpeg4FallbackDecodes) {
+TEST(RenderVideoEncoderTest, Mpeg4FallbackDecodes) {
   const std::string path = TempPath("mpeg4.mp4");
   VideoEncoderConfig config = SmallConfig(path);
   config.codec = "mpeg4";
@@ -89,7 +89,7 @@ TEST(VideoEncoderTest, Mpeg4FallbackDecodes) {
   std::filesystem::remove(path);
 }
 
-TEST(VideoEncoderTest, DestroyedWithoutCloseStillDecodes) {
+TEST(RenderVideoEncoderTest, DestroyedWithoutCloseStillDecodes) {
   const std::string path = TempPath("abandoned.mp4");
   {
     auto enc = VideoEncoder::Create(SmallConfig(path));
@@ -103,7 +103,7 @@ TEST(VideoEncoderTest, DestroyedWithoutCloseStillDecodes) {
   std::filesystem::remove(path);
 }
 
-TEST(VideoEncoderTest, ProcessDeathKeepsCompletedFragments) {
+TEST(RenderVideoEncoderTest, ProcessDeathKeepsCompletedFragments) {
   const std::string path = TempPath("killed.mp4");
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
@@ -130,7 +130,7 @@ TEST(VideoEncoderTest, ProcessDeathKeepsCompletedFragments) {
   std::filesystem::remove(path);
 }
 
-TEST(VideoEncoderTest, FramesOfAnotherSizeAreScaled) {
+TEST(RenderVideoEncoderTest, FramesOfAnotherSizeAreScaled) {
   const std::string path = TempPath("scaled.mp4");
   auto enc = VideoEncoder::Create(SmallConfig(path));
   ASSERT_TRUE(enc.ok()) << enc.error();
@@ -143,7 +143,7 @@ TEST(VideoEncoderTest, FramesOfAnotherSizeAreScaled) {
   std::filesystem::remove(path);
 }
 
-TEST(VideoEncoderTest, RejectsBadConfig) {
+TEST(RenderVideoEncoderTest, RejectsBadConfig) {
   VideoEncoderConfig c = SmallConfig(TempPath("bad.mp4"));
   c.width = 321;
   EXPECT_FALSE(VideoEncoder::Create(c).ok());

@@ -1,0 +1,234 @@
+// Frames per second of headless render + encode (issue #8) on a moderate scene: a 12 m × 10 m
+// floor, four walls, 20 primitives and a capsule "robot", with a typical navigation overlay.
+//
+// Cases (fps counter = frames per wall-clock second):
+//   BM_Render/W/H             render + read-back only (fast settings: no shadows/MSAA/reflections)
+//   BM_Encode/W/H             libx264 encode only (pre-rendered frame)
+//   BM_RenderEncode/W/H       the --video pipeline: render with overlay + text, then encode
+//   BM_RenderQuality/W/H/q    render with q=1: 4× MSAA, q=2: shadows, q=3: reflections — the
+//                             cost of the features that are off by default
+// Set BIPEDNAV_RENDER_BENCH_PNG=/path/frame.png to also write one rendered frame for inspection.
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/render/png_io.hpp"
+#include "sim/render/video_encoder.hpp"
+
+namespace bipednav::sim::render {
+namespace {
+
+std::string SceneXml() {
+  std::ostringstream x;
+  x << "<mujoco model='bench'><visual><headlight ambient='0.3 0.3 0.3'/></visual>\n"
+    << "<asset><texture name='grid' type='2d' builtin='checker' width='256' height='256' "
+       "rgb1='0.8 0.8 0.8' rgb2='0.6 0.6 0.6'/><material name='floor' texture='grid' "
+       "texrepeat='12 10'/></asset>\n<worldbody>\n"
+    << "<light pos='0 0 8' dir='0 0 -1' directional='true' castshadow='true'/>\n"
+    << "<geom type='plane' size='6 5 0.1' material='floor'/>\n"
+    << "<geom type='box' pos='0 5 0.5' size='6 0.05 0.5' rgba='0.7 0.7 0.6 1'/>\n"
+    << "<geom type='box' pos='0 -5 0.5' size='6 0.05 0.5' rgba='0.7 0.7 0.6 1'/>\n"
+    << "<geom type='box' pos='6 0 0.5' size='0.05 5 0.5' rgba='0.7 0.7 0.6 1'/>\n"
+    << "<geom type='box' pos='-6 0 0.5' size='0.05 5 0.5' rgba='0.7 0.7 0.6 1'/>\n";
+  for (int k = 0; k < 20; ++k) {
+    const double px = -4.5 + 1.5 * (k % 7);
+    const double py = -3.5 + 2.3 * (k / 7);
+    if (k % 3 == 0) {
+      x << "<geom type='cylinder' pos='" << px << " " << py << " 0.6' size='0.15 0.6' "
+        << "rgba='0.2 0.5 0.8 1'/>\n";
+    } else if (k % 3 == 1) {
+      x << "<geom type='box' pos='" << px << " " << py << " 0.5' size='0.25 0.5 0.5' "
+        << "rgba='0.8 0.5 0.2 1'/>\n";
+    } else {
+      x << "<geom type='sphere' pos='" << px << " " << py << " 0.3' size='0.3' "
+        << "rgba='0.3 0.7 0.3 1'/>\n";
+    }
+  }
+  x << "<body name='robot' pos='0 0 1.0'><freejoint/>"
+    << "<geom type='box' size='0.15 0.2 0.25' rgba='0.3 0.3 0.3 1'/>"
+    << "<geom type='capsule' fromto='0 0.09 -0.2 0 0.09 -0.95' size='0.05'/>"
+    << "<geom type='capsule' fromto='0 -0.09 -0.2 0 -0.09 -0.95' size='0.05'/></body>\n"
+    << "</worldbody></mujoco>";
+  return x.str();
+}
+
+struct World {
+  mjModel* model = nullptr;
+  mjData* data = nullptr;
+  World() {
+    const std::string xml = SceneXml();
+    mjVFS vfs;
+    mj_defaultVFS(&vfs);
+    mj_makeEmptyFileVFS(&vfs, "bench.xml", static_cast<int>(xml.size()));
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "bench.xml")], xml.data(), xml.size());
+    char err[1000] = {0};
+    model = mj_loadXML("bench.xml", &vfs, err, sizeof(err));
+    mj_deleteVFS(&vfs);
+    if (model == nullptr) std::abort();
+    data = mj_makeData(model);
+    mj_forward(model, data);
+  }
+  ~World() {
+    mj_deleteData(data);
+    mj_deleteModel(model);
+  }
+};
+
+World& TheWorld() {
+  static World w;
+  return w;
+}
+
+// A navigation overlay of typical size: ~300 map cells, a path, a trajectory, goals, arrow.
+OverlayScene TypicalOverlay() {
+  OverlayScene o;
+  CellLayer global;
+  for (int k = 0; k < 20; ++k) {
+    for (int i = -2; i <= 2; ++i) {
+      for (int j = -2; j <= 2; ++j) {
+        global.centers.emplace_back(-4.5 + 1.5 * (k % 7) + 0.1 * i, -3.5 + 2.3 * (k / 7) + 0.1 * j);
+      }
+    }
+  }
+  o.cells.push_back(global);
+  Polyline path;
+  for (int k = 0; k <= 60; ++k) path.points.emplace_back(-5.0 + 0.15 * k, 0.5 * std::sin(0.2 * k));
+  o.polylines.push_back(path);
+  Polyline teb = path;
+  teb.points.resize(15);
+  teb.color = kColorTebTrajectory;
+  teb.z = 0.03;
+  o.polylines.push_back(teb);
+  Circle g1;
+  g1.center = {5.0, 4.0};
+  o.circles.push_back(g1);
+  Circle g2 = g1;
+  g2.center = {-5.0, 4.0};
+  g2.color = kColorGoalBlue;
+  o.circles.push_back(g2);
+  Arrow odom;
+  odom.origin = {0.1, 0.1};
+  o.arrows.push_back(odom);
+  return o;
+}
+
+CameraView ViewAt(std::int64_t frame) {
+  CameraView v;
+  v.lookat = Eigen::Vector3d(0.0, 0.0, 0.8);
+  v.distance = 4.0;
+  v.azimuth_deg = 0.5 * static_cast<double>(frame);
+  v.elevation_deg = -25.0;
+  return v;
+}
+
+std::unique_ptr<OffscreenRenderer> MakeRenderer(int w, int h, int quality) {
+  RendererConfig config;
+  config.width = w;
+  config.height = h;
+  if (quality == 1) config.quality.multisamples = 4;
+  if (quality == 2) config.quality.shadows = true;
+  if (quality == 3) config.reflections = true;
+  auto r = OffscreenRenderer::Create(*TheWorld().model, config);
+  if (!r.ok()) std::abort();
+  return std::move(r).value();
+}
+
+std::unique_ptr<VideoEncoder> MakeEncoder(int w, int h) {
+  VideoEncoderConfig c;
+  c.path = "/tmp/bipednav_render_bench_" + std::to_string(::getpid()) + ".mp4";
+  c.width = w;
+  c.height = h;
+  auto e = VideoEncoder::Create(c);
+  if (!e.ok()) std::abort();
+  return std::move(e).value();
+}
+
+void SetFps(benchmark::State& state) {
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                             benchmark::Counter::kIsRate);
+}
+
+void BM_Render(benchmark::State& state) {
+  auto r = MakeRenderer(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 0);
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    auto img = r->Render(*TheWorld().data, ViewAt(frame++));
+    benchmark::DoNotOptimize(img);
+  }
+  SetFps(state);
+}
+
+void BM_Encode(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0));
+  const int h = static_cast<int>(state.range(1));
+  auto r = MakeRenderer(w, h, 0);
+  const RgbImage frame_a = *r->Render(*TheWorld().data, ViewAt(0)).value();
+  const RgbImage frame_b = *r->Render(*TheWorld().data, ViewAt(20)).value();
+  auto e = MakeEncoder(w, h);
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    if (!e->PushFrame((frame++ / 15) % 2 == 0 ? frame_a : frame_b).ok()) std::abort();
+  }
+  e->Close();
+  SetFps(state);
+}
+
+void BM_RenderEncode(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0));
+  const int h = static_cast<int>(state.range(1));
+  auto r = MakeRenderer(w, h, 0);
+  auto e = MakeEncoder(w, h);
+  const OverlayScene overlay = TypicalOverlay();
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    const TextOverlay text = MakeStatusText(frame / 30.0, "FOLLOWING", 0.3, 0.05);
+    auto img = r->Render(*TheWorld().data, ViewAt(frame++), overlay, text);
+    if (!img.ok() || !e->PushFrame(**img).ok()) std::abort();
+  }
+  e->Close();
+  state.counters["overlay_geoms"] = r->last_overlay_stats().geoms_added;
+  SetFps(state);
+  if (const char* png = std::getenv("BIPEDNAV_RENDER_BENCH_PNG")) {
+    WritePng(png + std::string("_") + std::to_string(w) + ".png",
+             **r->Render(*TheWorld().data, ViewAt(0), overlay,
+                         MakeStatusText(1.0, "FOLLOWING", 0.3, 0.05)));
+  }
+}
+
+void BM_RenderQuality(benchmark::State& state) {
+  auto r = MakeRenderer(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                        static_cast<int>(state.range(2)));
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    auto img = r->Render(*TheWorld().data, ViewAt(frame++));
+    benchmark::DoNotOptimize(img);
+  }
+  SetFps(state);
+}
+
+BENCHMARK(BM_Render)->Args({1280, 720})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Encode)->Args({1280, 720})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderEncode)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RenderQuality)
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 2})
+    ->Args({640, 480, 3})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace bipednav::sim::render
+
+BENCHMARK_MAIN();
