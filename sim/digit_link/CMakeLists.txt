@@ -1,0 +1,19 @@
+# DigitLink: the real Digit over Agility's JSON API (WebSocket, subprotocol json-v1-agility).
+# websocketpp is header-only (Debian libwebsocketpp-dev) on standalone Asio (libasio-dev); both
+# stay private to this library: its public headers include neither.
+find_path(BIPEDNAV_WEBSOCKETPP_INCLUDE_DIR websocketpp/client.hpp REQUIRED)
+find_path(BIPEDNAV_ASIO_INCLUDE_DIR asio.hpp REQUIRED)
+
+bipednav_library(NAME bipednav_sim_digit_link
+  SOURCES
+    agility_messages.cpp
+    digit_link.cpp
+    digit_link_config.cpp
+    digit_session.cpp
+    host_port.cpp
+    resolve_host.cpp
+    ws_client.cpp
+  DEPS bipednav_nav_common Eigen3::Eigen Threads::Threads
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_include_directories(bipednav_sim_digit_link SYSTEM PRIVATE
+  ${BIPEDNAV_WEBSOCKETPP_INCLUDE_DIR} ${BIPEDNAV_ASIO_INCLUDE_DIR})
