@@ -24,8 +24,8 @@ namespace bipednav::sim {
 
 struct DepthCameraConfig {
   bool enabled = true;
-  int width = 212;              // px (848 / 4: the fast navigation default)
-  int height = 120;             // px (480 / 4)
+  int width = 106;              // px (848 / 8: the fast navigation default)
+  int height = 60;              // px (480 / 8)
   double hfov_deg = 87.0;
   double vfov_deg = 58.0;
   double rate_hz = 10.0;        // frames per second (the local map's rate)

@@ -1,0 +1,108 @@
+// Simulator benchmarks (issue #2): rays per second of the sensor backend against a plain
+// single-thread mj_ray loop over the same rays, in the same run; and the wall time one sim second
+// costs with all sensors, at the default and at the native (VLP-16 0.2 deg, D430 848x480 @ 30 Hz)
+// settings, in the paper_sim_static world. Run from the repository root.
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include "sim/core/simulation.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "sim/walker/standin_walker.hpp"
+
+namespace bipednav::sim {
+namespace {
+
+std::unique_ptr<Simulation> MakeSim(const SensorSuiteConfig& sensors) {
+  auto scenario = LoadScenario("scenarios/paper_sim_static.yaml");
+  if (!scenario) throw std::runtime_error(scenario.error());
+  auto walker = StandInWalker::Create(StandInWalkerConfig{}, scenario->robot.start, 0.0);
+  SimulationConfig c;
+  c.sensors = sensors;
+  auto sim = Simulation::Create(*scenario, c, std::make_unique<StandInWalker>(*walker));
+  if (!sim) throw std::runtime_error(sim.error());
+  return std::move(*sim);
+}
+
+std::vector<Ray> LidarRays(const Simulation& sim) {
+  auto lidar = LidarSim::Create(LidarConfig{}, Eigen::Isometry3d::Identity(), 0);
+  const Eigen::Isometry3d pose = sim.world().SitePose(sim.world().SiteId("lidar"));
+  std::vector<Ray> rays;
+  for (int c = 0; c < lidar->columns(); ++c) {
+    for (int r = 0; r < 16; ++r) rays.push_back(Ray{pose.translation(), pose.linear() * lidar->BeamDirection(r, c)});
+  }
+  return rays;
+}
+
+std::vector<Ray> DepthRays(const Simulation& sim) {
+  DepthCameraConfig cfg;
+  auto cam = DepthCameraSim::Create("depth_front", cfg, Eigen::Isometry3d::Identity(), 0);
+  const Eigen::Isometry3d pose = sim.world().SitePose(sim.world().SiteId("depth_front"));
+  std::vector<Ray> rays;
+  for (int v = 0; v < cfg.height; ++v) {
+    for (int u = 0; u < cfg.width; ++u) rays.push_back(Ray{pose.translation(), pose.linear() * cam->PixelDirection(u, v)});
+  }
+  return rays;
+}
+
+void PlainLoop(benchmark::State& state, const Simulation& sim, const std::vector<Ray>& rays) {
+  mjtByte groups[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  double sum = 0.0;
+  for (auto _ : state) {
+    for (const Ray& r : rays) {
+      int geom = -1;
+      sum += mj_ray(sim.world().model(), sim.world().data(), r.origin.data(), r.direction.data(), groups, 1, -1, &geom);
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void Backend(benchmark::State& state, const Simulation& sim, const std::vector<Ray>& rays) {
+  MujocoRayCaster caster(sim.world().model(), sim.world().data(), 0);
+  std::vector<double> ranges;
+  for (auto _ : state) caster.Cast(rays, 100.0, ranges);
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_LidarSweep_PlainMjRay(benchmark::State& s) { auto sim = MakeSim({}); PlainLoop(s, *sim, LidarRays(*sim)); }
+void BM_LidarSweep_Backend(benchmark::State& s) { auto sim = MakeSim({}); Backend(s, *sim, LidarRays(*sim)); }
+void BM_DepthFrame_PlainMjRay(benchmark::State& s) { auto sim = MakeSim({}); PlainLoop(s, *sim, DepthRays(*sim)); }
+void BM_DepthFrame_Backend(benchmark::State& s) { auto sim = MakeSim({}); Backend(s, *sim, DepthRays(*sim)); }
+
+void SimSecond(benchmark::State& state, const SensorSuiteConfig& sensors) {
+  auto sim = MakeSim(sensors);
+  const int steps = static_cast<int>(std::lround(1.0 / sim->step_size()));
+  for (auto _ : state) {
+    for (int k = 0; k < steps; ++k) benchmark::DoNotOptimize(sim->Step(Twist2D{0.4, 0.0, 0.1}));
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_SimSecond_DefaultSensors(benchmark::State& s) { SimSecond(s, SensorSuiteConfig{}); }
+void BM_SimSecond_NativeSensors(benchmark::State& s) {
+  SensorSuiteConfig n;
+  for (DepthCameraConfig* d : {&n.depth_front, &n.depth_rear}) {
+    d->width = 848;
+    d->height = 480;
+    d->rate_hz = 30.0;
+  }
+  SimSecond(s, n);
+}
+void BM_SimSecond_NoSensors(benchmark::State& s) {
+  SensorSuiteConfig n;
+  n.lidar.enabled = n.depth_front.enabled = n.depth_rear.enabled = false;
+  SimSecond(s, n);
+}
+
+BENCHMARK(BM_LidarSweep_PlainMjRay)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LidarSweep_Backend)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DepthFrame_PlainMjRay)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DepthFrame_Backend)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimSecond_NoSensors)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimSecond_DefaultSensors)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimSecond_NativeSensors)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace bipednav::sim
+
+BENCHMARK_MAIN();
