@@ -35,13 +35,13 @@ ObstacleList Obstacles() {
   return obs;
 }
 
-Eigen::VectorXd NumericGradient(const CostTerm& term, const Band& band, double h) {
+Eigen::VectorXd NumericGradient(const TebProblem& pr, const CostTerm& term, const Band& band, double h) {
   Eigen::VectorXd g(band.b.size());
   for (int i = 0; i < band.b.size(); ++i) {
     Band p = band, m = band;
     p.b[i] += h;
     m.b[i] -= h;
-    g[i] = (EvaluateTerm(term, p, nullptr) - EvaluateTerm(term, m, nullptr)) / (2.0 * h);
+    g[i] = (pr.EvaluateTerm(term, p, nullptr) - pr.EvaluateTerm(term, m, nullptr)) / (2.0 * h);
   }
   return g;
 }
@@ -70,12 +70,12 @@ TEST_P(GradientTest, EveryTermAndTheObjectiveMatchCentralDifferences) {
   std::vector<bool> seen(std::variant_size_v<CostTerm>, false);
   for (int trial = 0; trial < 20; ++trial) {
     const Band band = RandomBand(rng, 6 + trial % 8);
-    const std::vector<CostTerm> terms = BuildCostTerms(band, in, c);
-    for (const CostTerm& t : terms) {
+    const TebProblem pr = BuildProblem(band, in, c);
+    for (const CostTerm& t : pr.terms) {
       Eigen::VectorXd g;
-      const double f = EvaluateTerm(t, band, &g);
+      const double f = pr.EvaluateTerm(t, band, &g);
       if (f > 0.0) seen[t.index()] = true;
-      const Eigen::VectorXd gn = NumericGradient(t, band, 1e-6);
+      const Eigen::VectorXd gn = NumericGradient(pr, t, band, 1e-6);
       const double scale = 1.0 + gn.cwiseAbs().maxCoeff();
       EXPECT_LT((g - gn).cwiseAbs().maxCoeff(), 1e-5 * scale)
           << TermName(t) << " trial " << trial << "\nanalytic " << g.transpose()
@@ -83,13 +83,13 @@ TEST_P(GradientTest, EveryTermAndTheObjectiveMatchCentralDifferences) {
     }
     // The whole objective.
     Eigen::VectorXd g;
-    EvaluateObjective(terms, band, &g);
+    pr.Evaluate(band, &g);
     Eigen::VectorXd gn(band.b.size());
     for (int i = 0; i < band.b.size(); ++i) {
       Band p = band, m = band;
       p.b[i] += 1e-6;
       m.b[i] -= 1e-6;
-      gn[i] = (EvaluateObjective(terms, p, nullptr) - EvaluateObjective(terms, m, nullptr)) / 2e-6;
+      gn[i] = (pr.Evaluate(p, nullptr) - pr.Evaluate(m, nullptr)) / 2e-6;
     }
     EXPECT_LT((g - gn).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + gn.cwiseAbs().maxCoeff())) << trial;
   }
@@ -112,7 +112,7 @@ TEST(TermBuild, WeightZeroTermsAreSkipped) {
   ProblemInputs in;
   in.obstacles = &obs;
   std::mt19937_64 rng(1);
-  const std::vector<CostTerm> terms = BuildCostTerms(RandomBand(rng, 8), in, c);
+  const std::vector<CostTerm> terms = BuildProblem(RandomBand(rng, 8), in, c).terms;
   for (const CostTerm& t : terms) {
     EXPECT_FALSE(std::holds_alternative<ObstacleTerm>(t));
     EXPECT_FALSE(std::holds_alternative<KinematicsNhTerm>(t));

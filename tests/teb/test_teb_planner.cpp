@@ -103,5 +103,247 @@ TEST(TebPlanner, FreeSpaceStraightGoalIsTimeOptimalWithinLimits) {
   EXPECT_NEAR(plan.command.wz, 0.0, 1e-3);
 }
 
+// Runs a few cycles from the same state so the warm-started bands converge.
+TebPlan PlanCycles(TebPlanner& planner, const TebInputs& in, int cycles) {
+  TebPlan plan;
+  for (int i = 0; i < cycles; ++i) plan = planner.Plan(in);
+  return plan;
+}
+
+double MinY(const TebTrajectory& t) {
+  double m = 1e9;
+  for (const TimedPose& p : t.poses) m = std::min(m, p.pose.y);
+  return m;
+}
+double MaxY(const TebTrajectory& t) {
+  double m = -1e9;
+  for (const TimedPose& p : t.poses) m = std::max(m, p.pose.y);
+  return m;
+}
+
+TebInputs ObstacleOnPath() {
+  TebInputs in;
+  in.goal = {2.0, 0.0, 0.0};
+  in.global_path = StraightPath({0, 0}, {2.0, 0});
+  in.obstacles.push_back({{1.0, 0.02}, 0.15, {0.0, 0.0}});  // r = 0.15 m cylinder (paper sim 1)
+  return in;
+}
+
+TEST(TebPlanner, ObstacleOnPathKeepsMinDistanceAndHasLeftAndRightAlternatives) {
+  TebConfig c;
+  TebPlanner planner = MakePlanner(c);
+  const TebInputs in = ObstacleOnPath();
+  const TebPlan plan = PlanCycles(planner, in, 5);
+  ASSERT_EQ(plan.status, TebStatus::kOk);
+  int left = 0, right = 0;
+  for (const TebTrajectory& t : plan.alternatives) {
+    const Band band = ToBand(t);
+    // Clearance to the cylinder surface along the whole band (segments sampled every 1 cm).
+    EXPECT_GE(BandClearance(band, in.obstacles, 0.01), c.min_obstacle_dist - kDistTol);
+    EXPECT_TRUE(t.feasible);
+    if (MinY(t) > -0.02 && MaxY(t) > 0.3) ++left;
+    if (MaxY(t) < 0.02 && MinY(t) < -0.3) ++right;
+  }
+  EXPECT_EQ(left, 1);
+  EXPECT_EQ(right, 1);
+  // The two classes differ by one full turn around the obstacle (winding ±π).
+  ASSERT_GE(plan.alternatives.size(), 2u);
+  ASSERT_EQ(plan.alternatives[0].signature.size(), 1u);
+  EXPECT_NEAR(std::abs(plan.alternatives[0].signature[0] - plan.alternatives[1].signature[0]),
+              2.0 * M_PI, 0.6);
+  // The obstacle sits slightly left of the path: passing right is shorter and is selected.
+  EXPECT_LT(MaxY(*plan.Selected()), 0.02);
+}
+
+TEST(TebPlanner, AllConstraintsHoldAfterOptimisation) {
+  TebConfig c;
+  TebPlanner planner = MakePlanner(c);
+  TebInputs in = ObstacleOnPath();
+  in.start_velocity = {0.2, 0.0, 0.0};
+  const TebPlan plan = PlanCycles(planner, in, 5);
+  ASSERT_EQ(plan.status, TebStatus::kOk);
+  for (const TebTrajectory& t : plan.alternatives) {
+    const Band band = ToBand(t);
+    ExpectWithinLimits(band, c, in.start_velocity.vx, true);
+    for (int k = 0; k < band.NumSegments(); ++k) {
+      EXPECT_LE(std::abs(KinematicsNhTerm::Residual(band, k)), kNhTol) << k;
+    }
+    for (int k = 0; k < band.NumPoses(); ++k) {
+      EXPECT_GE((band.Position(k) - in.obstacles[0].position).norm() - 0.15,
+                c.min_obstacle_dist - kDistTol);
+    }
+    // Ends fixed: robot pose and goal pose.
+    EXPECT_EQ(band.X(0), 0.0);
+    EXPECT_NEAR(band.X(band.NumPoses() - 1), 2.0, 1e-12);
+    EXPECT_NEAR(AngleDiff(band.Theta(band.NumPoses() - 1), 0.0), 0.0, 1e-12);
+  }
+}
+
+// A goal straight to the left: an omnidirectional walker side-steps, a differential one turns.
+TEST(TebPlanner, OmnidirectionalUsesLateralMotionDifferentialNever) {
+  TebInputs in;
+  in.goal = {0.0, 0.8, 0.0};
+  in.global_path = StraightPath({0, 0}, {0, 0.8});
+  TebConfig diff;
+  TebConfig omni;
+  omni.drive_mode = DriveMode::kOmnidirectional;
+  TebPlanner pd = MakePlanner(diff), po = MakePlanner(omni);
+  const TebPlan plan_d = PlanCycles(pd, in, 4), plan_o = PlanCycles(po, in, 4);
+  ASSERT_EQ(plan_d.status, TebStatus::kOk);
+  ASSERT_EQ(plan_o.status, TebStatus::kOk);
+  const Band bd = ToBand(*plan_d.Selected()), bo = ToBand(*plan_o.Selected());
+  // Omnidirectional: lateral command, heading kept, and faster than turn-walk-turn.
+  EXPECT_GT(plan_o.command.vy, 0.02);
+  double max_vy = 0.0, max_abs_yaw = 0.0;
+  for (int k = 0; k < bo.NumSegments(); ++k) {
+    const SegmentVelocity s = ComputeSegmentVelocity(bo, k, omni.drive_mode, omni.sigmoid_gain);
+    max_vy = std::max(max_vy, s.vy);
+    max_abs_yaw = std::max(max_abs_yaw, std::abs(bo.Theta(k)));
+  }
+  EXPECT_GT(max_vy, 0.5 * omni.max_vel_y);
+  EXPECT_LT(bo.TotalTime(), bd.TotalTime());
+  ExpectWithinLimits(bo, omni, 0.0, true);
+  // Differential: no lateral command and every segment on an arc (non-holonomic residual small).
+  EXPECT_EQ(plan_d.command.vy, 0.0);
+  for (int k = 0; k < bd.NumSegments(); ++k) {
+    EXPECT_LE(std::abs(KinematicsNhTerm::Residual(bd, k)), kNhTol) << k;
+  }
+  ExpectWithinLimits(bd, diff, 0.0, true);
+}
+
+TEST(TebPlanner, SameInputsGiveBitIdenticalBands) {
+  TebConfig c;
+  TebInputs in = ObstacleOnPath();
+  in.obstacles.push_back({{1.6, -0.6}, 0.15, {0.0, 0.3}});
+  TebPlanner a = MakePlanner(c), b = MakePlanner(c);
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    const TebPlan pa = a.Plan(in), pb = b.Plan(in);
+    ASSERT_EQ(pa.alternatives.size(), pb.alternatives.size());
+    EXPECT_EQ(pa.selected, pb.selected);
+    for (std::size_t i = 0; i < pa.alternatives.size(); ++i) {
+      const auto& x = pa.alternatives[i].poses;
+      const auto& y = pb.alternatives[i].poses;
+      ASSERT_EQ(x.size(), y.size());
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        EXPECT_EQ(x[k].pose.x, y[k].pose.x);
+        EXPECT_EQ(x[k].pose.y, y[k].pose.y);
+        EXPECT_EQ(x[k].pose.yaw, y[k].pose.yaw);
+        EXPECT_EQ(x[k].t, y[k].t);
+      }
+    }
+    EXPECT_EQ(pa.command.vx, pb.command.vx);
+    EXPECT_EQ(pa.command.wz, pb.command.wz);
+  }
+}
+
+// An obstacle on the path forces a detour while static; moving off the path (constant-velocity
+// prediction along the band's time axis) it is gone by the time the robot gets there, so the
+// predicted band stays straight and keeps clear of the predicted positions.
+TEST(TebPlanner, MovingObstaclePredictionChangesTheBand) {
+  TebConfig c;
+  c.enable_homotopy_class_planning = false;
+  TebInputs in;
+  in.goal = {2.5, 0.0, 0.0};
+  in.global_path = StraightPath({0, 0}, {2.5, 0});
+  in.obstacles.push_back({{1.4, 0.05}, 0.15, {0.0, 0.0}});
+  TebPlanner ps = MakePlanner(c), pm = MakePlanner(c);
+  const TebPlan plan_s = PlanCycles(ps, in, 4);
+  TebInputs moving = in;
+  moving.obstacles[0].velocity = {0.0, 0.5};  // leaves the path: y ≈ 1.1 m when the robot passes
+  const TebPlan plan_m = PlanCycles(pm, moving, 4);
+  ASSERT_EQ(plan_s.status, TebStatus::kOk);
+  ASSERT_EQ(plan_m.status, TebStatus::kOk);
+  // Static: a detour of at least min_obstacle_dist + radius to the right of the obstacle.
+  EXPECT_LT(MinY(*plan_s.Selected()), 0.05 - 0.15 - c.min_obstacle_dist + kDistTol);
+  // Moving: (nearly) straight, and clear of the predicted obstacle at every band time.
+  EXPECT_LT(std::max(-MinY(*plan_m.Selected()), MaxY(*plan_m.Selected())), 0.1);
+  double min_clear = 1e9;
+  for (const TimedPose& p : plan_m.Selected()->poses) {
+    min_clear = std::min(min_clear, (Eigen::Vector2d(p.pose.x, p.pose.y) -
+                                     moving.obstacles[0].PositionAt(p.t)).norm() - 0.15);
+  }
+  EXPECT_GE(min_clear, c.min_obstacle_dist - kDistTol);
+  EXPECT_TRUE(plan_m.Selected()->feasible);
+}
+
+TEST(TebPlanner, EnclosedGoalIsInfeasible) {
+  TebConfig c;
+  TebPlanner planner = MakePlanner(c);
+  TebInputs in;
+  in.goal = {2.0, 0.0, 0.0};
+  in.global_path = StraightPath({0, 0}, {2.0, 0});
+  for (int i = 0; i < 24; ++i) {  // a ring of posts, radius 0.5 m, around the goal
+    const double a = 2.0 * M_PI * i / 24;
+    in.obstacles.push_back({{2.0 + 0.5 * std::cos(a), 0.5 * std::sin(a)}, 0.05, {0.0, 0.0}});
+  }
+  const TebPlan plan = planner.Plan(in);
+  EXPECT_EQ(plan.status, TebStatus::kNoFeasibleTrajectory);
+  EXPECT_EQ(plan.command.vx, 0.0);
+  EXPECT_EQ(plan.command.wz, 0.0);
+  EXPECT_EQ(plan.Selected(), nullptr);
+  EXPECT_FALSE(plan.alternatives.empty());
+}
+
+TEST(TebPlanner, GoalReachedWithinTolerance) {
+  TebConfig c;
+  TebPlanner planner = MakePlanner(c);
+  TebInputs in;
+  in.start = {1.0, 1.0, 0.1};
+  in.goal = {1.1, 1.05, 0.0};
+  EXPECT_EQ(planner.Plan(in).status, TebStatus::kGoalReached);
+  in.goal.yaw = 0.5;  // position reached, yaw not: turn in place
+  const TebPlan turn = planner.Plan(in);
+  ASSERT_EQ(turn.status, TebStatus::kOk);
+  EXPECT_GT(turn.command.wz, 0.0);
+}
+
+TEST(TebPlanner, CostmapFeasibilityCheckRejectsLethalCellsAhead) {
+  TebConfig c;
+  c.enable_homotopy_class_planning = false;
+  TebPlanner planner = MakePlanner(c);
+  TebInputs in;
+  in.goal = {2.0, 0.0, 0.0};
+  in.global_path = StraightPath({0, 0}, {2.0, 0});
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.origin_x = -2.0;
+  g.origin_y = -2.0;
+  g.width = 80;
+  g.height = 80;
+  CostGrid grid(g, cost::kFree);
+  in.local_costmap = &grid;
+  EXPECT_EQ(planner.Plan(in).status, TebStatus::kOk);
+  // A lethal cell 0.4 m ahead, unknown to the obstacle list: the first poses' footprint hits it.
+  grid.At(*g.WorldToCell(0.4, 0.0)) = cost::kLethal;
+  planner.Reset();
+  EXPECT_EQ(planner.Plan(in).status, TebStatus::kNoFeasibleTrajectory);
+}
+
+TEST(TebPlanner, HysteresisKeepsTheSelectedClass) {
+  TebConfig c;
+  TebPlanner planner = MakePlanner(c);
+  TebInputs in = ObstacleOnPath();
+  in.obstacles[0].position.y() = 0.0;  // symmetric: both sides cost about the same
+  TebPlan plan = planner.Plan(in);
+  ASSERT_EQ(plan.status, TebStatus::kOk);
+  const bool first_left = MaxY(*plan.Selected()) > 0.1;
+  for (int i = 0; i < 6; ++i) {
+    in.obstacles[0].position.y() = (i % 2 == 0 ? 0.01 : -0.01);  // jitter across the path
+    plan = planner.Plan(in);
+    ASSERT_EQ(plan.status, TebStatus::kOk);
+    EXPECT_EQ(MaxY(*plan.Selected()) > 0.1, first_left) << i;
+  }
+}
+
+TEST(TebPlanner, CreateRejectsBadConfig) {
+  TebConfig c;
+  c.max_vel_x = -1.0;
+  EXPECT_FALSE(TebPlanner::Create(c).ok());
+  c = TebConfig{};
+  c.dt_hysteresis = c.dt_ref;
+  EXPECT_FALSE(TebPlanner::Create(c).ok());
+  EXPECT_TRUE(TebPlanner::Create(TebConfig{}).ok());
+}
+
 }  // namespace
 }  // namespace bipednav::planning

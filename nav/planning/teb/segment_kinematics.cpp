@@ -7,13 +7,13 @@
 namespace bipednav::planning {
 
 // Local block order: 0 x_k, 1 y_k, 2 β_k, 3 ΔT_k, 4 x_{k+1}, 5 y_{k+1}, 6 β_{k+1}.
-SegmentVelocity ComputeSegmentVelocity(const Band& band, int k, DriveMode mode, double gain) {
+namespace {
+
+SegmentVelocity Velocity(const Band& band, int k, DriveMode mode, double gain, double c, double sn) {
   SegmentVelocity s;
   const double dx = band.X(k + 1) - band.X(k);
   const double dy = band.Y(k + 1) - band.Y(k);
   const double dt = band.Dt(k);
-  const double c = std::cos(band.Theta(k));
-  const double sn = std::sin(band.Theta(k));
   const double fwd = dx * c + dy * sn;   // d · h_k
   const double lat = -dx * sn + dy * c;  // d · h_k⊥
   if (mode == DriveMode::kDifferential) {
@@ -37,6 +37,24 @@ SegmentVelocity ComputeSegmentVelocity(const Band& band, int k, DriveMode mode, 
   s.w = dth / dt;
   s.dw << 0.0, 0.0, -1.0 / dt, -s.w / dt, 0.0, 0.0, 1.0 / dt;
   return s;
+}
+
+}  // namespace
+
+SegmentVelocity ComputeSegmentVelocity(const Band& band, int k, DriveMode mode, double gain) {
+  return Velocity(band, k, mode, gain, std::cos(band.Theta(k)), std::sin(band.Theta(k)));
+}
+
+void BandKinematics::Compute(const Band& band) {
+  const int n = band.NumPoses();
+  cos.resize(static_cast<std::size_t>(n));
+  sin.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    cos[k] = std::cos(band.Theta(k));
+    sin[k] = std::sin(band.Theta(k));
+  }
+  seg.resize(static_cast<std::size_t>(n - 1));
+  for (int k = 0; k + 1 < n; ++k) seg[k] = Velocity(band, k, mode, sigmoid_gain, cos[k], sin[k]);
 }
 
 }  // namespace bipednav::planning

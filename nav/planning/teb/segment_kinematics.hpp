@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "nav/planning/teb/band.hpp"
 #include "nav/planning/teb/teb_config.hpp"
@@ -22,6 +23,17 @@ struct SegmentVelocity {
 };
 
 SegmentVelocity ComputeSegmentVelocity(const Band& band, int k, DriveMode mode, double gain);
+
+/// Per-evaluation cache shared by the terms: cos β_k, sin β_k of every pose and the velocities of
+/// every segment (computed once per objective evaluation instead of once per term).
+struct BandKinematics {
+  DriveMode mode = DriveMode::kDifferential;
+  double sigmoid_gain = 100.0;
+  std::vector<double> cos, sin;        // per pose
+  std::vector<SegmentVelocity> seg;    // per segment
+
+  void Compute(const Band& band);
+};
 
 /// The smooth sign γ(u) = g u / (1 + |g u|) and its derivative dγ/du.
 inline double SmoothSign(double u, double gain, double* derivative) {

@@ -36,6 +36,8 @@ const char* ValidateTebConfig(const TebConfig& c) {
   }
   if (!(c.sigmoid_gain > 0.0)) return "sigmoid_gain must be > 0";
   if (!(c.dt_min > 0.0) || !(c.dt_min < c.dt_ref)) return "dt_min must be in (0, dt_ref)";
+  if (!(c.ftol_rel >= 0.0)) return "ftol_rel must be >= 0";
+  if (c.lbfgs_storage < 1) return "lbfgs_storage must be >= 1";
   const double w[] = {c.weight_max_vel_x, c.weight_max_vel_y, c.weight_max_vel_theta,
                       c.weight_acc_lim_x, c.weight_acc_lim_y, c.weight_acc_lim_theta,
                       c.weight_kinematics_nh, c.weight_kinematics_forward_drive,

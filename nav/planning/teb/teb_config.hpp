@@ -55,11 +55,13 @@ struct TebConfig {
   // --- Optimisation (penalised least squares solved with NLopt LD_LBFGS) ---
   // no_inner_iterations is the NLopt evaluation budget per outer iteration (teb_local_planner
   // counts Levenberg–Marquardt iterations; a quasi-Newton step needs more, cheaper evaluations).
-  int no_inner_iterations = 60;
-  int no_outer_iterations = 4;       // the band is resized between outer iterations
+  int no_inner_iterations = 40;
+  int no_outer_iterations = 3;       // the band is resized between outer iterations
   double penalty_epsilon = 0.05;     // ε of φ/χ: margin inside each bound
   double sigmoid_gain = 100.0;       // γ(u) = g u / (1 + |g u|), the paper's smooth sign
   double dt_min = 0.02;              // s, lower bound on every ΔT_k
+  double ftol_rel = 1e-5;            // NLopt relative cost change that ends an inner loop early
+  int lbfgs_storage = 6;             // L-BFGS correction pairs kept
 
   // --- Weights (teb_local_planner names; 0 removes the term) ---
   double weight_max_vel_x = 10.0;

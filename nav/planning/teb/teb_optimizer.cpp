@@ -13,7 +13,7 @@ namespace {
 
 struct Context {
   Band* band;
-  const std::vector<CostTerm>* terms;
+  const TebProblem* problem;
   Eigen::VectorXd grad;
   int evaluations = 0;
 };
@@ -25,7 +25,7 @@ double Objective(unsigned n, const double* x, double* g, void* data) {
   Eigen::VectorXd& b = ctx.band->b;
   for (unsigned i = 0; i < n; ++i) b[kFirstFree + static_cast<int>(i)] = x[i];
   ++ctx.evaluations;
-  const double f = EvaluateObjective(*ctx.terms, *ctx.band, g ? &ctx.grad : nullptr);
+  const double f = ctx.problem->Evaluate(*ctx.band, g ? &ctx.grad : nullptr);
   if (g) {
     for (unsigned i = 0; i < n; ++i) g[i] = ctx.grad[kFirstFree + static_cast<int>(i)];
   }
@@ -38,19 +38,19 @@ OptimizeStats OptimizeBand(Band& band, const ProblemInputs& in, const TebConfig&
   OptimizeStats stats;
   for (int outer = 0; outer < c.no_outer_iterations; ++outer) {
     AutoResize(band, c);
-    const std::vector<CostTerm> terms = BuildCostTerms(band, in, c);
+    const TebProblem problem = BuildProblem(band, in, c);
     const int nfree = static_cast<int>(band.b.size()) - 2 * kFirstFree;
     std::vector<double> x(band.b.data() + kFirstFree, band.b.data() + kFirstFree + nfree);
     std::vector<double> lb(static_cast<std::size_t>(nfree), -HUGE_VAL);
     for (int i = 0; i < nfree; i += 4) lb[static_cast<std::size_t>(i)] = c.dt_min;  // ΔT slots
     for (int i = 0; i < nfree; i += 4) x[static_cast<std::size_t>(i)] = std::max(x[i], c.dt_min);
-    Context ctx{&band, &terms, Eigen::VectorXd(), 0};
+    Context ctx{&band, &problem, Eigen::VectorXd(), 0};
     nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(nfree));
     opt.set_lower_bounds(lb);
     opt.set_min_objective(&Objective, &ctx);
     opt.set_maxeval(c.no_inner_iterations);
-    opt.set_ftol_rel(1e-10);
-    opt.set_vector_storage(10);
+    opt.set_ftol_rel(c.ftol_rel);
+    opt.set_vector_storage(static_cast<unsigned>(c.lbfgs_storage));
     double fmin = 0.0;
     const std::vector<double> start = x;
     try {
@@ -64,8 +64,8 @@ OptimizeStats OptimizeBand(Band& band, const ProblemInputs& in, const TebConfig&
     for (int i = 0; i < nfree; ++i) band.b[kFirstFree + i] = best[static_cast<std::size_t>(i)];
     stats.evaluations += ctx.evaluations;
   }
-  const std::vector<CostTerm> terms = BuildCostTerms(band, in, c);
-  stats.cost = EvaluateObjective(terms, band, nullptr);
+  const TebProblem problem = BuildProblem(band, in, c);
+  stats.cost = problem.Evaluate(band, nullptr);
   return stats;
 }
 

@@ -161,6 +161,7 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
                  (in.local_costmap == nullptr ||
                   FirstCostmapCollision(*in.local_costmap, t.band, c.feasibility_check_no_poses,
                                         c.footprint_radius) < 0);
+    t.infeasible_cycles = t.feasible ? 0 : t.infeasible_cycles + 1;
     auto same = std::find_if(done.begin(), done.end(), [&](const Tracked& d) {
       return SameHomotopyClass(d.signature, t.signature);
     });
@@ -173,6 +174,9 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
     }
   }
   bands_ = std::move(done);
+  for (const Tracked& t : bands_) {
+    plan.alternatives.push_back({t.band.TimedPoses(), t.cost, t.feasible, t.signature});
+  }
 
   // Select the cheapest feasible band, keeping the current class unless clearly beaten.
   int best = -1, current = -1;
@@ -185,18 +189,19 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
   if (current >= 0 && best >= 0 && !(bands_[best].cost < c.selection_cost_hysteresis * bands_[current].cost)) {
     chosen = current;
   }
-  for (const Tracked& t : bands_) {
-    plan.alternatives.push_back({t.band.TimedPoses(), t.cost, t.feasible, t.signature});
-  }
-  if (chosen < 0) {
+  if (chosen >= 0) {
+    selected_id_ = bands_[chosen].id;
+    plan.selected = chosen;
+    plan.status = TebStatus::kOk;
+    plan.command = CommandFromBand(bands_[chosen].band, c);
+  } else {
+    selected_id_ = -1;
     plan.status = TebStatus::kNoFeasibleTrajectory;
-    Reset();
-    return plan;
   }
-  selected_id_ = bands_[chosen].id;
-  plan.selected = chosen;
-  plan.status = TebStatus::kOk;
-  plan.command = CommandFromBand(bands_[chosen].band, c);
+  // Forget bands stuck in collision (never the chosen one: it is feasible).
+  bands_.erase(std::remove_if(bands_.begin(), bands_.end(),
+                              [](const Tracked& t) { return t.infeasible_cycles >= kMaxInfeasibleCycles; }),
+               bands_.end());
   return plan;
 }
 

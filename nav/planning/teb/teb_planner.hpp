@@ -72,8 +72,12 @@ class TebPlanner {
     HomotopySignature signature;
     double cost = 0.0;
     bool feasible = false;
+    int infeasible_cycles = 0;  // consecutive cycles without a collision-free optimum
     int id = 0;
   };
+  // A band that stays infeasible this many cycles is dropped (re-initialised): the warm start
+  // lets a band pushed out of an obstacle finish the job, the limit escapes bad local minima.
+  static constexpr int kMaxInfeasibleCycles = 3;
   explicit TebPlanner(const TebConfig& c) : config_(c) {}
   void AddBand(Band band, const std::vector<ObstacleCluster>& clusters);
 

@@ -4,8 +4,11 @@
 
 namespace bipednav::planning {
 
-std::vector<CostTerm> BuildCostTerms(const Band& band, const ProblemInputs& in, const TebConfig& c) {
-  std::vector<CostTerm> terms;
+TebProblem BuildProblem(const Band& band, const ProblemInputs& in, const TebConfig& c) {
+  TebProblem problem;
+  problem.kinematics.mode = c.drive_mode;
+  problem.kinematics.sigmoid_gain = c.sigmoid_gain;
+  std::vector<CostTerm>& terms = problem.terms;
   if (c.weight_optimaltime > 0.0) terms.push_back(TimeOptimalTerm{c.weight_optimaltime});
   if (c.drive_mode == DriveMode::kDifferential) {
     if (c.weight_kinematics_nh > 0.0) terms.push_back(KinematicsNhTerm{c.weight_kinematics_nh});
@@ -48,19 +51,21 @@ std::vector<CostTerm> BuildCostTerms(const Band& band, const ProblemInputs& in, 
     std::vector<ViaPointPair> pairs = AttachViaPoints(band, *in.via_points);
     if (!pairs.empty()) terms.push_back(ViaPointTerm{c.weight_viapoint, std::move(pairs)});
   }
-  return terms;
+  return problem;
 }
 
-double EvaluateTerm(const CostTerm& term, const Band& band, Eigen::VectorXd* grad) {
+double TebProblem::EvaluateTerm(const CostTerm& term, const Band& band, Eigen::VectorXd* grad) const {
   if (grad) grad->setZero(band.b.size());
-  return std::visit([&](const auto& t) { return t.Evaluate(band, grad); }, term);
+  kinematics.Compute(band);
+  return std::visit([&](const auto& t) { return t.Evaluate(band, kinematics, grad); }, term);
 }
 
-double EvaluateObjective(const std::vector<CostTerm>& terms, const Band& band, Eigen::VectorXd* grad) {
+double TebProblem::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
   if (grad) grad->setZero(band.b.size());
+  kinematics.Compute(band);
   double f = 0.0;
   for (const CostTerm& t : terms) {
-    f += std::visit([&](const auto& term) { return term.Evaluate(band, grad); }, t);
+    f += std::visit([&](const auto& term) { return term.Evaluate(band, kinematics, grad); }, t);
   }
   return f;
 }

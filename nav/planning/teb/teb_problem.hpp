@@ -35,13 +35,18 @@ struct ProblemInputs {
   const std::vector<Eigen::Vector2d>* via_points = nullptr;
 };
 
+/// The problem: its terms plus the shared per-evaluation kinematics cache.
+struct TebProblem {
+  std::vector<CostTerm> terms;
+  mutable BandKinematics kinematics;  // scratch, recomputed by every Evaluate*
+
+  /// f(b); when grad is not null it is resized to b.size(), zeroed and filled with ∇f.
+  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  /// Cost of one term alone (gradient likewise resized, zeroed and filled).
+  double EvaluateTerm(const CostTerm& term, const Band& band, Eigen::VectorXd* grad) const;
+};
+
 /// Builds the terms for the band's current shape (obstacle and via-point attachment depend on it).
-std::vector<CostTerm> BuildCostTerms(const Band& band, const ProblemInputs& in, const TebConfig& c);
-
-/// f(b); when grad is not null it is resized to b.size(), zeroed and filled with ∇f.
-double EvaluateObjective(const std::vector<CostTerm>& terms, const Band& band, Eigen::VectorXd* grad);
-
-/// Cost of one term alone (gradient likewise resized, zeroed and filled).
-double EvaluateTerm(const CostTerm& term, const Band& band, Eigen::VectorXd* grad);
+TebProblem BuildProblem(const Band& band, const ProblemInputs& in, const TebConfig& c);
 
 }  // namespace bipednav::planning

@@ -17,8 +17,6 @@ AccelerationTerm AccelerationTerm::FromConfig(const TebConfig& c, const Twist2D&
   t.acc_lim_y = c.acc_lim_y;
   t.acc_lim_theta = c.acc_lim_theta;
   t.epsilon = c.penalty_epsilon;
-  t.sigmoid_gain = c.sigmoid_gain;
-  t.mode = c.drive_mode;
   t.start_velocity = start_velocity;
   t.constrain_goal = constrain_goal;
   return t;
@@ -34,19 +32,17 @@ struct Component {
 
 }  // namespace
 
-double AccelerationTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double AccelerationTerm::Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const {
   const int m = band.NumSegments();
-  std::vector<SegmentVelocity> seg(static_cast<std::size_t>(m));
-  for (int k = 0; k < m; ++k) seg[k] = ComputeSegmentVelocity(band, k, mode, sigmoid_gain);
-  std::vector<Component> comps = {{weight_x, acc_lim_x, &SegmentVelocity::vx, &SegmentVelocity::dvx},
-                                  {weight_theta, acc_lim_theta, &SegmentVelocity::w, &SegmentVelocity::dw}};
-  if (mode == DriveMode::kOmnidirectional) {
-    comps.push_back({weight_y, acc_lim_y, &SegmentVelocity::vy, &SegmentVelocity::dvy});
-  }
+  const std::vector<SegmentVelocity>& seg = kin.seg;
+  const Component comps[3] = {{weight_x, acc_lim_x, &SegmentVelocity::vx, &SegmentVelocity::dvx},
+                              {weight_theta, acc_lim_theta, &SegmentVelocity::w, &SegmentVelocity::dw},
+                              {weight_y, acc_lim_y, &SegmentVelocity::vy, &SegmentVelocity::dvy}};
+  const std::size_t num_comps = kin.mode == DriveMode::kOmnidirectional ? 3 : 2;
   const double start_v[3] = {start_velocity.vx, start_velocity.wz, start_velocity.vy};
   const double goal_v[3] = {goal_velocity.vx, goal_velocity.wz, goal_velocity.vy};
   double f = 0.0;
-  for (std::size_t ci = 0; ci < comps.size(); ++ci) {
+  for (std::size_t ci = 0; ci < num_comps; ++ci) {
     const Component& c = comps[ci];
     if (c.weight == 0.0) continue;
     // Interior: a = 2 (v1 − v0) / (ΔT_k + ΔT_{k+1}).

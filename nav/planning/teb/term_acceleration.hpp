@@ -9,6 +9,7 @@
 
 #include "nav/common/pose2d.hpp"
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 #include "nav/planning/teb/teb_config.hpp"
 
 namespace bipednav::planning {
@@ -19,15 +20,13 @@ struct AccelerationTerm {
   double weight_theta = 5.0;  // weight_acc_lim_theta
   double acc_lim_x = 0.3, acc_lim_y = 0.2, acc_lim_theta = 0.5;
   double epsilon = 0.05;
-  double sigmoid_gain = 100.0;
-  DriveMode mode = DriveMode::kDifferential;
   Twist2D start_velocity;          // body frame, the robot's current velocity
   bool constrain_goal = true;      // false: free goal velocity
   Twist2D goal_velocity;           // body frame, usually zero
 
   static AccelerationTerm FromConfig(const TebConfig& c, const Twist2D& start_velocity,
                                      bool constrain_goal);
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };
 
 }  // namespace bipednav::planning

@@ -5,7 +5,7 @@
 
 namespace bipednav::planning {
 
-double DynamicObstacleTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double DynamicObstacleTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (const Obstacle& o : obstacles) {
     double t = band.Dt(0);

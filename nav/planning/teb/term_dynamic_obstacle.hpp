@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 #include "nav/planning/teb/obstacle.hpp"
 
 namespace bipednav::planning {
@@ -21,7 +22,7 @@ struct DynamicObstacleTerm {
   double epsilon = 0.05;           // m
   ObstacleList obstacles;          // the moving ones (velocity != 0)
 
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };
 
 }  // namespace bipednav::planning

@@ -6,12 +6,12 @@
 
 namespace bipednav::planning {
 
-double ForwardDriveTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double ForwardDriveTerm::Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (int k = 0; k < band.NumSegments(); ++k) {
     const double dx = band.X(k + 1) - band.X(k);
     const double dy = band.Y(k + 1) - band.Y(k);
-    const double c = std::cos(band.Theta(k)), s = std::sin(band.Theta(k));
+    const double c = kin.cos[k], s = kin.sin[k];
     const Penalty p = PenaltyBelow(dx * c + dy * s, 0.0, 0.0);
     if (p.e == 0.0) continue;
     f += weight * p.e * p.e;

@@ -6,13 +6,14 @@
 #include <Eigen/Core>
 
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 
 namespace bipednav::planning {
 
 struct ForwardDriveTerm {
   double weight = 10.0;
 
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };
 
 }  // namespace bipednav::planning

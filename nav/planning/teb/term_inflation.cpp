@@ -4,7 +4,7 @@
 
 namespace bipednav::planning {
 
-double InflationTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double InflationTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (const PoseObstaclePair& pr : pairs) {
     Eigen::Vector2d dd;

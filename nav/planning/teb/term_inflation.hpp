@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 #include "nav/planning/teb/term_obstacle.hpp"
 
 namespace bipednav::planning {
@@ -17,7 +18,7 @@ struct InflationTerm {
   double inflation_dist = 0.6; // m
   std::vector<PoseObstaclePair> pairs;
 
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };
 
 }  // namespace bipednav::planning

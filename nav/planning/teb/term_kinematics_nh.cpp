@@ -12,13 +12,13 @@ double KinematicsNhTerm::Residual(const Band& band, int k) {
   return ca * dy - sa * dx;
 }
 
-double KinematicsNhTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double KinematicsNhTerm::Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (int k = 0; k < band.NumSegments(); ++k) {
     const double dx = band.X(k + 1) - band.X(k);
     const double dy = band.Y(k + 1) - band.Y(k);
-    const double c0 = std::cos(band.Theta(k)), s0 = std::sin(band.Theta(k));
-    const double c1 = std::cos(band.Theta(k + 1)), s1 = std::sin(band.Theta(k + 1));
+    const double c0 = kin.cos[k], s0 = kin.sin[k];
+    const double c1 = kin.cos[k + 1], s1 = kin.sin[k + 1];
     const double e = (c0 + c1) * dy - (s0 + s1) * dx;
     f += weight * e * e;
     if (!grad) continue;

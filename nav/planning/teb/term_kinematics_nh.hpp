@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 
 namespace bipednav::planning {
 
@@ -15,7 +16,7 @@ struct KinematicsNhTerm {
 
   /// Residual of segment k (m); used by tests and by the term.
   static double Residual(const Band& band, int k);
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };
 
 }  // namespace bipednav::planning

@@ -26,7 +26,7 @@ double SurfaceDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& c, doubl
   return n - r;
 }
 
-double ObstacleTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double ObstacleTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (const PoseObstaclePair& pr : pairs) {
     Eigen::Vector2d dd;

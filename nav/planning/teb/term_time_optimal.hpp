@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 
 namespace bipednav::planning {
 
@@ -11,7 +12,7 @@ struct TimeOptimalTerm {
   double weight = 1.0;
 
   /// Returns the cost; adds its gradient w.r.t. band.b to *grad when grad is not null.
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+  double Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
     double f = 0.0;
     for (int k = 0; k < band.NumSegments(); ++k) {
       const double dt = band.Dt(k);

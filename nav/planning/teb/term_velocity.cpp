@@ -15,8 +15,6 @@ VelocityTerm VelocityTerm::FromConfig(const TebConfig& c) {
   t.max_vel_y = c.max_vel_y;
   t.max_vel_theta = c.max_vel_theta;
   t.epsilon = c.penalty_epsilon;
-  t.sigmoid_gain = c.sigmoid_gain;
-  t.mode = c.drive_mode;
   return t;
 }
 
@@ -31,14 +29,14 @@ double AddPenalty(double w, const Penalty& p, const Grad7& dvar, int i, Eigen::V
 
 }  // namespace
 
-double VelocityTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double VelocityTerm::Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (int k = 0; k < band.NumSegments(); ++k) {
-    const SegmentVelocity s = ComputeSegmentVelocity(band, k, mode, sigmoid_gain);
+    const SegmentVelocity& s = kin.seg[k];
     const int i = 4 * k;
     f += AddPenalty(weight_x, PenaltyInterval(s.vx, -max_vel_x_backwards, max_vel_x, epsilon), s.dvx,
                     i, grad);
-    if (mode == DriveMode::kOmnidirectional) {
+    if (kin.mode == DriveMode::kOmnidirectional) {
       f += AddPenalty(weight_y, PenaltyInterval(s.vy, -max_vel_y, max_vel_y, epsilon), s.dvy, i,
                       grad);
     }

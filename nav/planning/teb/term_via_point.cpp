@@ -35,7 +35,7 @@ std::vector<Eigen::Vector2d> SampleViaPoints(const std::vector<Eigen::Vector2d>&
   return out;
 }
 
-double ViaPointTerm::Evaluate(const Band& band, Eigen::VectorXd* grad) const {
+double ViaPointTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (const ViaPointPair& pr : pairs) {
     const Eigen::Vector2d e = band.Position(pr.pose) - pr.point;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "nav/planning/teb/band.hpp"
+#include "nav/planning/teb/segment_kinematics.hpp"
 
 namespace bipednav::planning {
 
@@ -25,7 +26,7 @@ struct ViaPointTerm {
   double weight = 1.0;  // weight_viapoint
   std::vector<ViaPointPair> pairs;
 
-  double Evaluate(const Band& band, Eigen::VectorXd* grad) const;
+  double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };
 
 }  // namespace bipednav::planning
