@@ -49,4 +49,13 @@ Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& c) {
   return c;
 }
 
+Result<DigitLinkConfig> DigitLinkConfigForHost(const std::string& host_port, DigitLinkConfig base) {
+  const auto default_port = static_cast<std::uint16_t>(base.port >= 1 && base.port <= 65535 ? base.port : 8080);
+  auto hp = ParseHostPort(host_port, default_port);
+  if (!hp.ok()) return MakeError("--digit-host " + hp.error());
+  base.host = hp->host;
+  base.port = hp->port;
+  return ValidateDigitLinkConfig(base);
+}
+
 }  // namespace bipednav::sim

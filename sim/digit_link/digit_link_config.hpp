@@ -42,4 +42,8 @@ struct DigitLinkConfig {
 /// The config itself, or what is wrong with it (names the field and the bad value).
 Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& config);
 
+/// `base` with host and port taken from a `--digit-host HOST[:PORT]` argument (port defaults to
+/// base.port), validated.
+Result<DigitLinkConfig> DigitLinkConfigForHost(const std::string& host_port, DigitLinkConfig base = {});
+
 }  // namespace bipednav::sim

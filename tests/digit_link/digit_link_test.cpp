@@ -30,6 +30,16 @@ TEST(DigitLink, HandshakeGrantsPrivilegeAndReadsTheStartPose) {
   EXPECT_TRUE(fake.Violations().empty()) << fake.Violations().front();
 }
 
+TEST(DigitLink, ConnectsByHostName) {
+  FakeDigit fake;
+  auto config = DigitLinkConfigForHost("localhost:" + std::to_string(fake.port()), FakeConfig(fake));
+  ASSERT_TRUE(config.ok()) << config.error();
+  auto link = DigitLink::Create(*config);
+  ASSERT_TRUE(link.ok()) << link.error();
+  EXPECT_TRUE((*link)->Update(0.0).ok);
+  EXPECT_EQ(fake.Connections(), 1);
+}
+
 TEST(DigitLink, CommandedVelocityIntegratesIntoTheReportedPose) {
   FakeDigit fake;
   const Pose2D start{0.5, 0.5, 0.6};

@@ -1,5 +1,7 @@
 #include "sim/digit_link/host_port.hpp"
 
+#include "sim/digit_link/digit_link_config.hpp"
+
 #include <gtest/gtest.h>
 
 namespace bipednav::sim {
@@ -50,6 +52,23 @@ TEST(HostPort, RejectsMalformedInput) {
   auto v6 = ParseHostPort("fe80::1:8080");
   ASSERT_FALSE(v6.ok());
   EXPECT_NE(v6.error().find("brackets"), std::string::npos) << v6.error();
+}
+
+TEST(HostPort, ConfigForHostKeepsTheOtherSettings) {
+  DigitLinkConfig base;
+  base.watchdog_timeout = 0.3;
+  auto c = DigitLinkConfigForHost("10.10.1.1", base);
+  ASSERT_TRUE(c.ok()) << c.error();
+  EXPECT_EQ(c->host, "10.10.1.1");
+  EXPECT_EQ(c->port, 8080);
+  EXPECT_EQ(c->watchdog_timeout, 0.3);
+  auto p = DigitLinkConfigForHost("[::1]:9090");
+  ASSERT_TRUE(p.ok()) << p.error();
+  EXPECT_EQ(p->host, "::1");
+  EXPECT_EQ(p->port, 9090);
+  auto bad = DigitLinkConfigForHost("robot:http");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("--digit-host 'robot:http'"), std::string::npos) << bad.error();
 }
 
 }  // namespace
