@@ -21,17 +21,17 @@ ObstacleList CostGridObstacleExtractor::Extract(const CostGrid& grid, const Pose
   const double r = config_.max_radius;
   const Cell lo = g.WorldToCellUnchecked(robot.x - r, robot.y - r);
   const Cell hi = g.WorldToCellUnchecked(robot.x + r, robot.y + r);
-  const double bucket = std::max(config_.decimation_size, g.resolution);
+  // Buckets of whole cells, aligned with the grid.
+  const int cells_per_bucket = std::max(1, static_cast<int>(std::lround(config_.decimation_size / g.resolution)));
   struct Acc { double sx = 0, sy = 0, minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300; int n = 0; };
-  std::map<std::pair<long, long>, Acc> buckets;  // ordered: deterministic
+  std::map<std::pair<int, int>, Acc> buckets;  // ordered: deterministic
   for (int j = std::max(lo.j, 0); j <= std::min(hi.j, g.height - 1); ++j) {
     for (int i = std::max(lo.i, 0); i <= std::min(hi.i, g.width - 1); ++i) {
       const std::uint8_t v = grid.At(Cell{i, j});
       if (v < config_.lethal_threshold || v == cost::kNoInformation) continue;
       const double x = g.CellCenterX(i), y = g.CellCenterY(j);
       if (std::hypot(x - robot.x, y - robot.y) > r) continue;
-      const std::pair<long, long> key{static_cast<long>(std::floor(x / bucket)),
-                                      static_cast<long>(std::floor(y / bucket))};
+      const std::pair<int, int> key{i / cells_per_bucket, j / cells_per_bucket};
       Acc& a = buckets[key];
       a.sx += x; a.sy += y; ++a.n;
       a.minx = std::min(a.minx, x); a.maxx = std::max(a.maxx, x);

@@ -1,6 +1,6 @@
 // Obstacle points for the TEB planner from a local CostGrid (costmap_2d values): cells with cost
 // >= lethal_threshold (default kLethal; kNoInformation is never an obstacle) within max_radius of
-// the robot become points, decimated by bucketing into decimation_size squares (one point per
+// the robot become points, decimated by bucketing into grid-aligned squares of decimation_size (rounded to whole cells) (one point per
 // bucket at the centroid of its cells, with the radius of the circle around the centroid that
 // covers the member cells) and bounded to the max_points nearest the robot. Deterministic order: by
 // distance to the robot, then by bucket index. World frame, metres.
