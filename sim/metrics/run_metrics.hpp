@@ -1,0 +1,51 @@
+// The metrics of one run and their JSON form (DESIGN.md §3.3, a contract: CI regression checks
+// and outside tests read these keys). Units: seconds, metres, radians, milliseconds.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "nav/common/result.hpp"
+#include "sim/metrics/timing_stats.hpp"
+
+namespace bipednav::sim {
+
+enum class RunOutcome { kSucceeded, kCollision, kTimeout, kFailed };
+const char* ToString(RunOutcome outcome);
+
+struct LocalizationMetrics {
+  std::string source = "loam";   // loam | ground_truth
+  double ate_rmse_m = 0.0;       // absolute trajectory error (planar), RMSE
+  double final_drift_pct = 0.0;  // final position error / distance travelled * 100
+};
+
+struct RunMetrics {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  RunOutcome outcome = RunOutcome::kFailed;
+  std::string outcome_detail;     // why, in words (extra key "outcome_detail")
+  double sim_time_s = 0.0;
+  int goals_reached = 0;
+  double path_length_m = 0.0;
+  double min_clearance_m = 0.0;
+  int collisions = 0;
+  double final_xy_error_m = 0.0;
+  double final_yaw_error_rad = 0.0;
+  int replans = 0;
+  int recoveries = 0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  LocalizationMetrics localization;
+  std::map<std::string, TimingSummary> timing_ms;
+
+  bool success() const { return outcome == RunOutcome::kSucceeded; }
+};
+
+/// The metrics as JSON text (every key of §3.3, plus "outcome_detail").
+std::string ToJson(const RunMetrics& metrics);
+/// Writes the JSON atomically (temporary file, then rename), so a reader never sees half a file.
+Result<bool> WriteMetricsFile(const RunMetrics& metrics, const std::string& path);
+/// One line for stdout when no metrics file is asked for.
+std::string SummaryLine(const RunMetrics& metrics);
+
+}  // namespace bipednav::sim
