@@ -1,0 +1,70 @@
+// Abstract interfaces the Executive drives (Move Base Flex's planner / controller / recovery
+// plugin split). The integrator adapts the real modules to these: D* Lite → GlobalPlanner,
+// TEB → LocalPlanner, a costmap query → FreeSpaceOracle. Nothing here depends on them.
+// Frames: every pose is in the world (odometry/map) frame; velocities in the body frame
+// (x forward, y left), m, s, rad as in nav/common/pose2d.hpp.
+#pragma once
+
+#include <vector>
+
+#include "nav/common/pose2d.hpp"
+
+namespace bipednav::nav {
+
+enum class GlobalPlanStatus {
+  kOk,            // path holds at least one pose from (near) the start to the goal
+  kNoPath,        // the goal cannot be reached from the start
+  kStartBlocked,  // the start lies in a lethal cell (and cannot be snapped out of it)
+  kGoalBlocked,   // the goal lies in a lethal cell
+};
+
+struct GlobalPlan {
+  GlobalPlanStatus status = GlobalPlanStatus::kNoPath;
+  std::vector<Pose2D> path;  // world frame, start first, goal last; empty unless kOk
+  double cost = 0.0;         // planner-specific path cost (informational only)
+};
+
+/// Global planner, called at planner_frequency and on demand (new goal, recovery).
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner() = default;
+  /// Called once per goal, before the first Plan for it (also on preemption).
+  virtual void SetGoal(const Pose2D& goal) = 0;
+  /// Plans from `start` to the last goal given. A kOk plan with an empty path counts as kNoPath.
+  virtual GlobalPlan Plan(const Pose2D& start) = 0;
+};
+
+enum class LocalPlanStatus {
+  kOk,                    // command is valid
+  kGoalReached,           // the planner thinks the goal is reached; command (zero) is valid
+  kNoFeasibleTrajectory,  // every candidate collides: triggers the executive's recovery
+  kInvalidInput,          // bad pose/path: treated like kNoFeasibleTrajectory
+};
+
+struct LocalPlan {
+  LocalPlanStatus status = LocalPlanStatus::kNoFeasibleTrajectory;
+  Twist2D command;  // body frame; ignored unless status is kOk or kGoalReached
+};
+
+/// Local planner (controller), called at controller_frequency while following a path.
+class LocalPlanner {
+ public:
+  virtual ~LocalPlanner() = default;
+  /// pose: world frame; velocity: measured, body frame; global_path: the current global plan;
+  /// goal: the final goal pose.
+  virtual LocalPlan Compute(const Pose2D& pose, const Twist2D& velocity,
+                            const std::vector<Pose2D>& global_path, const Pose2D& goal) = 0;
+  /// Drops any warm start; called when a new goal is set. Default: nothing to drop.
+  virtual void Reset() {}
+};
+
+/// What the back-off recovery needs to know about the map.
+class FreeSpaceOracle {
+ public:
+  virtual ~FreeSpaceOracle() = default;
+  /// True when the robot at `pose` can move straight backwards by `distance` metres (along
+  /// −x of its body frame) through KNOWN free space (unknown space counts as not free).
+  virtual bool IsFreeBehind(const Pose2D& pose, double distance) = 0;
+};
+
+}  // namespace bipednav::nav
