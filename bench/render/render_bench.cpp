@@ -4,6 +4,7 @@
 // Cases (fps counter = frames per wall-clock second):
 //   BM_Render/W/H             render + read-back only (fast settings: no shadows/MSAA/reflections)
 //   BM_Encode/W/H             libx264 encode only (pre-rendered frame)
+//   BM_RenderOverlay/W/H/t    render with the typical overlay, t=1 also with the text box
 //   BM_RenderEncode/W/H       the --video pipeline: render with overlay + text, then encode
 //   BM_RenderQuality/W/H/q    render with q=1: 4× MSAA, q=2: shadows, q=3: reflections — the
 //                             cost of the features that are off by default
@@ -152,8 +153,8 @@ std::unique_ptr<VideoEncoder> MakeEncoder(int w, int h) {
 }
 
 void SetFps(benchmark::State& state) {
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_Render(benchmark::State& state) {
@@ -203,6 +204,20 @@ void BM_RenderEncode(benchmark::State& state) {
   }
 }
 
+void BM_RenderOverlay(benchmark::State& state) {
+  auto r = MakeRenderer(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 0);
+  const OverlayScene overlay = TypicalOverlay();
+  const bool with_text = state.range(2) != 0;
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    const TextOverlay text =
+        with_text ? MakeStatusText(frame / 30.0, "FOLLOWING", 0.3, 0.05) : TextOverlay{};
+    auto img = r->Render(*TheWorld().data, ViewAt(frame++), overlay, text);
+    benchmark::DoNotOptimize(img);
+  }
+  SetFps(state);
+}
+
 void BM_RenderQuality(benchmark::State& state) {
   auto r = MakeRenderer(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                         static_cast<int>(state.range(2)));
@@ -214,8 +229,21 @@ void BM_RenderQuality(benchmark::State& state) {
   SetFps(state);
 }
 
-BENCHMARK(BM_Render)->Args({1280, 720})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Encode)->Args({1280, 720})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RenderOverlay)
+    ->Args({1280, 720, 0})
+    ->Args({1280, 720, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Encode)
+    ->Args({1280, 720})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_RenderEncode)
     ->Args({1280, 720})
     ->Args({640, 480})

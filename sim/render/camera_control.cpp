@@ -77,7 +77,7 @@ Result<CameraView> TopDownView(const WorldBounds& bounds, double aspect, double 
   view.lookat = Eigen::Vector3d(0.5 * (bounds.min.x() + bounds.max.x()),
                                 0.5 * (bounds.min.y() + bounds.max.y()), ground_z);
   view.distance = std::max(half_y / tan_half, half_x / (tan_half * aspect));
-  view.azimuth_deg = 90.0;   // image up = +y, image right = +x
+  view.azimuth_deg = 90.0;  // image up = +y, image right = +x
   view.elevation_deg = -90.0;
   return view;
 }

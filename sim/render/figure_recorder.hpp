@@ -26,14 +26,14 @@
 namespace bipednav::sim::render {
 
 struct FigureRecorderConfig {
-  std::string path;                 // output .png, required
-  std::vector<double> times_s;      // snapshot sim times (s), >= 0; sorted internally
-  int panel_width = 640;            // px
-  int panel_height = 640;           // px
-  WorldBounds bounds;               // world rectangle each panel frames (top-down)
-  double margin_m = 0.3;            // m around the bounds
-  FigureStripConfig strip;          // tiling (one row by default)
-  RendererConfig render;            // width/height are taken from the panel size
+  std::string path;             // output .png, required
+  std::vector<double> times_s;  // snapshot sim times (s), >= 0; sorted internally
+  int panel_width = 640;        // px
+  int panel_height = 640;       // px
+  WorldBounds bounds;           // world rectangle each panel frames (top-down)
+  double margin_m = 0.3;        // m around the bounds
+  FigureStripConfig strip;      // tiling (one row by default)
+  RendererConfig render;        // width/height are taken from the panel size
 };
 
 class FigureRecorder {

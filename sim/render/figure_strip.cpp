@@ -24,8 +24,7 @@ Result<RgbImage> ComposeFigureStrip(const std::vector<RgbImage>& panels,
   const int cols = config.columns == 0 ? n : std::min(config.columns, n);
   const int rows = (n + cols - 1) / cols;
   const int g = config.gap_px;
-  RgbImage strip(cols * cell_w + (cols + 1) * g, rows * cell_h + (rows + 1) * g,
-                 config.background);
+  RgbImage strip(cols * cell_w + (cols + 1) * g, rows * cell_h + (rows + 1) * g, config.background);
   for (int k = 0; k < n; ++k) {
     const RgbImage& p = panels[static_cast<std::size_t>(k)];
     const int x0 = g + (k % cols) * (cell_w + g) + (cell_w - p.width) / 2;

@@ -16,8 +16,8 @@
 namespace bipednav::sim::render {
 
 struct FigureStripConfig {
-  int columns = 0;                                        // panels per row, 0 = one row
-  int gap_px = 8;                                         // px between and around panels, >= 0
+  int columns = 0;                                           // panels per row, 0 = one row
+  int gap_px = 8;                                            // px between and around panels, >= 0
   std::array<std::uint8_t, 3> background = {255, 255, 255};  // gap colour (white)
 };
 

@@ -13,8 +13,8 @@ namespace bipednav::sim::render {
 /// Rendering-quality knobs. Defaults favour speed: OSMesa renders in software (llvmpipe), where
 /// multisampling and the shadow pass each cost a large share of the frame time.
 struct OffscreenQuality {
-  int multisamples = 0;              // MSAA samples of the offscreen FBO (m->vis.quality.offsamples)
-  bool shadows = false;              // shadow-map pass (mjRND_SHADOW); also sizes shadowsize
+  int multisamples = 0;  // MSAA samples of the offscreen FBO (m->vis.quality.offsamples)
+  bool shadows = false;  // shadow-map pass (mjRND_SHADOW); also sizes shadowsize
   double max_view_distance_m = 200.0;  // far clip plane is raised to at least this (m), so a
                                        // top-down camera over a large room is never clipped
 };

@@ -34,8 +34,7 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjMod
   Result<OsmesaContext> context = OsmesaContext::Create({config.width, config.height});
   if (!context.ok()) return MakeError(context.error());
 
-  std::unique_ptr<OffscreenRenderer> r(
-      new OffscreenRenderer(config, std::move(context).value()));
+  std::unique_ptr<OffscreenRenderer> r(new OffscreenRenderer(config, std::move(context).value()));
   r->model_ = mj_copyModel(nullptr, &model);
   if (r->model_ == nullptr) return MakeError("OffscreenRenderer: mj_copyModel failed");
   PrepareOffscreenModel(r->model_, config.width, config.height, config.quality);
@@ -85,8 +84,7 @@ Result<const RgbImage*> OffscreenRenderer::Render(const mjData& data, const mjvC
 
   mjvCamera cam = camera;
   mjv_updateScene(model_, scratch_, &option_, nullptr, &cam, mjCAT_ALL, &scene_);
-  last_stats_ =
-      AppendOverlay(overlay, config_.overlay_style, &scene_, config_.max_overlay_geoms);
+  last_stats_ = AppendOverlay(overlay, config_.overlay_style, &scene_, config_.max_overlay_geoms);
 
   const mjrRect viewport = {0, 0, config_.width, config_.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);

@@ -76,8 +76,8 @@ class OffscreenRenderer {
 
   RendererConfig config_;
   OsmesaContext context_;
-  mjModel* model_ = nullptr;    // private copy with adjusted visual settings
-  mjData* scratch_ = nullptr;   // private copy of the caller's data, refreshed every frame
+  mjModel* model_ = nullptr;   // private copy with adjusted visual settings
+  mjData* scratch_ = nullptr;  // private copy of the caller's data, refreshed every frame
   mjvScene scene_;
   mjrContext gl_;
   mjvOption option_;

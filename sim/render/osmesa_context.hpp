@@ -20,8 +20,8 @@
 namespace bipednav::sim::render {
 
 struct OsmesaContextConfig {
-  int width = 1280;   // px, > 0
-  int height = 720;   // px, > 0
+  int width = 1280;  // px, > 0
+  int height = 720;  // px, > 0
 };
 
 class OsmesaContext {
@@ -45,7 +45,7 @@ class OsmesaContext {
   OsmesaContext() = default;
   void Release();
 
-  void* context_ = nullptr;  // OSMesaContext, kept opaque so callers need no GL headers
+  void* context_ = nullptr;           // OSMesaContext, kept opaque so callers need no GL headers
   std::vector<std::uint8_t> buffer_;  // RGBA client buffer, width × height × 4
   int width_ = 0;
   int height_ = 0;

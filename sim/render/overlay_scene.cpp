@@ -64,6 +64,14 @@ class GeomSink {
 
 int RingSegments(const OverlayStyle& style) { return std::max(3, style.ring_segments); }
 
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
 }  // namespace
 
 std::vector<CellRun> MergeCellRuns(const CellLayer& layer) {
@@ -85,8 +93,9 @@ std::vector<CellRun> MergeCellRuns(const CellLayer& layer) {
       ++end;
     }
     CellRun run;
-    run.first_center = origin + layer.cell_size * Eigen::Vector2d(static_cast<double>(cells[k].second),
-                                                                  static_cast<double>(cells[k].first));
+    run.first_center =
+        origin + layer.cell_size * Eigen::Vector2d(static_cast<double>(cells[k].second),
+                                                   static_cast<double>(cells[k].first));
     run.length = static_cast<int>(end - k);
     runs.push_back(run);
     k = end;
@@ -94,11 +103,32 @@ std::vector<CellRun> MergeCellRuns(const CellLayer& layer) {
   return runs;
 }
 
+std::vector<Eigen::Vector2d> SimplifyPolyline(const std::vector<Eigen::Vector2d>& points,
+                                              double tolerance_m) {
+  if (points.size() <= 2 || !(tolerance_m > 0.0)) return points;
+  std::vector<Eigen::Vector2d> kept = {points.front()};
+  std::size_t anchor = 0;  // index of the last kept point
+  for (std::size_t next = 2; next < points.size(); ++next) {
+    // Can the segment anchor -> next replace every point strictly between them?
+    bool fits = true;
+    for (std::size_t k = anchor + 1; k < next && fits; ++k) {
+      fits = DistanceToSegment(points[k], points[anchor], points[next]) <= tolerance_m;
+    }
+    if (!fits) {
+      anchor = next - 1;
+      kept.push_back(points[anchor]);
+    }
+  }
+  kept.push_back(points.back());
+  return kept;
+}
+
 int CountOverlayGeoms(const OverlayScene& overlay, const OverlayStyle& style) {
   int n = static_cast<int>(overlay.arrows.size());
   for (const Circle& c : overlay.circles) n += c.filled ? 1 : RingSegments(style);
   for (const Polyline& p : overlay.polylines) {
-    n += std::max(0, static_cast<int>(p.points.size()) - 1);
+    const auto pts = SimplifyPolyline(p.points, style.polyline_tolerance_m);
+    for (std::size_t k = 1; k < pts.size(); ++k) n += (pts[k] - pts[k - 1]).norm() >= 1e-9;
   }
   for (const CellLayer& layer : overlay.cells) n += static_cast<int>(MergeCellRuns(layer).size());
   return n;
@@ -109,7 +139,8 @@ OverlayStats AppendOverlay(const OverlayScene& overlay, const OverlayStyle& styl
   GeomSink sink(scn, style, max_geoms);
   for (const Arrow& a : overlay.arrows) {
     const Eigen::Vector3d from(a.origin.x(), a.origin.y(), a.z);
-    const Eigen::Vector3d to = from + a.length * Eigen::Vector3d(std::cos(a.yaw), std::sin(a.yaw), 0.0);
+    const Eigen::Vector3d to =
+        from + a.length * Eigen::Vector3d(std::cos(a.yaw), std::sin(a.yaw), 0.0);
     sink.Segment(from, to, 0.5 * a.width, mjGEOM_ARROW, a.color);
   }
   for (const Circle& c : overlay.circles) {
@@ -128,10 +159,11 @@ OverlayStats AppendOverlay(const OverlayScene& overlay, const OverlayStyle& styl
     }
   }
   for (const Polyline& p : overlay.polylines) {
-    for (std::size_t k = 1; k < p.points.size(); ++k) {
-      sink.Segment(Eigen::Vector3d(p.points[k - 1].x(), p.points[k - 1].y(), p.z),
-                   Eigen::Vector3d(p.points[k].x(), p.points[k].y(), p.z), 0.5 * p.width,
-                   mjGEOM_CAPSULE, p.color);
+    const std::vector<Eigen::Vector2d> pts = SimplifyPolyline(p.points, style.polyline_tolerance_m);
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      sink.Segment(Eigen::Vector3d(pts[k - 1].x(), pts[k - 1].y(), p.z),
+                   Eigen::Vector3d(pts[k].x(), pts[k].y(), p.z), 0.5 * p.width, mjGEOM_CAPSULE,
+                   p.color);
     }
   }
   for (const CellLayer& layer : overlay.cells) {

@@ -84,7 +84,11 @@ struct OverlayScene {
 /// Look of overlay geoms. Emission makes the colours read as flat paint under the scene lights.
 struct OverlayStyle {
   float emission = 0.7F;
-  int ring_segments = 32;  // capsules per ring (Circle with filled == false), >= 3
+  int ring_segments = 24;  // capsules per ring (Circle with filled == false), >= 3
+  // Polyline points closer than this (m) to the straight line through their kept neighbours are
+  // dropped before drawing: grid paths (D* waypoints) are mostly collinear, and every geom costs
+  // render time under software GL. 0 keeps every point.
+  double polyline_tolerance_m = 0.005;
 };
 
 struct OverlayStats {
@@ -108,5 +112,11 @@ struct CellRun {
   int length = 1;
 };
 std::vector<CellRun> MergeCellRuns(const CellLayer& layer);
+
+/// The points of `points` kept for drawing with the given tolerance (m): the first and last are
+/// always kept; an interior point is dropped when every point since the last kept one lies within
+/// `tolerance_m` of the segment from that kept point to the next candidate. Exposed for tests.
+std::vector<Eigen::Vector2d> SimplifyPolyline(const std::vector<Eigen::Vector2d>& points,
+                                              double tolerance_m);
 
 }  // namespace bipednav::sim::render

@@ -77,8 +77,8 @@ Result<bool> WritePng(const std::string& path, const RgbImage& image) {
   }
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
-        image.data.data() + static_cast<std::size_t>(y) * image.width * 3);
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(image.data.data() + static_cast<std::size_t>(y) * image.width * 3);
   }
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) return MakeError("WritePng: cannot open " + path + " for writing");

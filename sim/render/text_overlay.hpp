@@ -24,7 +24,7 @@ struct TextOverlay {
 /// The standard status box of the video: sim time (s), navigator state, commanded velocity
 /// (vx in m/s, wz in rad/s), e.g. {"Time", "12.30 s"}, {"State", "FOLLOWING"},
 /// {"Cmd", "vx 0.30 m/s  wz -0.10 rad/s"}.
-TextOverlay MakeStatusText(double sim_time_s, const std::string& navigator_state,
-                           double cmd_vx_mps, double cmd_wz_radps);
+TextOverlay MakeStatusText(double sim_time_s, const std::string& navigator_state, double cmd_vx_mps,
+                           double cmd_wz_radps);
 
 }  // namespace bipednav::sim::render

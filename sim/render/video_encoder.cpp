@@ -185,9 +185,9 @@ Result<bool> VideoEncoder::PushFrame(const std::uint8_t* rgb, int width, int hei
   if (rgb == nullptr || width <= 0 || height <= 0) {
     return MakeError("VideoEncoder: empty frame");
   }
-  s.sws = sws_getCachedContext(s.sws, width, height, AV_PIX_FMT_RGB24, s.config.width,
-                               s.config.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
-                               nullptr, nullptr);
+  s.sws =
+      sws_getCachedContext(s.sws, width, height, AV_PIX_FMT_RGB24, s.config.width, s.config.height,
+                           AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (s.sws == nullptr) return MakeError("VideoEncoder: swscale cannot convert this frame");
   const int rc = av_frame_make_writable(s.frame);
   if (rc < 0) return Fail("av_frame_make_writable", rc);

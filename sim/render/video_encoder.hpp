@@ -28,17 +28,17 @@
 namespace bipednav::sim::render {
 
 struct VideoEncoderConfig {
-  std::string path;                  // output file (.mp4), required
-  int width = 1280;                  // px, even, > 0 (YUV420P)
-  int height = 720;                  // px, even, > 0
-  int fps = 30;                      // frames per second of video, > 0
-  std::string codec = "h264";        // "h264" (libx264, MPEG-4 fallback) or "mpeg4"
-  std::string preset = "veryfast";   // x264 preset (ultrafast … veryslow)
-  int crf = 23;                      // x264 constant rate factor, 0…51 (lower = better)
-  bool low_latency = true;           // x264 tune=zerolatency: no lookahead, packets at once
-  int keyframe_interval = 0;         // frames per keyframe = per MP4 fragment; 0 → fps (1 s)
+  std::string path;                       // output file (.mp4), required
+  int width = 1280;                       // px, even, > 0 (YUV420P)
+  int height = 720;                       // px, even, > 0
+  int fps = 30;                           // frames per second of video, > 0
+  std::string codec = "h264";             // "h264" (libx264, MPEG-4 fallback) or "mpeg4"
+  std::string preset = "veryfast";        // x264 preset (ultrafast … veryslow)
+  int crf = 23;                           // x264 constant rate factor, 0…51 (lower = better)
+  bool low_latency = true;                // x264 tune=zerolatency: no lookahead, packets at once
+  int keyframe_interval = 0;              // frames per keyframe = per MP4 fragment; 0 → fps (1 s)
   std::int64_t mpeg4_bit_rate = 8000000;  // bit/s, MPEG-4 part 2 only
-  int threads = 0;                   // encoder threads, 0 = libavcodec's choice
+  int threads = 0;                        // encoder threads, 0 = libavcodec's choice
 };
 
 class VideoEncoder {

@@ -33,17 +33,17 @@ namespace bipednav::sim::render {
 enum class CameraMode { kChase, kTopDown };
 
 struct VideoRecorderConfig {
-  std::string path;          // output .mp4, required
-  int width = 1280;          // px, even
-  int height = 720;          // px, even
-  int fps = 30;              // frames per second of SIM time
+  std::string path;  // output .mp4, required
+  int width = 1280;  // px, even
+  int height = 720;  // px, even
+  int fps = 30;      // frames per second of SIM time
   CameraMode camera = CameraMode::kChase;
-  ChaseCameraConfig chase;   // kChase: follows `target_body` or the pose given to Capture()
-  std::string target_body;   // body name to follow; empty: use Capture()'s target argument
+  ChaseCameraConfig chase;         // kChase: follows `target_body` or the pose given to Capture()
+  std::string target_body;         // body name to follow; empty: use Capture()'s target argument
   WorldBounds top_down_bounds;     // kTopDown: world rectangle to frame
   double top_down_margin_m = 0.3;  // kTopDown: margin around the bounds
-  RendererConfig render;     // width/height are taken from above
-  VideoEncoderConfig encoder;  // path/width/height/fps are taken from above
+  RendererConfig render;           // width/height are taken from above
+  VideoEncoderConfig encoder;      // path/width/height/fps are taken from above
 };
 
 class VideoRecorder {

@@ -35,9 +35,7 @@ bool IsRed(Rgb c) { return c.r > 100 && c.r > 2 * c.g + 20 && c.r > 2 * c.b + 20
 bool IsGreen(Rgb c) { return c.g > 100 && c.g > 2 * c.r + 20 && c.g > 2 * c.b + 20; }
 bool IsBlue(Rgb c) { return c.b > 100 && c.b > 2 * c.r + 20 && c.b > 2 * c.g + 20; }
 bool IsMagenta(Rgb c) { return c.r > 100 && c.b > 100 && c.g * 2 + 20 < std::min(c.r, c.b); }
-bool IsGrey(Rgb c) {
-  return std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12 && c.r > 30;
-}
+bool IsGrey(Rgb c) { return std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12 && c.r > 30; }
 
 class RenderOffscreenTest : public ::testing::Test {
  protected:
@@ -205,9 +203,9 @@ TEST_F(RenderOffscreenTest, RenderingNeverChangesTheSimulation) {
   data_->qvel[0] = 0.3;  // a non-trivial state
   mj_forward(model_.get(), data_.get());
   const int offwidth = model_->vis.global.offwidth;
-  std::vector<unsigned char> buffer(static_cast<const unsigned char*>(data_->buffer),
-                                    static_cast<const unsigned char*>(data_->buffer) +
-                                        data_->nbuffer);
+  std::vector<unsigned char> buffer(
+      static_cast<const unsigned char*>(data_->buffer),
+      static_cast<const unsigned char*>(data_->buffer) + data_->nbuffer);
   const double time = data_->time;
   OverlayScene overlay;
   overlay.arrows.push_back(Arrow{});
@@ -253,8 +251,8 @@ TEST_F(RenderOffscreenTest, FramesLargerThanTheModelDefaultBufferWork) {
 
 TEST_F(RenderOffscreenTest, RejectsDataOfAnotherModelAndBadConfig) {
   std::string error;
-  ModelPtr other = LoadMjcf("<mujoco><worldbody><geom type='sphere' size='1'/></worldbody></mujoco>",
-                            &error);
+  ModelPtr other =
+      LoadMjcf("<mujoco><worldbody><geom type='sphere' size='1'/></worldbody></mujoco>", &error);
   ASSERT_TRUE(other) << error;
   DataPtr other_data(mj_makeData(other.get()));
   EXPECT_FALSE(renderer_->Render(*other_data, ObliqueView()).ok());

@@ -46,7 +46,8 @@ TEST(RenderOverlaySceneTest, CellRunsCoverExactlyTheInputCells) {
     for (int k = 0; k < run.length; ++k) {
       const Eigen::Vector2d c = run.first_center + Eigen::Vector2d(k * layer.cell_size, 0.0);
       const Eigen::Vector2d idx = (c - origin) / layer.cell_size;
-      covered.emplace(static_cast<int>(std::lround(idx.x())), static_cast<int>(std::lround(idx.y())));
+      covered.emplace(static_cast<int>(std::lround(idx.x())),
+                      static_cast<int>(std::lround(idx.y())));
       ++cells_in_runs;
     }
   }
@@ -136,7 +137,7 @@ TEST(RenderOverlaySceneTest, CapKeepsMarkersFirstAndNeverOverflows) {
   OverlayScene overlay;
   overlay.arrows.resize(2);
   Polyline p;
-  for (int k = 0; k < 20; ++k) p.points.emplace_back(0.1 * k, 0.0);
+  for (int k = 0; k < 20; ++k) p.points.emplace_back(0.1 * k, 0.1 * (k % 2));  // zigzag
   overlay.polylines.push_back(p);
   OverlayStats stats = AppendOverlay(overlay, OverlayStyle{}, &buf.scene);
   EXPECT_EQ(buf.scene.ngeom, 10);
@@ -149,6 +150,43 @@ TEST(RenderOverlaySceneTest, CapKeepsMarkersFirstAndNeverOverflows) {
   stats = AppendOverlay(overlay, OverlayStyle{}, &roomy.scene, 3);
   EXPECT_EQ(stats.geoms_added, 3);
   EXPECT_EQ(roomy.scene.ngeom, 3);
+}
+
+double DistanceToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& line) {
+  double best = (p - line.front()).norm();
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    // Brute force: sample the segment finely.
+    for (int s = 0; s <= 1000; ++s) {
+      const Eigen::Vector2d q = line[k - 1] + (s / 1000.0) * (line[k] - line[k - 1]);
+      best = std::min(best, (p - q).norm());
+    }
+  }
+  return best;
+}
+
+TEST(RenderOverlaySceneTest, SimplifiedPolylineStaysWithinTolerance) {
+  // A grid path (D*-like): straight runs between corners collapse to the corners.
+  std::vector<Eigen::Vector2d> grid;
+  for (int k = 0; k <= 10; ++k) grid.emplace_back(0.1 * k, 0.0);
+  for (int k = 1; k <= 10; ++k) grid.emplace_back(1.0, 0.1 * k);
+  for (int k = 1; k <= 5; ++k) grid.emplace_back(1.0 + 0.1 * k, 1.0 + 0.1 * k);
+  const auto corners = SimplifyPolyline(grid, 0.005);
+  ASSERT_EQ(corners.size(), 4U);
+  EXPECT_TRUE(corners[1].isApprox(Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_TRUE(corners[2].isApprox(Eigen::Vector2d(1.0, 1.0)));
+  // A noisy random walk: every input point is within tolerance of the simplified line.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<Eigen::Vector2d> walk;
+  for (int k = 0; k < 200; ++k)
+    walk.emplace_back(0.02 * k + noise(rng), 0.3 * std::sin(0.05 * k) + noise(rng));
+  const double tol = 0.02;
+  const auto simple = SimplifyPolyline(walk, tol);
+  EXPECT_LT(simple.size(), walk.size());
+  EXPECT_TRUE(simple.front().isApprox(walk.front()));
+  EXPECT_TRUE(simple.back().isApprox(walk.back()));
+  for (const auto& p : walk) EXPECT_LE(DistanceToPolyline(p, simple), tol + 1e-3);
+  EXPECT_EQ(SimplifyPolyline(walk, 0.0).size(), walk.size());
 }
 
 TEST(RenderOverlaySceneTest, DegenerateInputsAddNothing) {

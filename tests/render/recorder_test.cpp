@@ -84,8 +84,8 @@ TEST(RenderVideoRecorderTest, FrameCountFollowsSimTimeAndSimulationIsUnchanged) 
   }
   const int nq = recorded.model->nq;
   EXPECT_EQ(0, std::memcmp(recorded.data->qpos, plain.data->qpos, sizeof(mjtNum) * nq));
-  EXPECT_EQ(0, std::memcmp(recorded.data->qvel, plain.data->qvel,
-                           sizeof(mjtNum) * recorded.model->nv));
+  EXPECT_EQ(
+      0, std::memcmp(recorded.data->qvel, plain.data->qvel, sizeof(mjtNum) * recorded.model->nv));
   const auto probe = testing::ProbeVideo(path);
   ASSERT_TRUE(probe.opened) << probe.error;
   EXPECT_EQ(probe.frames, 31);

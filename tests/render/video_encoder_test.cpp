@@ -26,9 +26,10 @@ std::string TempPath(const std::string& name) {
 // Frame k: a solid colour that changes every 10 frames (red, green, blue).
 RgbImage ColourFrame(int k, int w = 320, int h = 240) {
   const int phase = (k / 10) % 3;
-  return RgbImage(w, h, {static_cast<std::uint8_t>(phase == 0 ? 200 : 30),
-                         static_cast<std::uint8_t>(phase == 1 ? 200 : 30),
-                         static_cast<std::uint8_t>(phase == 2 ? 200 : 30)});
+  return RgbImage(w, h,
+                  {static_cast<std::uint8_t>(phase == 0 ? 200 : 30),
+                   static_cast<std::uint8_t>(phase == 1 ? 200 : 30),
+                   static_cast<std::uint8_t>(phase == 2 ? 200 : 30)});
 }
 
 VideoEncoderConfig SmallConfig(const std::string& path) {

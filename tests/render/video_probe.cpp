@@ -11,9 +11,9 @@ namespace {
 
 void CenterPixel(AVFrame* f, VideoProbe* out) {
   // Convert the whole frame to RGB24 and take the centre pixel.
-  SwsContext* sws = sws_getContext(f->width, f->height, static_cast<AVPixelFormat>(f->format),
-                                   f->width, f->height, AV_PIX_FMT_RGB24, SWS_POINT, nullptr,
-                                   nullptr, nullptr);
+  SwsContext* sws =
+      sws_getContext(f->width, f->height, static_cast<AVPixelFormat>(f->format), f->width,
+                     f->height, AV_PIX_FMT_RGB24, SWS_POINT, nullptr, nullptr, nullptr);
   if (sws == nullptr) return;
   std::vector<uint8_t> rgb(static_cast<std::size_t>(f->width) * f->height * 3);
   uint8_t* dst[1] = {rgb.data()};

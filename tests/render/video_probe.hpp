@@ -11,10 +11,10 @@ namespace bipednav::sim::render::testing {
 struct VideoProbe {
   bool opened = false;
   std::string error;
-  std::string codec;   // decoder name
+  std::string codec;  // decoder name
   int width = 0;
   int height = 0;
-  int frames = 0;      // frames decoded
+  int frames = 0;                              // frames decoded
   std::vector<std::array<int, 3>> center_rgb;  // centre pixel of every decoded frame (RGB)
 };
 
