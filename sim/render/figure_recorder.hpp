@@ -51,6 +51,7 @@ class FigureRecorder {
                       const TextOverlay& text = {});
 
   int panels() const { return static_cast<int>(panels_.size()); }
+  OffscreenRenderer& renderer() { return *renderer_; }
 
  private:
   FigureRecorder(const FigureRecorderConfig& config, SnapshotSchedule schedule)

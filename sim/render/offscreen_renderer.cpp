@@ -73,6 +73,16 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (model_ != nullptr) mj_deleteModel(model_);
 }
 
+Result<bool> OffscreenRenderer::SyncModel(const mjModel& model) {
+  if (model.nbuffer != model_->nbuffer || model.ngeom != model_->ngeom ||
+      model.nbody != model_->nbody) {
+    return MakeError("OffscreenRenderer: SyncModel needs a model of the same sizes");
+  }
+  mj_copyModel(model_, &model);
+  PrepareOffscreenModel(model_, config_.width, config_.height, config_.quality);
+  return true;
+}
+
 Result<const RgbImage*> OffscreenRenderer::Render(const mjData& data, const mjvCamera& camera,
                                                   const OverlayScene& overlay,
                                                   const TextOverlay& text) {

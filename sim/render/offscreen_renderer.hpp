@@ -15,6 +15,8 @@
 // Speed (software rendering): shadows, reflections, skybox and multisampling are off by default;
 // each costs a large share of the frame time under llvmpipe. Turn them on in RendererConfig.
 //
+// Threading: all calls on one thread (OSMesa contexts are bound per thread); several renderers may
+// share that thread (each makes its own context current before drawing).
 // Not copyable or movable (MuJoCo and GL objects hold pointers into it): held by unique_ptr.
 #pragma once
 
@@ -60,6 +62,12 @@ class OffscreenRenderer {
                                  const OverlayScene& overlay = {}, const TextOverlay& text = {}) {
     return Render(data, view.ToMjvCamera(), overlay, text);
   }
+
+  /// Re-copies `model` into the renderer's private copy, for simulations that change model fields
+  /// that affect appearance at run time (geom_rgba, geom_pos, geom_size, body_pos, …). Static
+  /// worlds never need it. Meshes and textures uploaded at Create() are not re-uploaded. Errors
+  /// if `model` has other sizes than the one given to Create().
+  Result<bool> SyncModel(const mjModel& model);
 
   int width() const { return config_.width; }
   int height() const { return config_.height; }

@@ -215,6 +215,23 @@ TEST_F(RenderOffscreenTest, RenderingNeverChangesTheSimulation) {
   EXPECT_EQ(offwidth, model_->vis.global.offwidth);
 }
 
+TEST_F(RenderOffscreenTest, SyncModelPicksUpAppearanceChanges) {
+  const CameraView v = ObliqueView();
+  const auto box = ProjectFor(v, {0.0, 0.0, 0.3});
+  ASSERT_TRUE(box);
+  const int geom = mj_name2id(model_.get(), mjOBJ_GEOM, "box");
+  ASSERT_GE(geom, 0);
+  model_->geom_rgba[4 * geom + 0] = 0.0F;  // the simulation recolours the box green
+  model_->geom_rgba[4 * geom + 1] = 1.0F;
+  EXPECT_TRUE(IsRed(PixelAt(RenderOk(v), *box)));  // the renderer's copy is unchanged
+  ASSERT_TRUE(renderer_->SyncModel(*model_).ok());
+  EXPECT_TRUE(IsGreen(PixelAt(RenderOk(v), *box)));
+  std::string error;
+  ModelPtr other = LoadMjcf("<mujoco><worldbody/></mujoco>", &error);
+  ASSERT_TRUE(other) << error;
+  EXPECT_FALSE(renderer_->SyncModel(*other).ok());
+}
+
 TEST_F(RenderOffscreenTest, TextOverlayDrawsInTheTopLeftCorner) {
   const RgbImage plain = RenderOk(ObliqueView());
   const RgbImage& text = RenderOk(ObliqueView(), {}, MakeStatusText(12.3, "FOLLOWING", 0.3, -0.1));
