@@ -1,5 +1,6 @@
 // Frames per second of headless render + encode (issue #8) on a moderate scene: a 12 m × 10 m
-// floor, four walls, 20 primitives and a capsule "robot", with a typical navigation overlay.
+// floor, four walls, 20 primitives and the Digit model (models/digit.xml, 30 primitive geoms; a
+// capsule stand-in if it is missing), with a typical navigation overlay.
 //
 // Cases (fps counter = frames per wall-clock second):
 //   BM_Render/W/H             render + read-back only (fast settings: no shadows/MSAA/reflections)
@@ -14,8 +15,11 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -27,9 +31,12 @@
 namespace bipednav::sim::render {
 namespace {
 
-std::string SceneXml() {
+// With `include_digit`, the project's Digit model (models/digit.xml, copied next to the scene
+// file) stands in the middle; otherwise a capsule stand-in.
+std::string SceneXml(bool include_digit) {
   std::ostringstream x;
-  x << "<mujoco model='bench'><visual><headlight ambient='0.3 0.3 0.3'/></visual>\n"
+  x << "<mujoco model='bench'>" << (include_digit ? "<include file='digit.xml'/>" : "")
+    << "<visual><headlight ambient='0.3 0.3 0.3'/></visual>\n"
     << "<asset><texture name='grid' type='2d' builtin='checker' width='256' height='256' "
        "rgb1='0.8 0.8 0.8' rgb2='0.6 0.6 0.6'/><material name='floor' texture='grid' "
        "texrepeat='12 10'/></asset>\n<worldbody>\n"
@@ -53,27 +60,43 @@ std::string SceneXml() {
         << "rgba='0.3 0.7 0.3 1'/>\n";
     }
   }
-  x << "<body name='robot' pos='0 0 1.0'><freejoint/>"
-    << "<geom type='box' size='0.15 0.2 0.25' rgba='0.3 0.3 0.3 1'/>"
-    << "<geom type='capsule' fromto='0 0.09 -0.2 0 0.09 -0.95' size='0.05'/>"
-    << "<geom type='capsule' fromto='0 -0.09 -0.2 0 -0.09 -0.95' size='0.05'/></body>\n"
-    << "</worldbody></mujoco>";
+  if (!include_digit) {
+    x << "<body name='robot' pos='0 0 1.0'><freejoint/>"
+      << "<geom type='box' size='0.15 0.2 0.25' rgba='0.3 0.3 0.3 1'/>"
+      << "<geom type='capsule' fromto='0 0.09 -0.2 0 0.09 -0.95' size='0.05'/>"
+      << "<geom type='capsule' fromto='0 -0.09 -0.2 0 -0.09 -0.95' size='0.05'/></body>\n";
+  }
+  x << "</worldbody></mujoco>";
   return x.str();
 }
 
 struct World {
   mjModel* model = nullptr;
   mjData* data = nullptr;
+  bool has_digit = false;
   World() {
-    const std::string xml = SceneXml();
-    mjVFS vfs;
-    mj_defaultVFS(&vfs);
-    mj_makeEmptyFileVFS(&vfs, "bench.xml", static_cast<int>(xml.size()));
-    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "bench.xml")], xml.data(), xml.size());
+    namespace fs = std::filesystem;
+    const fs::path dir =
+        fs::temp_directory_path() / ("bipednav_render_bench_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path digit = fs::path(BIPEDNAV_SOURCE_DIR) / "models" / "digit.xml";
+    std::error_code ec;
+    has_digit = fs::exists(digit) &&
+                fs::copy_file(digit, dir / "digit.xml", fs::copy_options::overwrite_existing, ec);
+    const fs::path scene = dir / "scene.xml";
+    std::ofstream(scene) << SceneXml(has_digit);
     char err[1000] = {0};
-    model = mj_loadXML("bench.xml", &vfs, err, sizeof(err));
-    mj_deleteVFS(&vfs);
-    if (model == nullptr) std::abort();
+    model = mj_loadXML(scene.c_str(), nullptr, err, sizeof(err));
+    if (model == nullptr && has_digit) {  // Digit model not loadable: fall back to the stand-in
+      has_digit = false;
+      std::ofstream(scene) << SceneXml(false);
+      model = mj_loadXML(scene.c_str(), nullptr, err, sizeof(err));
+    }
+    fs::remove_all(dir, ec);
+    if (model == nullptr) {
+      std::fprintf(stderr, "bench scene: %s\n", err);
+      std::abort();
+    }
     data = mj_makeData(model);
     mj_forward(model, data);
   }
@@ -196,6 +219,8 @@ void BM_RenderEncode(benchmark::State& state) {
   }
   e->Close();
   state.counters["overlay_geoms"] = r->last_overlay_stats().geoms_added;
+  state.counters["model_geoms"] = TheWorld().model->ngeom;
+  state.counters["digit"] = TheWorld().has_digit ? 1 : 0;
   SetFps(state);
   if (const char* png = std::getenv("BIPEDNAV_RENDER_BENCH_PNG")) {
     WritePng(png + std::string("_") + std::to_string(w) + ".png",
