@@ -108,6 +108,75 @@ TEST(DStarLiteCasesTest, NoCornerCuttingBetweenLethalCells) {
   EXPECT_EQ(p.ComputePlan().status, PlanStatus::kNoPath);
 }
 
+TEST(DStarLiteCasesTest, DiagonalNeedsBothSideCellsFree) {
+  // S at (0,0), G at (1,1). One side cell lethal: the diagonal is refused (no corner cutting, a
+  // stricter rule than "between two lethal cells"), the path goes around through the free side.
+  for (bool one_side : {false, true}) {
+    DStarLite p = MakePlanner(0.5, 0.0);
+    CostGrid m = FreeGrid(2, 2);
+    if (one_side) m.At(Cell{1, 0}) = cost::kInscribed;
+    p.SetMap(m);
+    p.SetStart(Cx(m, 0), Cy(m, 0));
+    p.SetGoal(Cx(m, 1), Cy(m, 1));
+    const PlanResult r = p.ComputePlan();
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.cells.size(), one_side ? 3u : 2u);
+    EXPECT_NEAR(r.cost, one_side ? 0.2 : 0.1 * std::sqrt(2.0), 1e-9);
+  }
+}
+
+TEST(DStarLiteCasesTest, GoalTurningLethalIsSnappedAndSearchRestarts) {
+  CostGrid m = FreeGrid(30, 30);
+  DStarLite p = MakePlanner(0.5);
+  p.SetMap(m);
+  p.SetStart(Cx(m, 2), Cy(m, 2));
+  p.SetGoal(Cx(m, 20), Cy(m, 20));
+  ASSERT_TRUE(p.ComputePlan().ok());
+  m.At(Cell{20, 20}) = cost::kLethal;
+  MapChange change;
+  change.changed_cells = {Cell{20, 20}};
+  p.ApplyMapChange(m, change);
+  const PlanResult r = p.ComputePlan();
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.goal_snapped);
+  EXPECT_TRUE(r.stats.search_restarted);
+  EXPECT_NE(r.goal_cell, (Cell{20, 20}));
+  EXPECT_EQ(std::abs(r.goal_cell.i - 20) + std::abs(r.goal_cell.j - 20), 1);  // a 4-neighbour
+  const RefCostModel ref;
+  EXPECT_NEAR(r.cost, DijkstraCost(m, ref, r.start_cell, r.goal_cell), 1e-9);
+}
+
+TEST(DStarLiteCasesTest, ChangesBeforeTheFirstSearchAndUnknownCells) {
+  CostGrid m = FreeGrid(20, 20, 0.1);
+  DStarLite p = MakePlanner(0.5, 1.0);
+  p.SetMap(m);
+  // A wall of unknown cells (free by default) and a change applied before any goal exists.
+  for (int j = 0; j < 19; ++j) m.At(Cell{10, j}) = cost::kNoInformation;
+  MapChange change;
+  for (int j = 0; j < 19; ++j) change.changed_cells.push_back(Cell{10, j});
+  p.ApplyMapChange(m, change);
+  p.SetStart(Cx(m, 2), Cy(m, 5));
+  p.SetGoal(Cx(m, 18), Cy(m, 5));
+  const PlanResult free_unknown = p.ComputePlan();
+  ASSERT_TRUE(free_unknown.ok());
+  EXPECT_NEAR(free_unknown.cost, 1.6, 1e-9);  // straight through the unknown cells
+  DStarLiteConfig cfg;
+  cfg.cost.unknown_is_free = false;
+  cfg.cost.cost_travel_multiplier = 1.0;
+  auto strict = DStarLite::Create(cfg);
+  ASSERT_TRUE(strict.ok());
+  strict->SetMap(m);
+  strict->SetStart(Cx(m, 2), Cy(m, 5));
+  strict->SetGoal(Cx(m, 18), Cy(m, 5));
+  const PlanResult around = strict->ComputePlan();
+  ASSERT_TRUE(around.ok());
+  EXPECT_EQ(m.At(Cell{10, 19}), cost::kFree);
+  bool through_gap = false;
+  for (const Cell& c : around.cells) through_gap = through_gap || c == Cell{10, 19};
+  EXPECT_TRUE(through_gap);
+  EXPECT_NEAR(around.cost, DijkstraCost(m, RefCostModel{253, false, 1.0}, around.start_cell, around.goal_cell), 1e-9);
+}
+
 TEST(DStarLiteCasesTest, InflationCostKeepsPathAwayWhenItCan) {
   // A band of inflated cells on the straight line; with weight > 0 the path detours around it.
   CostGrid m = FreeGrid(30, 30);

@@ -46,12 +46,30 @@ DStarLite::DStarLite(const DStarLiteConfig& config, const TraversalCostModel& mo
 void DStarLite::SetMap(const CostGrid& map) {
   map_ = map;
   have_map_ = true;
-  h_side_ = QuantizeCost(map_.geometry.resolution);
-  h_diag_ = QuantizeCost(map_.geometry.resolution * kSqrt2);
-  stamp_.assign(map_.geometry.size(), 0);
-  stamp_counter_ = 0;
+  RebuildPaddedFactors();
   pending_restart_ = true;
   path_dirty_ = true;
+}
+
+void DStarLite::RebuildPaddedFactors() {
+  const GridGeometry& geo = map_.geometry;
+  h_side_ = QuantizeCost(geo.resolution);
+  h_diag_ = QuantizeCost(geo.resolution * kSqrt2);
+  pw_ = geo.width + 2;
+  const std::size_t n = static_cast<std::size_t>(pw_) * static_cast<std::size_t>(geo.height + 2);
+  f_.assign(n, kInfCost);
+  for (int j = 0; j < geo.height; ++j) {
+    for (int i = 0; i < geo.width; ++i) f_[Vertex(Cell{i, j})] = model_.Factor(map_.At(Cell{i, j}));
+  }
+  for (int d = 0; d < 8; ++d) {
+    off_[d] = static_cast<std::uint32_t>(kNeighbourDj[d] * pw_ + kNeighbourDi[d]);
+    side_a_[d] = static_cast<std::uint32_t>(kNeighbourDi[d]);
+    side_b_[d] = static_cast<std::uint32_t>(kNeighbourDj[d] * pw_);
+    half_step_[d] = 0.5 * geo.resolution * (d < 4 ? 1.0 : kSqrt2);
+  }
+  stamp_.assign(n, 0);
+  stamp_counter_ = 0;
+  search_active_ = false;
 }
 
 void DStarLite::ApplyMapChange(const CostGrid& map_after, const MapChange& change) {
@@ -71,6 +89,7 @@ void DStarLite::ApplyMapChange(const CostGrid& map_after, const MapChange& chang
     const std::uint8_t now = map_after.At(c);
     if (map_.At(c) == now) continue;
     map_.At(c) = now;
+    f_[Vertex(c)] = model_.Factor(now);
     path_dirty_ = true;
     if (!search_active_) continue;
     // Every edge whose cost reads cell c (incident edges and the diagonals that pass by c as a
@@ -79,7 +98,7 @@ void DStarLite::ApplyMapChange(const CostGrid& map_after, const MapChange& chang
       for (int di = -1; di <= 1; ++di) {
         const Cell q{c.i + di, c.j + dj};
         if (!geo.Contains(q)) continue;
-        const std::uint32_t v = IndexOf(q);
+        const std::uint32_t v = Vertex(q);
         if (stamp_[v] == stamp_counter_) continue;
         stamp_[v] = stamp_counter_;
         affected.push_back(v);
@@ -87,10 +106,10 @@ void DStarLite::ApplyMapChange(const CostGrid& map_after, const MapChange& chang
     }
   }
   // All costs are updated first, then the rhs values that may depend on them.
-  const std::uint32_t goal = search_active_ ? IndexOf(s_goal_) : 0;
+  const std::uint32_t goal = search_active_ ? Vertex(s_goal_) : 0;
   for (std::uint32_t v : affected) {
     if (v != goal) rhs_[v] = MinSuccessorRhs(v);
-    UpdateVertex(v);
+    UpdateVertex(v, CellOfVertex(v));
   }
   pending_vertex_updates_ += affected.size();
 }
@@ -103,18 +122,18 @@ void DStarLite::SetGoal(double x, double y) {
 
 void DStarLite::SetStart(double x, double y) { start_xy_ = std::make_pair(x, y); }
 
-DStarKey DStarLite::CalculateKey(std::uint32_t v) const {
+DStarKey DStarLite::CalculateKey(std::uint32_t v, Cell c) const {
   const double m = std::min(g_[v], rhs_[v]);
-  return DStarKey{m + H(CellOfIndex(v), s_start_) + k_m_, m};
+  return DStarKey{m + H(c, s_start_) + k_m_, m};
 }
 
-void DStarLite::UpdateVertex(std::uint32_t v) {
+void DStarLite::UpdateVertex(std::uint32_t v, Cell c) {
   const bool queued = queue_.Contains(v);
   if (g_[v] != rhs_[v]) {
     if (queued) {
-      queue_.Update(v, CalculateKey(v));
+      queue_.Update(v, CalculateKey(v, c));
     } else {
-      queue_.Insert(v, CalculateKey(v));
+      queue_.Insert(v, CalculateKey(v, c));
     }
   } else if (queued) {
     queue_.Remove(v);
@@ -122,26 +141,23 @@ void DStarLite::UpdateVertex(std::uint32_t v) {
 }
 
 double DStarLite::MinSuccessorRhs(std::uint32_t v) const {
-  const Cell u = CellOfIndex(v);
   double best = kInfCost;
   for (int d = 0; d < 8; ++d) {
-    const double c = Edge(u, d);
-    if (c == kInfCost) continue;
-    best = std::min(best, c + g_[IndexOf(Cell{u.i + kNeighbourDi[d], u.j + kNeighbourDj[d]})]);
+    const double c = Edge(v, d);
+    if (c != kInfCost) best = std::min(best, c + g_[v + off_[d]]);
   }
   return best;
 }
 
 void DStarLite::InitializeSearch(Cell start, Cell goal) {
-  const std::size_t n = map_.geometry.size();
+  const std::size_t n = f_.size();
   g_.assign(n, kInfCost);
   rhs_.assign(n, kInfCost);
   queue_.Reset(n);
-  if (stamp_.size() != n) stamp_.assign(n, 0);
   k_m_ = 0.0;
   s_start_ = s_last_ = start;
   s_goal_ = goal;
-  const std::uint32_t gv = IndexOf(goal);
+  const std::uint32_t gv = Vertex(goal);
   rhs_[gv] = 0.0;
   queue_.Insert(gv, DStarKey{H(start, goal), 0.0});
   search_active_ = true;
@@ -150,44 +166,44 @@ void DStarLite::InitializeSearch(Cell start, Cell goal) {
 }
 
 void DStarLite::ComputeShortestPath(std::size_t* expansions) {
-  const std::uint32_t s = IndexOf(s_start_);
-  const std::uint32_t goal = IndexOf(s_goal_);
-  while (!queue_.Empty() && (queue_.TopKey() < CalculateKey(s) || rhs_[s] > g_[s])) {
+  const std::uint32_t s = Vertex(s_start_);
+  const std::uint32_t goal = Vertex(s_goal_);
+  while (!queue_.Empty() && (queue_.TopKey() < CalculateKey(s, s_start_) || rhs_[s] > g_[s])) {
     const std::uint32_t v = queue_.Top();
+    const Cell u = CellOfVertex(v);
     const DStarKey k_old = queue_.TopKey();
-    const DStarKey k_new = CalculateKey(v);
+    const DStarKey k_new = CalculateKey(v, u);
     if (k_old < k_new) {
       queue_.Update(v, k_new);
       continue;
     }
     ++*expansions;
-    const Cell u = CellOfIndex(v);
     if (g_[v] > rhs_[v]) {  // over-consistent: settle g
       g_[v] = rhs_[v];
       queue_.Remove(v);
       for (int d = 0; d < 8; ++d) {
-        const double c = Edge(u, d);  // = c(s', u) by symmetry
+        const double c = Edge(v, d);  // = c(s', u) by symmetry
         if (c == kInfCost) continue;
-        const std::uint32_t p = IndexOf(Cell{u.i + kNeighbourDi[d], u.j + kNeighbourDj[d]});
+        const std::uint32_t p = v + off_[d];
         if (p != goal && c + g_[v] < rhs_[p]) {
           rhs_[p] = c + g_[v];
-          UpdateVertex(p);
+          UpdateVertex(p, Cell{u.i + kNeighbourDi[d], u.j + kNeighbourDj[d]});
         }
       }
     } else {  // under-consistent: raise g to infinity and repair the dependants
       const double g_old = g_[v];
       g_[v] = kInfCost;
       for (int d = 0; d < 8; ++d) {
-        const double c = Edge(u, d);
+        const double c = Edge(v, d);
         if (c == kInfCost) continue;
-        const std::uint32_t p = IndexOf(Cell{u.i + kNeighbourDi[d], u.j + kNeighbourDj[d]});
+        const std::uint32_t p = v + off_[d];
         if (p != goal && rhs_[p] == c + g_old) {
           rhs_[p] = MinSuccessorRhs(p);
-          UpdateVertex(p);
+          UpdateVertex(p, Cell{u.i + kNeighbourDi[d], u.j + kNeighbourDj[d]});
         }
       }
       if (v != goal) rhs_[v] = MinSuccessorRhs(v);
-      UpdateVertex(v);
+      UpdateVertex(v, u);
     }
   }
 }
@@ -198,17 +214,18 @@ bool DStarLite::ExtractPath(PlanResult* out) const {
   out->waypoints.clear();
   out->cost = 0.0;
   out->length = 0.0;
-  Cell s = s_start_;
-  out->cells.push_back(s);
+  std::uint32_t v = Vertex(s_start_);
+  const std::uint32_t goal = Vertex(s_goal_);
+  out->cells.push_back(s_start_);
   const std::size_t max_steps = geo.size();
-  while (s != s_goal_) {
+  while (v != goal) {
     if (out->cells.size() > max_steps) return false;
     int best_d = -1;
     double best = kInfCost, best_c = kInfCost;
     for (int d = 0; d < 8; ++d) {
-      const double c = Edge(s, d);
+      const double c = Edge(v, d);
       if (c == kInfCost) continue;
-      const double total = c + g_[IndexOf(Cell{s.i + kNeighbourDi[d], s.j + kNeighbourDj[d]})];
+      const double total = c + g_[v + off_[d]];
       if (total < best) {
         best = total;
         best_c = c;
@@ -216,10 +233,10 @@ bool DStarLite::ExtractPath(PlanResult* out) const {
       }
     }
     if (best_d < 0) return false;
-    s = Cell{s.i + kNeighbourDi[best_d], s.j + kNeighbourDj[best_d]};
+    v += off_[best_d];
     out->cost += best_c;
-    out->length += geo.resolution * (best_d < 4 ? 1.0 : kSqrt2);
-    out->cells.push_back(s);
+    out->length += 2.0 * half_step_[best_d];
+    out->cells.push_back(CellOfVertex(v));
   }
   out->waypoints.reserve(out->cells.size());
   for (const Cell& c : out->cells) out->waypoints.emplace_back(geo.CellCenterX(c.i), geo.CellCenterY(c.j));
@@ -290,7 +307,7 @@ PlanResult DStarLite::ComputePlan() {
     r = last_;
     return finish(r.status);
   }
-  const bool reachable = rhs_[IndexOf(s_start_)] != kInfCost;
+  const bool reachable = rhs_[Vertex(s_start_)] != kInfCost;
   r.status = reachable && ExtractPath(&r) ? PlanStatus::kOk : PlanStatus::kNoPath;
   if (r.status != PlanStatus::kOk) {
     r.cells.clear();

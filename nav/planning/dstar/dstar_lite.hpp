@@ -14,6 +14,7 @@
 // Frame: the CostGrid's world frame; all positions in metres.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
@@ -57,15 +58,30 @@ class DStarLite {
  private:
   DStarLite(const DStarLiteConfig& config, const TraversalCostModel& model);
 
-  Cell CellOfIndex(std::uint32_t v) const { return map_.geometry.CellOf(v); }
-  std::uint32_t IndexOf(Cell c) const { return static_cast<std::uint32_t>(map_.geometry.Index(c)); }
-  double Edge(Cell u, int d) const { return model_.EdgeCost(map_.cells.data(), map_.geometry, u, d); }
+  // Vertices are indices into a copy of the map padded by one untraversable cell on every side
+  // (row-major, width pw_), so neighbour lookups need no bounds checks.
+  std::uint32_t Vertex(Cell c) const {
+    return static_cast<std::uint32_t>((c.j + 1) * pw_ + (c.i + 1));
+  }
+  Cell CellOfVertex(std::uint32_t v) const {
+    return Cell{static_cast<int>(v % static_cast<std::uint32_t>(pw_)) - 1,
+                static_cast<int>(v / static_cast<std::uint32_t>(pw_)) - 1};
+  }
+  /// c(v, v + neighbour d), traversal_cost.hpp; +inf if blocked.
+  double Edge(std::uint32_t v, int d) const {
+    const double fu = f_[v];
+    const double fw = f_[v + off_[d]];
+    if (fu == kInfCost || fw == kInfCost) return kInfCost;
+    if (d >= 4 && (f_[v + side_a_[d]] == kInfCost || f_[v + side_b_[d]] == kInfCost)) return kInfCost;
+    return StepCost(half_step_[d], fu, fw);
+  }
   double H(Cell a, Cell b) const {
     return TraversalCostModel::Octile(std::abs(a.i - b.i), std::abs(a.j - b.j), h_side_, h_diag_);
   }
-  DStarKey CalculateKey(std::uint32_t v) const;
-  void UpdateVertex(std::uint32_t v);
+  DStarKey CalculateKey(std::uint32_t v, Cell c) const;
+  void UpdateVertex(std::uint32_t v, Cell c);
   double MinSuccessorRhs(std::uint32_t v) const;
+  void RebuildPaddedFactors();
   void InitializeSearch(Cell start, Cell goal);
   void ComputeShortestPath(std::size_t* expansions);
   bool ExtractPath(PlanResult* out) const;
@@ -78,6 +94,12 @@ class DStarLite {
   CostGrid map_;
   bool have_map_ = false;
   double h_side_ = 0.0, h_diag_ = 0.0;  // quantized heuristic step costs for map_'s resolution
+  int pw_ = 0;                          // padded width = map width + 2
+  std::vector<double> f_;               // padded cell factors F(c), +inf on the border
+  std::array<std::uint32_t, 8> off_{};     // vertex offset of neighbour d (mod 2^32)
+  std::array<std::uint32_t, 8> side_a_{};  // diagonal d: offset of the side cell (u.i + di, u.j)
+  std::array<std::uint32_t, 8> side_b_{};  // diagonal d: offset of the side cell (u.i, u.j + dj)
+  std::array<double, 8> half_step_{};      // resolution * L(d) / 2
   std::optional<std::pair<double, double>> goal_xy_;
   std::optional<std::pair<double, double>> start_xy_;
 

@@ -35,8 +35,16 @@ constexpr double kInfCost = std::numeric_limits<double>::infinity();
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kCostQuantum = 1.0 / 68719476736.0;  // 2^-36 m
 
-/// Rounds a cost to a multiple of kCostQuantum (inf stays inf).
-inline double QuantizeCost(double c) { return std::nearbyint(c * 68719476736.0) * kCostQuantum; }
+/// Rounds a cost in [0, 2^15) m to the nearest multiple of kCostQuantum (inf stays inf). Adding
+/// and subtracting 1.5 * 2^52 rounds to an integer in the default rounding mode (no libm call).
+inline double QuantizeCost(double c) {
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+  const double t = c * 68719476736.0 + kRound;  // IEEE: not folded without -ffast-math
+  return (t - kRound) * kCostQuantum;
+}
+
+/// Edge cost from the two cell factors and half the step length (resolution * L / 2).
+inline double StepCost(double half_step, double fu, double fv) { return QuantizeCost(half_step * (fu + fv)); }
 
 /// The 8 neighbour offsets: 0..3 are the sides (+x, +y, -x, -y), 4..7 the diagonals.
 constexpr std::array<int, 8> kNeighbourDi = {1, 0, -1, 0, 1, -1, -1, 1};
@@ -75,11 +83,11 @@ class TraversalCostModel {
     const double fu = factor_[cells[g.Index(u)]];
     const double fv = factor_[cells[g.Index(v)]];
     if (fu == kInfCost || fv == kInfCost) return kInfCost;
-    if (d < 4) return QuantizeCost(g.resolution * 0.5 * (fu + fv));
+    if (d < 4) return StepCost(0.5 * g.resolution, fu, fv);
     if (!Traversable(cells[g.Index(Cell{v.i, u.j})]) || !Traversable(cells[g.Index(Cell{u.i, v.j})])) {
       return kInfCost;
     }
-    return QuantizeCost(g.resolution * kSqrt2 * 0.5 * (fu + fv));
+    return StepCost(0.5 * g.resolution * kSqrt2, fu, fv);
   }
 
   /// Octile distance between cells (metres, quantized steps; exact).
