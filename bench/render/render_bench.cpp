@@ -165,9 +165,15 @@ std::unique_ptr<OffscreenRenderer> MakeRenderer(int w, int h, int quality) {
   return std::move(r).value();
 }
 
+std::string VideoPath() {
+  return (std::filesystem::temp_directory_path() /
+          ("bipednav_render_bench_" + std::to_string(::getpid()) + ".mp4"))
+      .string();
+}
+
 std::unique_ptr<VideoEncoder> MakeEncoder(int w, int h) {
   VideoEncoderConfig c;
-  c.path = "/tmp/bipednav_render_bench_" + std::to_string(::getpid()) + ".mp4";
+  c.path = VideoPath();
   c.width = w;
   c.height = h;
   auto e = VideoEncoder::Create(c);
@@ -202,6 +208,7 @@ void BM_Encode(benchmark::State& state) {
     if (!e->PushFrame((frame++ / 15) % 2 == 0 ? frame_a : frame_b).ok()) std::abort();
   }
   e->Close();
+  std::filesystem::remove(VideoPath());
   SetFps(state);
 }
 
@@ -218,6 +225,7 @@ void BM_RenderEncode(benchmark::State& state) {
     if (!img.ok() || !e->PushFrame(**img).ok()) std::abort();
   }
   e->Close();
+  std::filesystem::remove(VideoPath());
   state.counters["overlay_geoms"] = r->last_overlay_stats().geoms_added;
   state.counters["model_geoms"] = TheWorld().model->ngeom;
   state.counters["digit"] = TheWorld().has_digit ? 1 : 0;

@@ -9,6 +9,7 @@ bipednav_library(NAME bipednav_sim_render
     text_overlay.cpp
     offscreen_renderer.cpp
     video_encoder.cpp
+    video_probe.cpp
     png_io.cpp
     figure_strip.cpp
     frame_clock.cpp

@@ -1,8 +1,7 @@
 # Render module suites (issue #8). OSMesa renders in software, so these need no display or GPU.
-add_library(bipednav_render_test_support STATIC test_scene.cpp video_probe.cpp)
+add_library(bipednav_render_test_support STATIC test_scene.cpp)
 _bipednav_common(bipednav_render_test_support)
-target_link_libraries(bipednav_render_test_support
-  PUBLIC bipednav_mujoco Eigen3::Eigen PRIVATE PkgConfig::LIBAV)
+target_link_libraries(bipednav_render_test_support PUBLIC bipednav_mujoco Eigen3::Eigen)
 
 bipednav_test(NAME bipednav_render_offscreen_test
   SOURCES offscreen_renderer_test.cpp

@@ -10,9 +10,9 @@
 
 #include "sim/render/figure_recorder.hpp"
 #include "sim/render/png_io.hpp"
+#include "sim/render/video_probe.hpp"
 #include "sim/render/video_recorder.hpp"
 #include "tests/render/test_scene.hpp"
-#include "tests/render/video_probe.hpp"
 
 namespace bipednav::sim::render {
 namespace {
@@ -86,8 +86,9 @@ TEST(RenderVideoRecorderTest, FrameCountFollowsSimTimeAndSimulationIsUnchanged) 
   EXPECT_EQ(0, std::memcmp(recorded.data->qpos, plain.data->qpos, sizeof(mjtNum) * nq));
   EXPECT_EQ(
       0, std::memcmp(recorded.data->qvel, plain.data->qvel, sizeof(mjtNum) * recorded.model->nv));
-  const auto probe = testing::ProbeVideo(path);
-  ASSERT_TRUE(probe.opened) << probe.error;
+  auto probed = ProbeVideo(path, true);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  const VideoInfo& probe = *probed;
   EXPECT_EQ(probe.frames, 31);
   EXPECT_EQ(probe.width, 320);
   EXPECT_EQ(probe.height, 240);
@@ -111,7 +112,10 @@ TEST(RenderVideoRecorderTest, CoarseStepsRepeatFramesToKeepVideoTimeEqualToSimTi
   }
   EXPECT_EQ(pushed, 31);
   ASSERT_TRUE((*rec)->Close().ok());
-  EXPECT_EQ(testing::ProbeVideo(path).frames, 31);
+  auto probed = ProbeVideo(path);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  EXPECT_EQ(probed->frames, 31);
+  EXPECT_NEAR(probed->fps, 30.0, 1e-6);
   std::filesystem::remove(path);
 }
 

@@ -10,12 +10,10 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "tests/render/video_probe.hpp"
+#include "sim/render/video_probe.hpp"
 
 namespace bipednav::sim::render {
 namespace {
-
-using testing::ProbeVideo;
 
 std::string TempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
@@ -42,7 +40,7 @@ VideoEncoderConfig SmallConfig(const std::string& path) {
   return c;
 }
 
-void ExpectColoursMatch(const testing::VideoProbe& probe) {
+void ExpectColoursMatch(const VideoInfo& probe) {
   for (int k = 0; k < probe.frames; ++k) {
     const auto want = ColourFrame(k).At(160, 120);
     for (int c = 0; c < 3; ++c) {
@@ -63,8 +61,9 @@ TEST(RenderVideoEncoderTest, EncodesH264ThatDecodesWithSizeAndFrameCount) {
   ASSERT_TRUE((*enc)->Close().ok());
   EXPECT_TRUE((*enc)->Close().ok());  // idempotent
   EXPECT_FALSE((*enc)->PushFrame(ColourFrame(0)).ok());
-  const auto probe = ProbeVideo(path);
-  ASSERT_TRUE(probe.opened) << probe.error;
+  auto probed = ProbeVideo(path, true);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  const VideoInfo& probe = *probed;
   EXPECT_EQ(probe.codec, "h264");
   EXPECT_EQ(probe.width, 320);
   EXPECT_EQ(probe.height, 240);
@@ -82,8 +81,9 @@ TEST(RenderVideoEncoderTest, Mpeg4FallbackDecodes) {
   EXPECT_EQ((*enc)->codec_name(), "mpeg4");
   for (int k = 0; k < 30; ++k) ASSERT_TRUE((*enc)->PushFrame(ColourFrame(k)).ok());
   ASSERT_TRUE((*enc)->Close().ok());
-  const auto probe = ProbeVideo(path);
-  ASSERT_TRUE(probe.opened) << probe.error;
+  auto probed = ProbeVideo(path, true);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  const VideoInfo& probe = *probed;
   EXPECT_EQ(probe.codec, "mpeg4");
   EXPECT_EQ(probe.frames, 30);
   ExpectColoursMatch(probe);
@@ -97,8 +97,9 @@ TEST(RenderVideoEncoderTest, DestroyedWithoutCloseStillDecodes) {
     ASSERT_TRUE(enc.ok()) << enc.error();
     for (int k = 0; k < 30; ++k) ASSERT_TRUE((*enc)->PushFrame(ColourFrame(k)).ok());
   }  // a failed run unwinding: no Close()
-  const auto probe = ProbeVideo(path);
-  ASSERT_TRUE(probe.opened) << probe.error;
+  auto probed = ProbeVideo(path, true);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  const VideoInfo& probe = *probed;
   EXPECT_EQ(probe.frames, 30);
   EXPECT_EQ(probe.width, 320);
   std::filesystem::remove(path);
@@ -122,8 +123,9 @@ TEST(RenderVideoEncoderTest, ProcessDeathKeepsCompletedFragments) {
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 0);
-  const auto probe = ProbeVideo(path);
-  ASSERT_TRUE(probe.opened) << probe.error;
+  auto probed = ProbeVideo(path, true);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  const VideoInfo& probe = *probed;
   EXPECT_EQ(probe.width, 320);
   EXPECT_GE(probe.frames, 30);  // fragments closed by the keyframes at 10, 20, 30, 40
   EXPECT_LE(probe.frames, 45);
@@ -137,11 +139,24 @@ TEST(RenderVideoEncoderTest, FramesOfAnotherSizeAreScaled) {
   ASSERT_TRUE(enc.ok()) << enc.error();
   for (int k = 0; k < 5; ++k) ASSERT_TRUE((*enc)->PushFrame(ColourFrame(k, 640, 480)).ok());
   ASSERT_TRUE((*enc)->Close().ok());
-  const auto probe = ProbeVideo(path);
+  auto probed = ProbeVideo(path, true);
+  ASSERT_TRUE(probed.ok()) << probed.error();
+  const VideoInfo& probe = *probed;
   EXPECT_EQ(probe.frames, 5);
   EXPECT_EQ(probe.width, 320);
   EXPECT_EQ(probe.height, 240);
   std::filesystem::remove(path);
+}
+
+TEST(RenderVideoEncoderTest, ProbeRejectsMissingAndNonVideoFiles) {
+  EXPECT_FALSE(ProbeVideo(TempPath("missing.mp4")).ok());
+  const std::string junk = TempPath("junk.mp4");
+  std::FILE* f = std::fopen(junk.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fputs("not a video at all", f);
+  std::fclose(f);
+  EXPECT_FALSE(ProbeVideo(junk).ok());
+  std::filesystem::remove(junk);
 }
 
 TEST(RenderVideoEncoderTest, RejectsBadConfig) {
