@@ -2,7 +2,8 @@
 //
 // Units: metres, seconds, radians. Frame: world, x forward / y left / z up (REP-103).
 // The struct mirrors the file one-to-one; defaults below are the file's defaults. A Scenario
-// returned by LoadScenario()/ParseScenario() has passed strict validation (see scenario_loader.hpp).
+// returned by LoadScenario()/ParseScenario() has passed strict validation
+// (see scenario_loader.hpp).
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,8 +41,13 @@ Result<Scenario> ParseScenario(const std::string& yaml_text, const std::string& 
     return MakeError(diag.Joined());
   }
   detail::SourceLines lines;
-  Scenario scenario = detail::ReadScenario(root, diag, lines);
-  if (diag.empty()) detail::CheckScenario(scenario, lines, diag);
+  Scenario scenario;
+  try {
+    scenario = detail::ReadScenario(root, diag, lines);
+    if (diag.empty()) detail::CheckScenario(scenario, lines, diag);
+  } catch (const std::exception& e) {  // not expected: the readers check before converting
+    diag.Add(0, "", std::string("cannot read scenario: ") + e.what());
+  }
   if (!diag.empty()) return MakeError(diag.Joined());
   scenario.source = source_name;
   return scenario;

@@ -20,6 +20,8 @@
 // - a goal outside the walls, or whose footprint crosses the walls or overlaps a static obstacle
 //   present at some time while that goal is active ([goal time, next goal time or duration)).
 // Footprint/geometry checks run only once the file is structurally valid.
+// Optional containers written with nothing after the key (`world:`, `obstacles:`, `nav:`,
+// `sensors:`) count as empty.
 #pragma once
 
 #include <string>

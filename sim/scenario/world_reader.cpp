@@ -78,7 +78,9 @@ std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) 
   if (mode.present()) {
     const auto i = yaml::ReadChoice(mode, {"once", "loop", "pingpong"}, diag);
     ok = ok && i.has_value();
-    if (i) m.mode = *i == 0 ? MotionMode::kOnce : *i == 1 ? MotionMode::kLoop : MotionMode::kPingpong;
+    static constexpr MotionMode kModes[] = {MotionMode::kOnce, MotionMode::kLoop,
+                                            MotionMode::kPingpong};
+    if (i) m.mode = kModes[*i];
   }
   if (!ok) return std::nullopt;
   return m;
@@ -163,13 +165,14 @@ Obstacle ReadObstacle(const Field& field, Diagnostics& diag) {
 }  // namespace
 
 void ReadWorld(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& lines) {
+  if (field.node.IsNull()) return;  // `world:` with nothing: no walls, no obstacles
   const MapView world(field, {"walls", "obstacles"}, diag);
   if (!world.is_map()) return;
   const Field walls = world.Get("walls");
   lines.walls = walls.line;
   if (walls.present()) ReadWalls(walls, diag, s);
   const Field obstacles = world.Get("obstacles");
-  if (!obstacles.present()) return;
+  if (!obstacles.present() || obstacles.node.IsNull()) return;  // `obstacles:` alone: none
   const auto items = yaml::ReadList(obstacles, diag);
   if (!items) return;
   for (const Field& item : *items) s.obstacles.push_back(ReadObstacle(item, diag));

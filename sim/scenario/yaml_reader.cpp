@@ -100,7 +100,8 @@ Field MapView::Get(const std::string& key) const {
 
 Field MapView::Require(const std::string& key) const {
   Field f = Get(key);
-  if (!f.present() && is_map_) diag_.Add(line_, f.path, "required key missing");
+  // A missing top-level key has no useful line (the document's first line would mislead).
+  if (!f.present() && is_map_) diag_.Add(path_.empty() ? 0 : line_, f.path, "required key missing");
   return f;
 }
 

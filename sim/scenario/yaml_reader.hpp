@@ -58,7 +58,8 @@ class MapView {
   bool Has(const std::string& key) const;
   /// The child field; absent keys give an undefined node (with the map's line).
   Field Get(const std::string& key) const;
-  /// As Get(), but reports "required key missing" when absent.
+  /// As Get(), but reports "required key missing" when absent (with the map's line, or no line
+  /// for the top level).
   Field Require(const std::string& key) const;
   const std::string& path() const { return path_; }
   int line() const { return line_; }

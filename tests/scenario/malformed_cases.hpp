@@ -10,7 +10,7 @@ namespace bipednav::test {
 
 struct MalformedCase {
   std::string file;      // under tests/scenario/malformed/
-  int line;              // the line the message must name (0: no line)
+  int line;              // the line the message must name (0: no line, e.g. a missing top key)
   std::string expected;  // substring after "FILE:LINE: "
 };
 
@@ -31,9 +31,9 @@ inline const std::vector<MalformedCase>& MalformedCases() {
       {"goal_outside_walls.yaml", 9, "goals[1].pose: goal [7, 5] is outside the walls"},
       {"goals_unsorted.yaml", 7, "goals[1].time: goals must be sorted by time"},
       {"infinite_duration.yaml", 3, "duration: must be a finite number, got .inf"},
-      {"missing_duration.yaml", 2, "duration: required key missing"},
-      {"missing_name.yaml", 2, "name: required key missing"},
-      {"missing_robot.yaml", 2, "robot: required key missing"},
+      {"missing_duration.yaml", 0, "duration: required key missing"},
+      {"missing_name.yaml", 0, "name: required key missing"},
+      {"missing_robot.yaml", 0, "robot: required key missing"},
       {"missing_start.yaml", 4, "robot.start: required key missing"},
       {"nan_height.yaml", 6, "world.obstacles[0].height: must be a finite number, got .nan"},
       {"nav_not_map.yaml", 6, "nav: expected a map of overrides, got a list"},
@@ -62,6 +62,8 @@ inline const std::vector<MalformedCase>& MalformedCases() {
   return kCases;
 }
 
-inline std::string MalformedDir() { return std::string(BIPEDNAV_SOURCE_DIR) + "/tests/scenario/malformed"; }
+inline std::string MalformedDir() {
+  return std::string(BIPEDNAV_SOURCE_DIR) + "/tests/scenario/malformed";
+}
 
 }  // namespace bipednav::test
