@@ -92,8 +92,10 @@ WsClient::WsClient(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 WsClient::~WsClient() { Close(); }
 
 Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& options) {
-  auto impl = std::make_unique<Impl>();
-  Impl* self = impl.get();
+  // The client owns the endpoint; it is created first so that it outlives `con` below (a
+  // connection must never outlive the endpoint's io_context).
+  std::unique_ptr<WsClient> client(new WsClient(std::make_unique<Impl>()));
+  Impl* self = client->impl_.get();
   const bool v6 = options.address.find(':') != std::string::npos;
   self->uri = "ws://" + (v6 ? "[" + options.address + "]" : options.address) + ":" +
               std::to_string(options.port) + "/";
@@ -136,7 +138,6 @@ Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& opti
     }
   });
 
-  std::unique_ptr<WsClient> client(new WsClient(std::move(impl)));
   std::unique_lock<std::mutex> lock(self->mu);
   const bool finished = self->cv.wait_for(lock, std::chrono::duration<double>(options.timeout_s),
                                           [self] { return self->phase != Impl::Phase::kConnecting; });
