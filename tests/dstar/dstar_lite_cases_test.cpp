@@ -267,7 +267,7 @@ TEST(DStarLiteCasesTest, UnreachableGoalThenOpened) {
   EXPECT_EQ(ValidatePath(m, ref, opened.cells, opened.start_cell, opened.goal_cell, opened.cost), "");
 }
 
-TEST(DStarLiteCasesTest, MapGrowthRestartsOnNewGeometry) {
+TEST(DStarLiteCasesTest, MapGrowthReanchorsTheSearch) {
   CostGrid m = FreeGrid(20, 20, 0.1, 0.0, 0.0);
   for (int j = 0; j < 15; ++j) m.At(Cell{10, j}) = cost::kLethal;
   DStarLite p = MakePlanner();
@@ -290,7 +290,7 @@ TEST(DStarLiteCasesTest, MapGrowthRestartsOnNewGeometry) {
   const PlanResult after = p.ComputePlan();
   ASSERT_TRUE(after.ok()) << ToString(after.status);
   EXPECT_TRUE(after.stats.geometry_changed);
-  EXPECT_TRUE(after.stats.search_restarted);
+  EXPECT_FALSE(after.stats.search_restarted);  // re-anchored, not restarted
   EXPECT_EQ(after.start_cell, (Cell{12, 12}));
   EXPECT_EQ(after.goal_cell, (Cell{28, 12}));
   const RefCostModel ref;
@@ -299,6 +299,66 @@ TEST(DStarLiteCasesTest, MapGrowthRestartsOnNewGeometry) {
   EXPECT_LT(after.cost, before.cost);
   EXPECT_NEAR(after.waypoints.front().x(), 0.25, 1e-12);
   EXPECT_NEAR(after.waypoints.back().x(), 1.85, 1e-12);
+}
+
+TEST(DStarLiteCasesTest, GeometryThatDoesNotEmbedRestartsTheSearch) {
+  CostGrid m = FreeGrid(20, 20, 0.1, 0.0, 0.0);
+  DStarLite p = MakePlanner();
+  p.SetMap(m);
+  p.SetStart(0.25, 0.25);
+  p.SetGoal(1.85, 1.25);
+  ASSERT_TRUE(p.ComputePlan().ok());
+  const RefCostModel ref;
+  // Shifted by half a cell (cell borders no longer coincide), then a rolling window that drops
+  // the left columns: both restart; the results stay optimal on the new map.
+  for (const CostGrid& next : {FreeGrid(30, 30, 0.1, -0.05, -0.05), FreeGrid(25, 25, 0.1, 0.15, 0.05)}) {
+    CostGrid moved = next;
+    moved.At(Cell{10, 5}) = cost::kLethal;
+    MapChange change;
+    change.geometry_changed = true;
+    p.ApplyMapChange(moved, change);
+    p.SetStart(0.45, 0.45);
+    const PlanResult r = p.ComputePlan();
+    ASSERT_TRUE(r.ok()) << ToString(r.status);
+    EXPECT_TRUE(r.stats.geometry_changed);
+    EXPECT_TRUE(r.stats.search_restarted);
+    EXPECT_NEAR(r.cost, DijkstraCost(moved, ref, r.start_cell, r.goal_cell), 1e-9);
+  }
+}
+
+TEST(DStarLiteCasesTest, MapGrowthWithIncompleteReportStillRepairsEveryChangedCell) {
+  std::mt19937_64 rng(5);
+  CostGrid m = testing::RandomGrid(rng, 40, 40, 0.1);
+  DStarLite p = MakePlanner();
+  p.SetMap(m);
+  p.SetStart(Cx(m, 3), Cy(m, 3));
+  p.SetGoal(Cx(m, 36), Cy(m, 36));
+  p.ComputePlan();
+  // Grow by 5 cells left/bottom and 7 right/top and also change old cells, listing none of them.
+  GridGeometry g = m.geometry;
+  g.origin_x -= 0.5;
+  g.origin_y -= 0.5;
+  g.width += 12;
+  g.height += 12;
+  CostGrid grown(g, cost::kFree);
+  for (int j = 0; j < 40; ++j) {
+    for (int i = 0; i < 40; ++i) grown.At(Cell{i + 5, j + 5}) = m.At(Cell{i, j});
+  }
+  for (int k = 0; k < 60; ++k) grown.At(Cell{5 + static_cast<int>(rng() % 40), 5 + static_cast<int>(rng() % 40)}) = cost::kLethal;
+  MapChange change;
+  change.geometry_changed = true;
+  change.old_geometry = m.geometry;
+  p.ApplyMapChange(grown, change);
+  const PlanResult r = p.ComputePlan();
+  const RefCostModel ref;
+  EXPECT_FALSE(r.stats.search_restarted);
+  if (r.ok()) {
+    EXPECT_NEAR(r.cost, DijkstraCost(grown, ref, r.start_cell, r.goal_cell), 1e-9);
+    EXPECT_EQ(ValidatePath(grown, ref, r.cells, r.start_cell, r.goal_cell, r.cost), "");
+  } else {
+    EXPECT_EQ(r.status, PlanStatus::kNoPath);
+    EXPECT_FALSE(std::isfinite(DijkstraCost(grown, ref, r.start_cell, r.goal_cell)));
+  }
 }
 
 TEST(DStarLiteCasesTest, SmallLocalChangeExpandsFarFewerVerticesThanFreshSearch) {

@@ -6,8 +6,12 @@
 // with h the octile heuristic and k_m += h(s_last, s_start) whenever the start cell changes.
 // Edge costs follow traversal_cost.hpp. A map change triggers vertex updates only for the changed
 // cells and their 8 neighbours (every edge whose cost can depend on a changed cell joins two of
-// those vertices), never a rebuild. A new goal, SetMap or a change of grid geometry restarts the
-// search (reported in PlanStats::search_restarted / geometry_changed).
+// those vertices), never a rebuild. A new goal or SetMap restarts the search. When the map grows
+// (MapChange::geometry_changed) and the old grid embeds in the new one cell for cell
+// (grid_alignment.hpp), the search state is re-anchored: g, rhs and the queue move to the new
+// indices, and only the old border ring and any cells whose cost differs get vertex updates.
+// Otherwise (resolution change, rolling window that dropped cells) the search restarts.
+// Reported in PlanStats::geometry_changed and search_restarted.
 //
 // Typical use at 5 Hz: SetStart(robot x, y); ApplyMapChange(map, change); ComputePlan(). Calls with
 // nothing changed cost a path comparison only (the previous path is returned).
@@ -40,8 +44,9 @@ class DStarLite {
   /// Replaces the whole map (copied). Restarts the search.
   void SetMap(const CostGrid& map);
   /// Incremental update: `map_after` is the full new map, `change` what differs from the map this
-  /// planner holds. With change.geometry_changed (or a geometry mismatch) the map is re-copied and
-  /// the search restarts on the new geometry; otherwise only change.changed_cells are read.
+  /// planner holds. Without a geometry change only change.changed_cells are read. With
+  /// change.geometry_changed (or a geometry mismatch) the state is re-anchored or the search
+  /// restarts (see above), and every cell is compared, so the report need not be complete.
   void ApplyMapChange(const CostGrid& map_after, const MapChange& change);
   /// A new goal (world x, y) starts a new search at the next ComputePlan.
   void SetGoal(double x, double y);
@@ -82,6 +87,12 @@ class DStarLite {
   void UpdateVertex(std::uint32_t v, Cell c);
   double MinSuccessorRhs(std::uint32_t v) const;
   void RebuildPaddedFactors();
+  /// Applies the cost differences of `changed` (cells of map_) from map_after, then updates the
+  /// vertices whose edges changed, plus the neighbourhoods of `also_affected`.
+  void RepairCells(const CostGrid& map_after, const std::vector<Cell>& changed, const std::vector<Cell>& also_affected);
+  /// Moves the search state into map_after's larger geometry (see grid_alignment.hpp); false if
+  /// it does not embed, in which case the caller restarts the search.
+  bool Reanchor(const CostGrid& map_after);
   void InitializeSearch(Cell start, Cell goal);
   void ComputeShortestPath(std::size_t* expansions);
   bool ExtractPath(PlanResult* out) const;

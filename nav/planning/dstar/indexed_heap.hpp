@@ -28,6 +28,11 @@ class IndexedHeap {
   /// Smallest key; [inf; inf] when empty.
   DStarKey TopKey() const { return entries_.empty() ? DStarKey{} : entries_.front().key; }
   std::uint32_t Top() const { return entries_.front().v; }
+  /// Calls f(vertex, key) for every queued vertex, in heap order.
+  template <typename F>
+  void ForEach(F&& f) const {
+    for (const Entry& e : entries_) f(e.v, e.key);
+  }
 
   void Insert(std::uint32_t v, const DStarKey& key) {
     pos_[v] = static_cast<std::uint32_t>(entries_.size());

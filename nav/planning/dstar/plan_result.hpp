@@ -31,8 +31,10 @@ struct PlanStats {
   std::size_t total_expansions = 0;  // since the planner was created
   std::size_t vertex_updates = 0;    // vertex updates caused by map changes since the last call
   std::size_t queue_size = 0;        // size of the priority queue after this call
-  bool search_restarted = false;     // a fresh search began (new goal, SetMap, snapped goal moved)
-  bool geometry_changed = false;     // a MapChange with geometry_changed arrived since the last call
+  bool search_restarted = false;     // a fresh search began (new goal, SetMap, snapped goal moved,
+                                     // a geometry change that could not be re-anchored)
+  bool geometry_changed = false;     // the map's geometry changed since the last call; with
+                                     // !search_restarted the search state was re-anchored
 };
 
 struct PlanResult {
