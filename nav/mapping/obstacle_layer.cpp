@@ -33,14 +33,26 @@ void ObstacleLayer::Set(const Cell& c, std::uint8_t state) {
   std::uint8_t& s = state_[geometry_.Index(c)];
   if (s == state) return;
   s = state;
+  Touch(c, c);
+}
+
+void ObstacleLayer::Touch(Cell a, Cell b) {
+  // The in-grid part of a ray lies in the bounding box of its end cells, clamped to the grid.
+  auto clamp = [&](Cell* c) {
+    c->i = std::clamp(c->i, 0, geometry_.width - 1);
+    c->j = std::clamp(c->j, 0, geometry_.height - 1);
+  };
+  clamp(&a);
+  clamp(&b);
+  const CellWindow w{std::min(a.i, b.i), std::min(a.j, b.j), std::max(a.i, b.i), std::max(a.j, b.j)};
   if (touched_.empty()) {
-    touched_ = CellWindow{c.i, c.j, c.i, c.j};
-  } else {
-    touched_.min_i = std::min(touched_.min_i, c.i);
-    touched_.min_j = std::min(touched_.min_j, c.j);
-    touched_.max_i = std::max(touched_.max_i, c.i);
-    touched_.max_j = std::max(touched_.max_j, c.j);
+    touched_ = w;
+    return;
   }
+  touched_.min_i = std::min(touched_.min_i, w.min_i);
+  touched_.min_j = std::min(touched_.min_j, w.min_j);
+  touched_.max_i = std::max(touched_.max_i, w.max_i);
+  touched_.max_j = std::max(touched_.max_j, w.max_j);
 }
 
 void ObstacleLayer::Process(const Observation& obs) {
@@ -48,7 +60,10 @@ void ObstacleLayer::Process(const Observation& obs) {
   const double ox = obs.origin.x();
   const double oy = obs.origin.y();
   const Cell origin = g.WorldToCellUnchecked(ox, oy);
+  const bool origin_inside = g.Contains(origin);
   const double max_ray = config_.raytrace_max_range;
+  const double max_ray2 = max_ray * max_ray;
+  const std::size_t w = static_cast<std::size_t>(g.width);
   if (epoch_ >= 0x7FFFFFF0u) {  // tags would wrap: reset (practically never)
     std::fill(stamp_.begin(), stamp_.end(), 0);
     epoch_ = 0;
@@ -59,23 +74,41 @@ void ObstacleLayer::Process(const Observation& obs) {
   auto clear_ray = [&](const Eigen::Vector3f& p, bool include_end) {
     double ex = p.x();
     double ey = p.y();
-    const double len = std::hypot(ex - ox, ey - oy);
-    if (len > max_ray) {
-      ex = ox + (ex - ox) * max_ray / len;
-      ey = oy + (ey - oy) * max_ray / len;
+    const double dx = ex - ox;
+    const double dy = ey - oy;
+    const double len2 = dx * dx + dy * dy;
+    if (len2 > max_ray2) {
+      const double k = max_ray / std::sqrt(len2);
+      ex = ox + dx * k;
+      ey = oy + dy * k;
       include_end = true;
     }
     const Cell end = g.WorldToCellUnchecked(ex, ey);
-    if (g.Contains(end)) {
+    const bool end_inside = g.Contains(end);
+    if (end_inside) {
       // Rays from one origin cell to one end cell are identical: trace each once (an inclusive
       // ray covers an exclusive one).
       std::uint32_t& s = stamp_[g.Index(end)];
       if (s == tag_inclusive || (s == tag_exclusive && !include_end)) return;
       s = include_end ? tag_inclusive : tag_exclusive;
     }
-    TraceLine(origin, end, [&](const Cell& c) {
-      if ((include_end || c != end) && g.Contains(c)) Set(c, cost::kFree);
-    });
+    bool changed = false;
+    if (origin_inside && end_inside) {  // the whole ray is inside: no per-cell bounds check
+      TraceLine(origin, end, [&](const Cell& c) {
+        std::uint8_t& v = state_[static_cast<std::size_t>(c.j) * w + static_cast<std::size_t>(c.i)];
+        const bool clear = include_end || c != end;
+        changed |= clear && v != cost::kFree;
+        if (clear) v = cost::kFree;
+      });
+    } else {
+      TraceLine(origin, end, [&](const Cell& c) {
+        if ((!include_end && c == end) || !g.Contains(c)) return;
+        std::uint8_t& v = state_[g.Index(c)];
+        changed |= v != cost::kFree;
+        v = cost::kFree;
+      });
+    }
+    if (changed) Touch(origin, end);
   };
   for (const Eigen::Vector3f& p : obs.free_points) clear_ray(p, true);
   for (const Eigen::Vector3f& p : obs.obstacles) clear_ray(p, false);

@@ -53,6 +53,7 @@ class ObstacleLayer : public CostmapLayer {
  private:
   explicit ObstacleLayer(const ObstacleLayerConfig& config) : config_(config) {}
   void Set(const Cell& c, std::uint8_t state);
+  void Touch(Cell a, Cell b);  // grow touched_ by the box of two cells (clamped to the grid)
   void Process(const Observation& obs);
 
   ObstacleLayerConfig config_;
@@ -61,7 +62,7 @@ class ObstacleLayer : public CostmapLayer {
   std::vector<std::uint32_t> stamp_;  // per-cell ray de-duplication tag
   std::uint32_t epoch_ = 0;
   std::vector<Observation> pending_;
-  CellWindow touched_;  // cells whose state changed since the last UpdateBounds
+  CellWindow touched_;  // holds every cell whose state changed since the last UpdateBounds
 };
 
 }  // namespace bipednav::mapping

@@ -9,6 +9,20 @@
 
 namespace bipednav::perception {
 
+struct CloudFilter::Scratch {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr input{new pcl::PointCloud<pcl::PointXYZ>};
+  pcl::PointCloud<pcl::PointXYZ> output;
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+};
+
+CloudFilter::CloudFilter(const CloudFilterConfig& config) : config_(config), scratch_(std::make_unique<Scratch>()) {
+  const float leaf = static_cast<float>(config_.voxel_leaf_size);
+  if (leaf > 0.0f) scratch_->grid.setLeafSize(leaf, leaf, leaf);
+}
+CloudFilter::~CloudFilter() = default;
+CloudFilter::CloudFilter(CloudFilter&&) noexcept = default;
+CloudFilter& CloudFilter::operator=(CloudFilter&&) noexcept = default;
+
 Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
   if (!(c.min_range >= 0.0) || !(c.max_range > c.min_range)) {
     return MakeError("CloudFilterConfig: need 0 <= min_range < max_range (got min_range=" +
@@ -43,31 +57,28 @@ Eigen::Vector3f CloudFilter::CropAndTransform(const DepthCloud& cloud, const Eig
   return o;
 }
 
-PointList CloudFilter::VoxelDownsample(const PointList& points) const {
+PointList CloudFilter::VoxelDownsample(const PointList& points) {
   if (config_.voxel_leaf_size == 0.0 || points.empty()) return points;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr in(new pcl::PointCloud<pcl::PointXYZ>);
-  in->resize(points.size());
+  pcl::PointCloud<pcl::PointXYZ>& in = *scratch_->input;
+  in.resize(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
-    (*in)[k].x = points[k].x();
-    (*in)[k].y = points[k].y();
-    (*in)[k].z = points[k].z();
+    in[k].x = points[k].x();
+    in[k].y = points[k].y();
+    in[k].z = points[k].z();
   }
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  const float leaf = static_cast<float>(config_.voxel_leaf_size);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.setInputCloud(in);
-  pcl::PointCloud<pcl::PointXYZ> filtered;
-  grid.filter(filtered);
+  scratch_->grid.setInputCloud(scratch_->input);
+  scratch_->grid.filter(scratch_->output);
   PointList result;
-  result.reserve(filtered.size());
-  for (const pcl::PointXYZ& p : filtered) result.emplace_back(p.x, p.y, p.z);
+  result.reserve(scratch_->output.size());
+  for (const pcl::PointXYZ& p : scratch_->output) result.emplace_back(p.x, p.y, p.z);
   return result;
 }
 
 FilteredCloud CloudFilter::Filter(const std::vector<const DepthCloud*>& clouds,
-                                  const Eigen::Isometry3d& base_in_odom) const {
+                                  const Eigen::Isometry3d& base_in_odom) {
   FilteredCloud result;
-  PointList fused;
+  PointList& fused = fused_;
+  fused.clear();
   for (const DepthCloud* cloud : clouds) {
     if (cloud == nullptr) continue;
     result.stats.points_in += cloud->points.size();
@@ -86,7 +97,7 @@ FilteredCloud CloudFilter::Filter(const std::vector<const DepthCloud*>& clouds,
   return result;
 }
 
-FilteredCloud CloudFilter::Filter(const std::vector<DepthCloud>& clouds, const Eigen::Isometry3d& base_in_odom) const {
+FilteredCloud CloudFilter::Filter(const std::vector<DepthCloud>& clouds, const Eigen::Isometry3d& base_in_odom) {
   std::vector<const DepthCloud*> ptrs;
   ptrs.reserve(clouds.size());
   for (const DepthCloud& c : clouds) ptrs.push_back(&c);

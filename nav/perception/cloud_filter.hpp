@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "nav/common/result.hpp"
@@ -50,16 +51,20 @@ struct FilteredCloud {
   FilterStats stats;
 };
 
+/// Keeps scratch buffers between calls (no per-frame allocation churn): use one instance per
+/// thread.
 class CloudFilter {
  public:
   /// Validates: 0 <= min_range < max_range, ground_min_z < max_obstacle_height,
   /// voxel_leaf_size == 0 or >= 0.005.
   static Result<CloudFilter> Create(const CloudFilterConfig& config);
+  ~CloudFilter();
+  CloudFilter(CloudFilter&&) noexcept;
+  CloudFilter& operator=(CloudFilter&&) noexcept;
 
   /// Filters and fuses any number of depth clouds taken at the same base pose.
-  FilteredCloud Filter(const std::vector<const DepthCloud*>& clouds,
-                       const Eigen::Isometry3d& base_in_odom) const;
-  FilteredCloud Filter(const std::vector<DepthCloud>& clouds, const Eigen::Isometry3d& base_in_odom) const;
+  FilteredCloud Filter(const std::vector<const DepthCloud*>& clouds, const Eigen::Isometry3d& base_in_odom);
+  FilteredCloud Filter(const std::vector<DepthCloud>& clouds, const Eigen::Isometry3d& base_in_odom);
 
   /// Steps 1-3 for one cloud, appending the surviving odometry-frame points to `out`.
   /// Returns the sensor origin in the odometry frame.
@@ -67,13 +72,16 @@ class CloudFilter {
                                    PointList* out) const;
 
   /// pcl::VoxelGrid (centroid of each occupied voxel) with the configured leaf size.
-  PointList VoxelDownsample(const PointList& points) const;
+  PointList VoxelDownsample(const PointList& points);
 
   const CloudFilterConfig& config() const { return config_; }
 
  private:
-  explicit CloudFilter(const CloudFilterConfig& config) : config_(config) {}
+  struct Scratch;  // PCL clouds reused between calls (keeps PCL out of this header)
+  explicit CloudFilter(const CloudFilterConfig& config);
   CloudFilterConfig config_;
+  std::unique_ptr<Scratch> scratch_;
+  PointList fused_;
 };
 
 }  // namespace bipednav::perception
