@@ -253,8 +253,9 @@ TEST(TebPlanner, MovingObstaclePredictionChangesTheBand) {
   const TebPlan plan_m = PlanCycles(pm, moving, 4);
   ASSERT_EQ(plan_s.status, TebStatus::kOk);
   ASSERT_EQ(plan_m.status, TebStatus::kOk);
-  // Static: a detour of at least min_obstacle_dist + radius to the right of the obstacle.
+  // Static: a detour around the obstacle (to the right, the shorter side), keeping clear.
   EXPECT_LT(MinY(*plan_s.Selected()), 0.05 - 0.15 - c.min_obstacle_dist + kDistTol);
+  EXPECT_GE(BandClearance(ToBand(*plan_s.Selected()), in.obstacles, 0.01), c.min_obstacle_dist - kDistTol);
   // Moving: (nearly) straight, and clear of the predicted obstacle at every band time.
   EXPECT_LT(std::max(-MinY(*plan_m.Selected()), MaxY(*plan_m.Selected())), 0.1);
   double min_clear = 1e9;

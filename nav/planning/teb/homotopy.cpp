@@ -39,6 +39,22 @@ PathProjection Project(const std::vector<Eigen::Vector2d>& path, const Eigen::Ve
   return best;
 }
 
+// Smallest distance from the polyline (sampled every 5 cm) to a static obstacle's surface.
+double PolylineClearance(const std::vector<Eigen::Vector2d>& path, const ObstacleList& obstacles) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d d = path[i + 1] - path[i];
+    const int pieces = std::max(1, static_cast<int>(std::ceil(d.norm() / 0.05)));
+    for (int p = 0; p <= pieces; ++p) {
+      const Eigen::Vector2d q = path[i] + d * (static_cast<double>(p) / pieces);
+      for (const Obstacle& o : obstacles) {
+        if (!o.IsDynamic()) best = std::min(best, (q - o.position).norm() - o.radius);
+      }
+    }
+  }
+  return best;
+}
+
 std::vector<double> ArcLengths(const std::vector<Eigen::Vector2d>& path) {
   std::vector<double> s(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
@@ -151,9 +167,19 @@ std::vector<std::vector<Eigen::Vector2d>> CandidatePaths(
       }
       path.push_back(reference.back());
       const HomotopySignature sig = WindingSignature(path, clusters);
-      bool fresh = true;
-      for (const HomotopySignature& s : sigs) fresh = fresh && !SameHomotopyClass(s, sig);
-      if (!fresh) continue;
+      std::size_t same = out.size();
+      for (std::size_t i = 0; i < sigs.size() && same == out.size(); ++i) {
+        if (SameHomotopyClass(sigs[i], sig)) same = i;
+      }
+      if (same < out.size()) {
+        // Same class as an earlier path: keep the detour instead if that one cuts through
+        // obstacles (e.g. the reference running straight through this cluster).
+        if (PolylineClearance(out[same], obstacles) < c.min_obstacle_dist &&
+            PolylineClearance(path, obstacles) > PolylineClearance(out[same], obstacles)) {
+          out[same] = std::move(path);
+        }
+        continue;
+      }
       if (static_cast<int>(out.size()) >= c.max_number_classes) return out;
       out.push_back(std::move(path));
       sigs.push_back(sig);

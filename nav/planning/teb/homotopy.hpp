@@ -34,7 +34,8 @@ bool SameHomotopyClass(const HomotopySignature& a, const HomotopySignature& b);
 /// the reference itself first, then for the clusters nearest the reference (closer than
 /// homotopy_obstacle_dist, nearest first) a detour passing left and one passing right of each,
 /// through a waypoint min_obstacle_dist + margin beyond the cluster's extent normal to the path.
-/// At most max_number_classes paths of pairwise distinct class.
+/// At most max_number_classes paths of pairwise distinct class; where the reference cuts through
+/// a cluster, the detour of its class replaces it.
 std::vector<std::vector<Eigen::Vector2d>> CandidatePaths(
     const std::vector<Eigen::Vector2d>& reference, const ObstacleList& obstacles,
     const std::vector<ObstacleCluster>& clusters, const TebConfig& config);

@@ -26,6 +26,7 @@ const char* ValidateTebConfig(const TebConfig& c) {
   if (!(c.min_obstacle_dist >= 0.0)) return "min_obstacle_dist must be >= 0";
   if (!(c.inflation_dist >= 0.0)) return "inflation_dist must be >= 0";
   if (!(c.obstacle_association_margin >= 0.0)) return "obstacle_association_margin must be >= 0";
+  if (c.max_obstacles_per_pose < 1) return "max_obstacles_per_pose must be >= 1";
   if (c.no_inner_iterations < 1 || c.no_outer_iterations < 1) {
     return "no_inner_iterations and no_outer_iterations must be >= 1";
   }

@@ -50,7 +50,8 @@ struct TebConfig {
   // --- Obstacles (distances from the robot centre to the obstacle surface) ---
   double min_obstacle_dist = 0.35;   // m, ρ_min of the paper
   double inflation_dist = 0.6;       // m, soft buffer (penalised, not forbidden)
-  double obstacle_association_margin = 0.4;  // m beyond inflation_dist to attach obstacles to poses
+  double obstacle_association_margin = 0.3;  // m beyond inflation_dist to attach obstacles to poses
+  int max_obstacles_per_pose = 8;            // nearest obstacles attached to each pose
 
   // --- Optimisation (penalised least squares solved with NLopt LD_LBFGS) ---
   // no_inner_iterations is the NLopt evaluation budget per outer iteration (teb_local_planner

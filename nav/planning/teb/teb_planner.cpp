@@ -87,6 +87,34 @@ std::vector<Eigen::Vector2d> LocalPlan(const std::vector<Eigen::Vector2d>& globa
   return out;
 }
 
+std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig& c, bool* is_final) {
+  const double lookahead = c.max_global_plan_lookahead_dist;
+  std::vector<Eigen::Vector2d> local = LocalPlan(in.global_path, in.start, in.goal, lookahead, is_final);
+  const double need = c.min_obstacle_dist + c.penalty_epsilon;
+  auto clear = [&](const Eigen::Vector2d& p) { return PointClearance(p, 0.0, in.obstacles) >= need; };
+  if (*is_final || clear(local.back())) return local;
+  // The local goal lies in or next to an obstacle: move it along the path past the obstacle
+  // (so the band goes around it), or else back to before it.
+  constexpr double kStep = 0.1;
+  for (double extra = kStep; extra <= lookahead + 1e-9; extra += kStep) {
+    bool fin = false;
+    std::vector<Eigen::Vector2d> longer = LocalPlan(in.global_path, in.start, in.goal, lookahead + extra, &fin);
+    if (fin || clear(longer.back())) {
+      *is_final = fin;
+      return longer;
+    }
+  }
+  for (double shorter = lookahead - kStep; shorter > kStep; shorter -= kStep) {
+    bool fin = false;
+    std::vector<Eigen::Vector2d> cut = LocalPlan(in.global_path, in.start, in.goal, shorter, &fin);
+    if (clear(cut.back())) {
+      *is_final = fin;
+      return cut;
+    }
+  }
+  return local;
+}
+
 Result<TebPlanner> TebPlanner::Create(const TebConfig& config) {
   if (const char* err = ValidateTebConfig(config)) return MakeError(std::string("TebConfig: ") + err);
   return TebPlanner(config);
@@ -116,8 +144,7 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
     return plan;
   }
   bool is_final = true;
-  const std::vector<Eigen::Vector2d> local =
-      LocalPlan(in.global_path, in.start, in.goal, c.max_global_plan_lookahead_dist, &is_final);
+  const std::vector<Eigen::Vector2d> local = ClearLocalPlan(in, c, &is_final);
   const Eigen::Vector2d tail = local.back() - local[local.size() - 2];
   const double goal_yaw = is_final ? in.goal.yaw
                                    : (tail.norm() > 1e-9 ? std::atan2(tail.y(), tail.x()) : in.start.yaw);
@@ -147,7 +174,32 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
       if (!dup) AddBand(InitBandAlongPath(cand, in.start.yaw, goal_yaw, c), clusters);
     }
   } else if (bands_.empty()) {
-    AddBand(InitBandAlongPath(local, in.start.yaw, goal_yaw, c), clusters);
+    // One class: start from the shortest candidate that keeps clear of the obstacles, else the
+    // one with the most clearance, so the band does not start inside a static obstacle.
+    const auto cands = CandidatePaths(local, in.obstacles, clusters, c);
+    ObstacleList fixed;  // moving obstacles are left to the optimiser's prediction
+    for (const Obstacle& o : in.obstacles) {
+      if (!o.IsDynamic()) fixed.push_back(o);
+    }
+    std::size_t pick = 0;
+    double best_clear = -1e300, best_len = 1e300;
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      const std::vector<double> ones(cands[i].size() - 1, 1.0);
+      std::vector<Pose2D> poses;
+      double len = 0.0;
+      for (std::size_t j = 0; j < cands[i].size(); ++j) {
+        poses.push_back({cands[i][j].x(), cands[i][j].y(), 0.0});
+        if (j > 0) len += (cands[i][j] - cands[i][j - 1]).norm();
+      }
+      const double cl = std::min(BandClearance(Band::FromPoses(poses, ones), fixed, 0.05),
+                                 c.min_obstacle_dist);  // clear enough counts as clear
+      if (cl > best_clear || (cl == best_clear && len < best_len)) {
+        best_clear = cl;
+        best_len = len;
+        pick = i;
+      }
+    }
+    AddBand(InitBandAlongPath(cands[pick], in.start.yaw, goal_yaw, c), clusters);
   }
 
   // Optimise side by side; re-classify (a band may slide into another class) and check.

@@ -94,4 +94,9 @@ std::vector<Eigen::Vector2d> LocalPlan(const std::vector<Eigen::Vector2d>& globa
                                        const Pose2D& start, const Pose2D& goal, double lookahead,
                                        bool* is_final);
 
+/// LocalPlan with lookahead max_global_plan_lookahead_dist, except that a local goal (not the
+/// final goal) closer than min_obstacle_dist + ε to an obstacle is moved further along the path
+/// until clear (up to twice the lookahead), or else back towards the robot.
+std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig& c, bool* is_final);
+
 }  // namespace bipednav::planning

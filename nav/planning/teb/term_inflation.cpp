@@ -7,6 +7,8 @@ namespace bipednav::planning {
 double InflationTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
   double f = 0.0;
   for (const PoseObstaclePair& pr : pairs) {
+    const double lim = inflation_dist + pr.radius;  // no penalty beyond: skip the sqrt
+    if ((band.Position(pr.pose) - pr.center).squaredNorm() >= lim * lim) continue;
     Eigen::Vector2d dd;
     const double d = SurfaceDistance(band.Position(pr.pose), pr.center, pr.radius, &dd);
     const Penalty p = PenaltyBelow(d, inflation_dist, 0.0);

@@ -20,10 +20,11 @@ struct PoseObstaclePair {
   double radius = 0.0;                               // m
 };
 
-/// Pairs (k, obstacle) for interior poses k = 1 … n−2 and static obstacles whose surface is
-/// within `reach` metres of pose k. Order: by pose, then by obstacle index (deterministic).
+/// Pairs (k, obstacle) for interior poses k = 1 … n−2 and the (at most max_per_pose nearest)
+/// static obstacles whose surface is within `reach` metres of pose k. Order: by pose, then by
+/// surface distance, ties by obstacle index (deterministic).
 std::vector<PoseObstaclePair> AttachObstacles(const Band& band, const ObstacleList& obstacles,
-                                              double reach);
+                                              double reach, int max_per_pose);
 
 /// Distance d = ‖p − c‖ − r and its gradient w.r.t. p (unit vector; zero at the centre).
 double SurfaceDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double r,
