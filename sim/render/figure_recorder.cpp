@@ -15,18 +15,18 @@ Result<std::unique_ptr<FigureRecorder>> FigureRecorder::Create(const mjModel& mo
   }
   Result<SnapshotSchedule> schedule = SnapshotSchedule::Create(config.times_s);
   if (!schedule.ok()) return MakeError("FigureRecorder: " + schedule.error());
-  Result<CameraView> view =
-      TopDownView(config.bounds, static_cast<double>(config.panel_width) / config.panel_height,
-                  model.vis.global.fovy, config.margin_m);
-  if (!view.ok()) return MakeError("FigureRecorder: " + view.error());
   std::unique_ptr<FigureRecorder> rec(new FigureRecorder(config, std::move(schedule).value()));
-  rec->view_ = view.value();
   RendererConfig render = config.render;
   render.width = config.panel_width;
   render.height = config.panel_height;
+  if (render.fovy_deg <= 0.0) render.fovy_deg = config.fovy_deg;
   Result<std::unique_ptr<OffscreenRenderer>> renderer = OffscreenRenderer::Create(model, render);
   if (!renderer.ok()) return MakeError("FigureRecorder: " + renderer.error());
   rec->renderer_ = std::move(renderer).value();
+  Result<CameraView> view = TopDownView(config.bounds, rec->renderer_->aspect(),
+                                        rec->renderer_->fovy_deg(), config.margin_m);
+  if (!view.ok()) return MakeError("FigureRecorder: " + view.error());
+  rec->view_ = view.value();
   return Result<std::unique_ptr<FigureRecorder>>(std::move(rec));
 }
 

@@ -32,8 +32,12 @@ struct FigureRecorderConfig {
   int panel_height = 640;       // px
   WorldBounds bounds;           // world rectangle each panel frames (top-down)
   double margin_m = 0.3;        // m around the bounds
-  FigureStripConfig strip;      // tiling (one row by default)
-  RendererConfig render;        // width/height are taken from the panel size
+  // Narrow vertical field of view (deg): the camera sits far above, so the view is close to
+  // orthographic and tall obstacles barely lean (MuJoCo 2.2.2 has no orthographic camera).
+  // Used unless render.fovy_deg is set.
+  double fovy_deg = 15.0;
+  FigureStripConfig strip;  // tiling (one row by default)
+  RendererConfig render;    // width/height are taken from the panel size
 };
 
 class FigureRecorder {

@@ -28,6 +28,9 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjMod
   if (!ValidFontScale(config.font_scale)) {
     return MakeError("OffscreenRenderer: font_scale must be one of 50, 100, 150, 200, 250, 300");
   }
+  if (config.fovy_deg < 0.0 || config.fovy_deg >= 180.0) {
+    return MakeError("OffscreenRenderer: fovy_deg must be in (0, 180), or 0 for the model's");
+  }
   if (config.max_overlay_geoms < 0 || config.quality.multisamples < 0) {
     return MakeError("OffscreenRenderer: max_overlay_geoms and multisamples must be >= 0");
   }
@@ -38,6 +41,7 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjMod
   r->model_ = mj_copyModel(nullptr, &model);
   if (r->model_ == nullptr) return MakeError("OffscreenRenderer: mj_copyModel failed");
   PrepareOffscreenModel(r->model_, config.width, config.height, config.quality);
+  if (config.fovy_deg > 0.0) r->model_->vis.global.fovy = static_cast<float>(config.fovy_deg);
   r->scratch_ = mj_makeData(r->model_);
   if (r->scratch_ == nullptr) return MakeError("OffscreenRenderer: mj_makeData failed");
 
@@ -80,6 +84,7 @@ Result<bool> OffscreenRenderer::SyncModel(const mjModel& model) {
   }
   mj_copyModel(model_, &model);
   PrepareOffscreenModel(model_, config_.width, config_.height, config_.quality);
+  if (config_.fovy_deg > 0.0) model_->vis.global.fovy = static_cast<float>(config_.fovy_deg);
   return true;
 }
 

@@ -41,7 +41,8 @@ struct RendererConfig {
   bool reflections = false;          // mjRND_REFLECTION (floor mirror pass: doubles the work)
   bool skybox = false;               // mjRND_SKYBOX
   int font_scale = mjFONTSCALE_150;  // mjtFontScale: 50, 100, 150, 200, 250 or 300
-  int max_overlay_geoms = 20000;     // cap on overlay geoms per frame (beyond: dropped, counted)
+  double fovy_deg = 0.0;  // vertical field of view of free cameras (deg, (0, 180)); 0 = model's
+  int max_overlay_geoms = 20000;  // cap on overlay geoms per frame (beyond: dropped, counted)
   OverlayStyle overlay_style;
 };
 
@@ -72,7 +73,7 @@ class OffscreenRenderer {
   int width() const { return config_.width; }
   int height() const { return config_.height; }
   double aspect() const { return static_cast<double>(config_.width) / config_.height; }
-  /// Vertical field of view of free cameras (degrees, m->vis.global.fovy).
+  /// Vertical field of view of free cameras (degrees; config.fovy_deg or the model's).
   double fovy_deg() const { return model_->vis.global.fovy; }
   /// Overlay geoms added/dropped in the last Render().
   const OverlayStats& last_overlay_stats() const { return last_stats_; }

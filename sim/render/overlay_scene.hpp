@@ -81,9 +81,12 @@ struct OverlayScene {
   }
 };
 
-/// Look of overlay geoms. Emission makes the colours read as flat paint under the scene lights.
+/// Look of overlay geoms. MuJoCo lights every geom; emission adds a light-independent share of
+/// the colour so overlays stay readable in dim chase views. Keep it low: emission plus the scene
+/// lights saturate bright colours towards white (0.2 keeps the paper's hues in a lit top-down
+/// view). Specular/shininess/reflectance are 0 so overlays read as flat paint.
 struct OverlayStyle {
-  float emission = 0.7F;
+  float emission = 0.2F;
   int ring_segments = 24;  // capsules per ring (Circle with filled == false), >= 3
   // Polyline points closer than this (m) to the straight line through their kept neighbours are
   // dropped before drawing: grid paths (D* waypoints) are mostly collinear, and every geom costs

@@ -33,11 +33,15 @@ Result<std::unique_ptr<VideoRecorder>> VideoRecorder::Create(const mjModel& mode
         config.top_down_bounds, static_cast<double>(config.width) / std::max(1, config.height),
         model.vis.global.fovy, config.top_down_margin_m);
     if (!view.ok()) return MakeError("VideoRecorder: " + view.error());
-    rec->top_down_ = view.value();
   }
   Result<std::unique_ptr<OffscreenRenderer>> renderer = OffscreenRenderer::Create(model, render);
   if (!renderer.ok()) return MakeError("VideoRecorder: " + renderer.error());
   rec->renderer_ = std::move(renderer).value();
+  if (config.camera == CameraMode::kTopDown) {  // with the renderer's field of view
+    rec->top_down_ = TopDownView(config.top_down_bounds, rec->renderer_->aspect(),
+                                 rec->renderer_->fovy_deg(), config.top_down_margin_m)
+                         .value();
+  }
   Result<std::unique_ptr<VideoEncoder>> enc = VideoEncoder::Create(encoder);
   if (!enc.ok()) return MakeError("VideoRecorder: " + enc.error());
   rec->encoder_ = std::move(enc).value();

@@ -215,6 +215,26 @@ TEST_F(RenderOffscreenTest, RenderingNeverChangesTheSimulation) {
   EXPECT_EQ(offwidth, model_->vis.global.offwidth);
 }
 
+TEST_F(RenderOffscreenTest, ConfiguredFieldOfViewIsUsedForProjection) {
+  RendererConfig config;
+  config.width = kW;
+  config.height = kH;
+  config.fovy_deg = 15.0;
+  auto narrow = OffscreenRenderer::Create(*model_, config);
+  ASSERT_TRUE(narrow.ok()) << narrow.error();
+  EXPECT_DOUBLE_EQ((*narrow)->fovy_deg(), 15.0);
+  auto v = TopDownView({{-2.0, -2.0}, {2.0, 2.0}}, (*narrow)->aspect(), 15.0, 0.0);
+  ASSERT_TRUE(v.ok());
+  auto img = (*narrow)->Render(*data_, *v);
+  ASSERT_TRUE(img.ok());
+  const auto ball = Project({1.5, 1.0, 0.5}, v->lookat, v->distance, v->azimuth_deg,
+                            v->elevation_deg, 15.0, kW, kH);
+  ASSERT_TRUE(ball);
+  EXPECT_TRUE(IsBlue(PixelAt(**img, *ball)));
+  config.fovy_deg = 180.0;
+  EXPECT_FALSE(OffscreenRenderer::Create(*model_, config).ok());
+}
+
 TEST_F(RenderOffscreenTest, SyncModelPicksUpAppearanceChanges) {
   const CameraView v = ObliqueView();
   const auto box = ProjectFor(v, {0.0, 0.0, 0.3});
