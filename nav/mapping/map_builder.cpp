@@ -11,6 +11,15 @@ double MsSince(Clock::time_point t0) {
 }
 }  // namespace
 
+MapBuilderConfig WithGroundHeight(MapBuilderConfig c, double ground_z) {
+  c.depth_filter.ground_min_z += ground_z;
+  c.depth_filter.max_obstacle_height += ground_z;
+  c.ground_segmentation.ground_z += ground_z;
+  c.lidar.ground_z += ground_z;
+  c.lidar.max_obstacle_height += ground_z;
+  return c;
+}
+
 Result<MapBuilder> MapBuilder::Create(const MapBuilderConfig& c) {
   auto filter = perception::CloudFilter::Create(c.depth_filter);
   if (!filter) return MakeError(filter.error());
@@ -44,6 +53,7 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
     report.segmentation_ms = MsSince(t0);
     report.ground_points = seg.ground.size();
     report.obstacle_points = seg.obstacles.size();
+    report.below_ground_points = seg.below_ground;
     report.ground_plane_found = seg.plane_found;
     if (cloud.stats.points_in > 0) {
       reduction_sum_ += cloud.stats.Reduction();

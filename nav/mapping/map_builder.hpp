@@ -40,11 +40,18 @@ struct MapBuilderConfig {
   LocalMapConfig local_map;
 };
 
+/// The height parameters above are odometry-frame z values that assume the floor at z = 0 (an
+/// odometry frame anchored on the ground under the robot's start). If the odometry frame sits
+/// elsewhere — e.g. LOAM's frame is the initial LiDAR pose, so the floor is at about −1.475 m —
+/// this returns `config` with every height parameter shifted by `ground_z` (the floor's z).
+MapBuilderConfig WithGroundHeight(MapBuilderConfig config, double ground_z);
+
 /// What one AddSensorFrames() call did.
 struct SensorFrameReport {
   perception::FilterStats filter;      // depth clouds (zeros when unused)
   std::size_t ground_points = 0;       // depth points labelled ground
   std::size_t obstacle_points = 0;     // depth points labelled obstacle
+  std::size_t below_ground_points = 0; // depth points dropped as below the ground plane
   bool ground_plane_found = false;     // false: the segmenter's fallback rule was used
   std::size_t lidar_obstacle_points = 0;
   double filter_ms = 0.0;              // CloudFilter

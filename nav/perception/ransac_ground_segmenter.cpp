@@ -96,15 +96,18 @@ bool RansacGroundSegmenter::IsGroundCandidate(const Plane& plane, const Eigen::V
 void RansacGroundSegmenter::Label(const PointList& points, GroundSegmentation* out) const {
   const float th = static_cast<float>(config_.distance_threshold);
   const float gz = static_cast<float>(config_.ground_z);
-  out->is_ground.assign(points.size(), 0);
+  out->labels.assign(points.size(), kObstacle);
   out->ground.reserve(points.size());
   out->obstacles.reserve(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Eigen::Vector3f& p = points[k];
-    const float dist = out->plane_found ? std::fabs(out->plane.Distance(p)) : std::fabs(p.z() - gz);
-    if (dist < th) {
-      out->is_ground[k] = 1;
+    const float signed_dist = out->plane_found ? out->plane.Distance(p) : p.z() - gz;
+    if (std::fabs(signed_dist) < th) {
+      out->labels[k] = kGround;
       out->ground.push_back(p);
+    } else if (signed_dist < 0.0f && !config_.below_ground_is_obstacle) {
+      out->labels[k] = kBelowGround;
+      ++out->below_ground;
     } else {
       out->obstacles.push_back(p);
     }

@@ -15,7 +15,11 @@
 //     degenerate (collinear) samples are skipped too; skipped samples still count towards N;
 //   * if no hypothesis survives with at least min_ground_inliers inliers (empty, tiny or
 //     walls-only clouds), the fallback rule labels as ground exactly the points with
-//     |z − ground_z| < distance_threshold and everything else as obstacle.
+//     |z − ground_z| < distance_threshold and everything else as obstacle;
+//   * points more than distance_threshold *below* the ground (plane, or ground_z in the fallback)
+//     are reflections/noise, the same class the pass-through filter removes: they are labelled
+//     kBelowGround and left out of both outputs, unless below_ground_is_obstacle (the paper's
+//     literal "every outlier is an obstacle") is set.
 // Frame: the odometry frame (z up); clouds come from CloudFilter. The RNG is a std::mt19937_64
 // seeded from the config and advanced by every Segment() call (deterministic sequence).
 #pragma once
@@ -41,6 +45,7 @@ struct GroundSegmenterConfig {
   double ground_z = 0.0;             // m, expected ground height in the odometry frame
   double max_ground_offset = 0.25;   // m, see the hypothesis rule above
   int min_ground_inliers = 10;       // fewer inliers: no ground plane, fallback rule
+  bool below_ground_is_obstacle = false;  // true: the paper's literal outlier rule
   std::uint64_t seed = 1;            // RNG seed
 };
 
@@ -72,10 +77,14 @@ bool IsBetterPlane(const PlaneScore& a, const PlaneScore& b);
 std::optional<std::size_t> SelectBestPlane(const PointList& points, const std::vector<Plane>& hypotheses,
                                            double threshold, PlaneScore* best_score = nullptr);
 
+/// Per-point labels of GroundSegmentation::labels.
+enum PointLabel : std::uint8_t { kObstacle = 0, kGround = 1, kBelowGround = 2 };
+
 struct GroundSegmentation {
-  std::vector<std::uint8_t> is_ground;  // 1 = ground, aligned with the input points
+  std::vector<std::uint8_t> labels;     // PointLabel per input point, aligned with the input
   PointList ground;                     // odom frame
   PointList obstacles;                  // odom frame
+  std::size_t below_ground = 0;         // points labelled kBelowGround (in neither list)
   bool plane_found = false;             // false: the fallback rule labelled the points
   Plane plane;                          // valid when plane_found
   PlaneScore score;                     // valid when plane_found

@@ -97,6 +97,31 @@ TEST(MapBuilder, MovingObstacleLeavesNoLethalGhost) {
   }
 }
 
+TEST(MapBuilder, GroundHeightShiftForAnOdometryFrameAboveTheFloor) {
+  // The same scene seen in an odometry frame whose origin is 1.475 m above the floor (LOAM's
+  // initial LiDAR pose): with the shifted config the maps are identical.
+  synthetic::Scene scene;
+  scene.cylinders = {{1.5, 0.3, 0.15, 1.2}, {-1.3, 0.2, 0.25, 1.7}};
+  auto ground = MapBuilder::Create({}).value();
+  See(&ground, scene, 0.0, 0.0, 0.0);
+  ground.UpdateGlobalMap(Pose2D{});
+  const double floor_z = -1.475;
+  auto lifted = MapBuilder::Create(WithGroundHeight({}, floor_z)).value();
+  const Eigen::Isometry3d base = synthetic::BaseInOdom(0.0, 0.0, 0.0);
+  const synthetic::CameraModel cam;
+  const DepthCloud front = synthetic::RenderDepth(scene, cam, synthetic::FrontCameraToBase(), base);
+  const DepthCloud rear = synthetic::RenderDepth(scene, cam, synthetic::RearCameraToBase(), base);
+  Eigen::Isometry3d base_lifted = base;
+  base_lifted.translation().z() += floor_z;
+  const SensorFrameReport r = lifted.AddSensorFrames({front, rear}, nullptr, base_lifted);
+  EXPECT_TRUE(r.ground_plane_found);
+  lifted.UpdateGlobalMap(Pose2D{});
+  EXPECT_EQ(lifted.global_map().grid().cells, ground.global_map().grid().cells);
+  // Without the shift, nothing would be right: the floor is 1.475 m below the pass-through.
+  auto wrong = MapBuilder::Create({}).value();
+  EXPECT_EQ(wrong.AddSensorFrames({front, rear}, nullptr, base_lifted).filter.points_out, 0u);
+}
+
 TEST(MapBuilder, LidarSourceIsOptional) {
   MapBuilderConfig c;
   LidarSweep sweep;

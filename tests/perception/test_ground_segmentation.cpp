@@ -72,10 +72,10 @@ Rates Score(const LabelledCloud& c, const GroundSegmentation& s) {
   for (std::size_t k = 0; k < c.points.size(); ++k) {
     if (c.truth_ground[k]) {
       ++g;
-      gg += s.is_ground[k];
+      gg += s.labels[k] == kGround;
     } else {
       ++o;
-      oo += 1 - s.is_ground[k];
+      oo += s.labels[k] == kObstacle;
     }
   }
   return Rates{g ? double(gg) / double(g) : 1.0, o ? double(oo) / double(o) : 1.0};
@@ -158,7 +158,7 @@ TEST(GroundSegmentation, EmptyAndTinyClouds) {
   auto seg = Segmenter();
   const GroundSegmentation empty = seg.Segment({});
   EXPECT_FALSE(empty.plane_found);
-  EXPECT_TRUE(empty.ground.empty() && empty.obstacles.empty() && empty.is_ground.empty());
+  EXPECT_TRUE(empty.ground.empty() && empty.obstacles.empty() && empty.labels.empty());
   EXPECT_EQ(empty.hypotheses, 0);
   const GroundSegmentation one = seg.Segment({{1.0f, 0.0f, 0.01f}});
   EXPECT_EQ(one.ground.size(), 1u);
@@ -175,13 +175,31 @@ TEST(GroundSegmentation, EmptyAndTinyClouds) {
   EXPECT_EQ(same.obstacles.size(), 50u);
 }
 
+TEST(GroundSegmentation, BelowGroundPointsAreDroppedOrObstacles) {
+  LabelledCloud c = FloorWithBoxes(Eigen::Vector3f::UnitZ(), 0.0f, 4);
+  const std::size_t n = c.points.size();
+  for (int k = 0; k < 20; ++k) Add(&c, {1.0f + 0.05f * k, 1.9f, -0.08f}, false);  // reflections
+  auto seg = Segmenter();
+  const GroundSegmentation s = seg.Segment(c.points);
+  ASSERT_TRUE(s.plane_found);
+  EXPECT_EQ(s.below_ground, 20u);
+  for (std::size_t k = n; k < c.points.size(); ++k) EXPECT_EQ(s.labels[k], kBelowGround);
+  EXPECT_EQ(s.ground.size() + s.obstacles.size() + s.below_ground, c.points.size());
+  GroundSegmenterConfig literal;
+  literal.below_ground_is_obstacle = true;  // the paper's literal rule: every outlier is an obstacle
+  auto seg2 = Segmenter(literal);
+  const GroundSegmentation s2 = seg2.Segment(c.points);
+  EXPECT_EQ(s2.below_ground, 0u);
+  for (std::size_t k = n; k < c.points.size(); ++k) EXPECT_EQ(s2.labels[k], kObstacle);
+}
+
 TEST(GroundSegmentation, SameSeedSameResult) {
   const LabelledCloud c = FloorWithBoxes(Eigen::Vector3f::UnitZ(), 0.0f, 9);
   auto a = Segmenter();
   auto b = Segmenter();
   const GroundSegmentation sa = a.Segment(c.points);
   const GroundSegmentation sb = b.Segment(c.points);
-  EXPECT_EQ(sa.is_ground, sb.is_ground);
+  EXPECT_EQ(sa.labels, sb.labels);
   EXPECT_EQ(sa.plane.d, sb.plane.d);
 }
 
@@ -204,10 +222,10 @@ TEST(GroundSegmentation, RenderedDepthFrameOfFloorAndCylinders) {
     const float z = f.points[k].z();
     if (std::fabs(z) < 1e-4f) {
       ++g;
-      gg += s.is_ground[k];
+      gg += s.labels[k] == kGround;
     } else if (z > 0.08f) {
       ++o;
-      oo += 1 - s.is_ground[k];
+      oo += s.labels[k] == kObstacle;
     }
   }
   ASSERT_GT(o, 50u);
