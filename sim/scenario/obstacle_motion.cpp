@@ -1,7 +1,6 @@
 #include "sim/scenario/obstacle_motion.hpp"
 
 #include <cmath>
-#include <vector>
 
 namespace bipednav::sim {
 namespace {
@@ -11,60 +10,81 @@ struct PathPoint {
   Eigen::Vector2d velocity;
 };
 
-/// Position and velocity at arc length s in [0, total) along the segments points[i]->points[i+1];
-/// `lengths` are the segment lengths.
-PathPoint Locate(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& lengths,
-                 double s, double speed) {
-  for (std::size_t i = 0; i < lengths.size(); ++i) {
-    if (lengths[i] <= 0.0) continue;
-    if (s < lengths[i]) {
-      const Eigen::Vector2d dir = (points[i + 1] - points[i]) / lengths[i];
-      return PathPoint{points[i] + s * dir, speed * dir};
-    }
-    s -= lengths[i];
+/// The path of a motion as segments k = 0..count-1 from Point(k) to Point(k + 1); loop mode adds
+/// the closing segment back to the first waypoint. No allocation: StateAt runs every sim step.
+class Polyline {
+ public:
+  explicit Polyline(const ObstacleMotion& m)
+      : w_(m.waypoints), count_(w_.size() - 1 + (m.mode == MotionMode::kLoop ? 1 : 0)) {
+    for (std::size_t k = 0; k < count_; ++k) total_ += Length(k);
   }
-  return PathPoint{points.back(), Eigen::Vector2d::Zero()};  // only reached through rounding
+  std::size_t count() const { return count_; }
+  double total() const { return total_; }
+  const Eigen::Vector2d& Point(std::size_t i) const { return w_[i % w_.size()]; }
+  double Length(std::size_t k) const { return (Point(k + 1) - Point(k)).norm(); }
+  Eigen::Vector2d Direction(std::size_t k) const {
+    return (Point(k + 1) - Point(k)) / Length(k);
+  }
+
+ private:
+  const std::vector<Eigen::Vector2d>& w_;
+  std::size_t count_;
+  double total_ = 0.0;
+};
+
+/// Moving forwards at arc length s in [0, total): on the segment holding s (zero-length segments
+/// take no time, so the first non-empty segment with s < its end wins).
+PathPoint Forward(const Polyline& p, double s, double speed) {
+  for (std::size_t k = 0; k < p.count(); ++k) {
+    const double len = p.Length(k);
+    if (len <= 0.0) continue;
+    if (s < len) {
+      const Eigen::Vector2d dir = p.Direction(k);
+      return PathPoint{p.Point(k) + s * dir, speed * dir};
+    }
+    s -= len;
+  }
+  return PathPoint{p.Point(p.count()), Eigen::Vector2d::Zero()};  // only through rounding
+}
+
+/// Moving backwards at arc length s in (0, total]: on the segment holding the arc lengths just
+/// below s (the one being traversed backwards).
+PathPoint Backward(const Polyline& p, double s, double speed) {
+  double end = p.total();
+  for (std::size_t k = p.count(); k-- > 0;) {
+    const double len = p.Length(k);
+    if (len <= 0.0) continue;
+    const double begin = end - len;
+    if (begin < s) {
+      const Eigen::Vector2d dir = p.Direction(k);
+      return PathPoint{p.Point(k) + (s - begin) * dir, -speed * dir};
+    }
+    end = begin;
+  }
+  return PathPoint{p.Point(0), Eigen::Vector2d::Zero()};  // only through rounding
 }
 
 PathPoint MotionAt(const ObstacleMotion& m, double t) {
-  const Eigen::Vector2d& first = m.waypoints.front();
+  const PathPoint rest_at_start{m.waypoints.front(), Eigen::Vector2d::Zero()};
   // Before `start` it waits; at t == start it sets off (s = 0, first segment's velocity).
-  if (t < m.start || m.waypoints.size() < 2) return PathPoint{first, Eigen::Vector2d::Zero()};
-  std::vector<Eigen::Vector2d> points = m.waypoints;
-  if (m.mode == MotionMode::kLoop) points.push_back(first);
-  std::vector<double> lengths;
-  double total = 0.0;
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    lengths.push_back((points[i + 1] - points[i]).norm());
-    total += lengths.back();
-  }
-  if (total <= 0.0) return PathPoint{first, Eigen::Vector2d::Zero()};
+  if (t < m.start || m.waypoints.size() < 2) return rest_at_start;
+  const Polyline path(m);
+  const double total = path.total();
+  if (total <= 0.0) return rest_at_start;
   const double s = m.speed * (t - m.start);
   switch (m.mode) {
     case MotionMode::kOnce:
-      if (s >= total) return PathPoint{points.back(), Eigen::Vector2d::Zero()};
-      return Locate(points, lengths, s, m.speed);
+      if (s >= total) return PathPoint{m.waypoints.back(), Eigen::Vector2d::Zero()};
+      return Forward(path, s, m.speed);
     case MotionMode::kLoop:
-      return Locate(points, lengths, std::fmod(s, total), m.speed);
+      return Forward(path, std::fmod(s, total), m.speed);
     case MotionMode::kPingpong: {
       const double phase = std::fmod(s, 2.0 * total);
-      if (phase < total) return Locate(points, lengths, phase, m.speed);
-      // Coming back: at forward arc length `back` = 2L - phase, velocity reversed, on the
-      // segment holding the arc lengths just below `back` (the one being traversed backwards).
-      const double back = 2.0 * total - phase;  // in (0, L]
-      std::size_t i = lengths.size();
-      double end = total;
-      while (i > 0 && (lengths[i - 1] <= 0.0 || end - lengths[i - 1] >= back)) {
-        end -= lengths[i - 1];
-        --i;
-      }
-      if (i == 0) return PathPoint{first, Eigen::Vector2d::Zero()};  // rounding only
-      const Eigen::Vector2d dir = (points[i] - points[i - 1]) / lengths[i - 1];
-      const double into = back - (end - lengths[i - 1]);  // arc length from points[i-1]
-      return PathPoint{points[i - 1] + into * dir, -m.speed * dir};
+      if (phase < total) return Forward(path, phase, m.speed);
+      return Backward(path, 2.0 * total - phase, m.speed);  // the mirror of the way out
     }
   }
-  return PathPoint{first, Eigen::Vector2d::Zero()};
+  return rest_at_start;
 }
 
 }  // namespace
