@@ -2,7 +2,9 @@
 // version, and the messages of `check` for valid and malformed scenario files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -28,9 +30,10 @@ std::string ReadAll(const std::string& path) {
 
 /// Runs `bipednav ARGS` (ARGS already shell-quoted where needed), capturing stdout and stderr.
 Outcome RunBipednav(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "/bipednav_cli_test.out";
-  const std::string err = dir + "/bipednav_cli_test.err";
+  // Unique per process: ctest runs each test case as its own process, possibly in parallel.
+  const std::string stem = ::testing::TempDir() + "/bipednav_cli_test_" + std::to_string(getpid());
+  const std::string out = stem + ".out";
+  const std::string err = stem + ".err";
   const std::string cmd =
       std::string("'") + BIPEDNAV_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int status = std::system(cmd.c_str());
@@ -38,6 +41,8 @@ Outcome RunBipednav(const std::string& args) {
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   o.out = ReadAll(out);
   o.err = ReadAll(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
   return o;
 }
 
