@@ -46,7 +46,8 @@ bool FootprintFree(const CostGrid& grid, double x, double y, double r) {
   for (int j = std::max(lo.j, 0); j <= std::min(hi.j, g.height - 1); ++j) {
     for (int i = std::max(lo.i, 0); i <= std::min(hi.i, g.width - 1); ++i) {
       if (grid.At(Cell{i, j}) != cost::kLethal) continue;
-      if (std::hypot(g.CellCenterX(i) - x, g.CellCenterY(j) - y) <= r) return false;
+      const double dx = g.CellCenterX(i) - x, dy = g.CellCenterY(j) - y;
+      if (dx * dx + dy * dy <= r * r) return false;
     }
   }
   return true;

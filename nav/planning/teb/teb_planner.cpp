@@ -205,7 +205,11 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
   // Optimise side by side; re-classify (a band may slide into another class) and check.
   std::vector<Tracked> done;
   for (Tracked& t : bands_) {
-    const OptimizeStats st = OptimizeBand(t.band, pin, c);
+    TebConfig budget = c;
+    if (t.id != selected_id_ && c.no_outer_iterations_alternatives > 0) {
+      budget.no_outer_iterations = std::min(c.no_outer_iterations, c.no_outer_iterations_alternatives);
+    }
+    const OptimizeStats st = OptimizeBand(t.band, pin, budget);
     plan.evaluations += st.evaluations;
     t.cost = st.cost;
     t.signature = WindingSignature(Positions(t.band), clusters);
