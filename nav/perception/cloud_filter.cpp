@@ -31,6 +31,7 @@ Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
   if (!(c.max_obstacle_height > c.ground_min_z)) {
     return MakeError("CloudFilterConfig: need ground_min_z < max_obstacle_height");
   }
+  if (!(c.self_filter_radius >= 0.0)) return MakeError("CloudFilterConfig: self_filter_radius must be >= 0");
   if (!(c.voxel_leaf_size == 0.0 || c.voxel_leaf_size >= 0.005)) {
     return MakeError("CloudFilterConfig: voxel_leaf_size must be 0 (off) or >= 0.005 m");
   }
@@ -46,12 +47,18 @@ Eigen::Vector3f CloudFilter::CropAndTransform(const DepthCloud& cloud, const Eig
   const float max_r2 = static_cast<float>(config_.max_range * config_.max_range);
   const float z_lo = static_cast<float>(config_.ground_min_z);
   const float z_hi = static_cast<float>(config_.max_obstacle_height);
+  const float bx = static_cast<float>(base_in_odom.translation().x());
+  const float by = static_cast<float>(base_in_odom.translation().y());
+  const float self_r2 = static_cast<float>(config_.self_filter_radius * config_.self_filter_radius);
   out->reserve(out->size() + cloud.points.size());
   for (const Eigen::Vector3f& p : cloud.points) {
     const float r2 = p.squaredNorm();
     if (!(r2 >= min_r2 && r2 <= max_r2)) continue;  // also drops NaN
     const Eigen::Vector3f q = r * p + o;
     if (q.z() < z_lo || q.z() > z_hi) continue;
+    const float sx = q.x() - bx;
+    const float sy = q.y() - by;
+    if (sx * sx + sy * sy < self_r2) continue;
     out->push_back(q);
   }
   return o;

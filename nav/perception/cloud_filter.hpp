@@ -6,7 +6,9 @@
 //      non-finite points are dropped;
 //   2. transform into the odometry frame: p_odom = base_in_odom * sensor_to_base * p;
 //   3. pass-through on odometry-frame z: keep ground_min_z <= z <= max_obstacle_height (drops
-//      reflections "below the floor" and everything above the robot, e.g. ceilings);
+//      reflections "below the floor" and everything above the robot, e.g. ceilings), and a
+//      self-filter dropping points within self_filter_radius (x-y) of the base origin, where
+//      only the robot's own legs can be;
 // then all clouds are concatenated (fusion) and one pcl::VoxelGrid with a cubic leaf of
 // voxel_leaf_size replaces the points of each occupied voxel by their centroid.
 //
@@ -31,6 +33,7 @@ struct CloudFilterConfig {
   double max_range = 2.9;             // m, from the sensor origin (paper: 2.9 m)
   double ground_min_z = -0.10;        // m, odom frame: lower points are dropped (reflections)
   double max_obstacle_height = 1.8;   // m, odom frame: higher points are dropped (above the robot)
+  double self_filter_radius = 0.25;   // m, x-y distance from the base origin; 0 disables
 };
 
 /// Point counts of one Filter() call; the paper's "average size reduction" is Reduction().
@@ -55,7 +58,7 @@ struct FilteredCloud {
 /// thread.
 class CloudFilter {
  public:
-  /// Validates: 0 <= min_range < max_range, ground_min_z < max_obstacle_height,
+  /// Validates: 0 <= min_range < max_range, ground_min_z < max_obstacle_height, self_filter_radius >= 0,
   /// voxel_leaf_size == 0 or >= 0.005.
   static Result<CloudFilter> Create(const CloudFilterConfig& config);
   ~CloudFilter();

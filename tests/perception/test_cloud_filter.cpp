@@ -65,6 +65,7 @@ TEST(CloudFilter, VoxelGridReductionMatchesAnalyticCount) {
   }
   CloudFilterConfig c;
   c.max_range = 10.0;
+  c.self_filter_radius = 0.0;
   const FilteredCloud f = CloudFilter::Create(c).value().Filter({cloud}, Eigen::Isometry3d::Identity());
   ASSERT_EQ(f.points.size(), 400u);
   for (const Eigen::Vector3f& p : f.points) {
@@ -99,6 +100,20 @@ TEST(CloudFilter, FusesBothCamerasOfARenderedScene) {
   }
   // Front and rear origins: the base at (2, -1), yaw 0.3, cameras 0.062 m apart along x.
   EXPECT_NEAR((both.sensor_origins[0] - both.sensor_origins[1]).norm(), 0.062f, 1e-5);
+}
+
+TEST(CloudFilter, SelfFilterDropsPointsAroundTheBase) {
+  DepthCloud cloud;  // sensor = base frame; base at (2, 1) in odom
+  cloud.points = {{0.2f, 0.0f, 0.0f}, {0.0f, -0.24f, 0.3f}, {0.26f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(2.0, 1.0, 0.5);
+  CloudFilterConfig c;
+  c.voxel_leaf_size = 0.0;
+  const FilteredCloud f = CloudFilter::Create(c).value().Filter({cloud}, base);
+  ASSERT_EQ(f.points.size(), 2u);  // the two points within 0.25 m (x-y) of the base are gone
+  EXPECT_NEAR(f.points[0].x(), 2.26f, 1e-6);
+  c.self_filter_radius = 0.0;
+  EXPECT_EQ(CloudFilter::Create(c).value().Filter({cloud}, base).points.size(), 4u);
 }
 
 TEST(CloudFilter, RejectsBadConfig) {
