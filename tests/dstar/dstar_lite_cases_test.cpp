@@ -92,6 +92,13 @@ TEST(DStarLiteCasesTest, StraightLineOnFreeGridAndCheapRepeat) {
   EXPECT_EQ(again.stats.expansions, 0u);
   EXPECT_FALSE(again.stats.search_restarted);
   EXPECT_EQ(again.cells, r.cells);
+  // Re-sending the goal (same cell) keeps the search; a goal in another cell restarts it.
+  p.SetGoal(Cx(m, 22) + 0.01, Cy(m, 5));
+  EXPECT_FALSE(p.ComputePlan().stats.search_restarted);
+  p.SetGoal(Cx(m, 25), Cy(m, 8));
+  const PlanResult moved = p.ComputePlan();
+  EXPECT_TRUE(moved.stats.search_restarted);
+  EXPECT_EQ(moved.goal_cell, (Cell{25, 8}));
 }
 
 TEST(DStarLiteCasesTest, NoCornerCuttingBetweenLethalCells) {

@@ -44,8 +44,9 @@ void DStarLite::SetMap(const CostGrid& map) {
 }
 
 void DStarLite::SetGoal(double x, double y) {
+  // A goal in another cell restarts the search at ComputePlan (goal cell != s_goal_); the same
+  // cell again (e.g. the executive re-sending its goal) keeps the search.
   goal_xy_ = std::make_pair(x, y);
-  pending_restart_ = true;
   path_dirty_ = true;
 }
 

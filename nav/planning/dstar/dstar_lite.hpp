@@ -13,8 +13,15 @@
 // Otherwise (resolution change, rolling window that dropped cells) the search restarts.
 // Reported in PlanStats::geometry_changed and search_restarted.
 //
+// Start and goal: world positions resolved to cells at each ComputePlan; a start or goal in an
+// untraversable cell is snapped to the nearest traversable cell within max_snap_distance
+// (cell_snap.hpp) and reported, or the call returns kStartBlocked / kGoalBlocked.
+// Path: from the start, repeatedly the neighbour s' minimising c(s, s') + g(s') (the paper's
+// extraction), as cells and cell-centre waypoints; PathSmoother turns it into local-planner input.
+// Costs are exact multiples of 2^-36 m (traversal_cost.hpp), which keeps key ties exact.
+//
 // Typical use at 5 Hz: SetStart(robot x, y); ApplyMapChange(map, change); ComputePlan(). Calls with
-// nothing changed cost a path comparison only (the previous path is returned).
+// nothing changed return the cached path (~1-3 us); a start move alone costs a path extraction.
 // Frame: the CostGrid's world frame; all positions in metres.
 #pragma once
 
@@ -48,7 +55,8 @@ class DStarLite {
   /// change.geometry_changed (or a geometry mismatch) the state is re-anchored or the search
   /// restarts (see above), and every cell is compared, so the report need not be complete.
   void ApplyMapChange(const CostGrid& map_after, const MapChange& change);
-  /// A new goal (world x, y) starts a new search at the next ComputePlan.
+  /// The goal (world x, y). A goal in a different cell (after snapping) starts a new search at
+  /// the next ComputePlan; re-sending a goal in the same cell keeps the search.
   void SetGoal(double x, double y);
   /// The robot position (world x, y). If its cell changed, k_m grows at the next ComputePlan.
   void SetStart(double x, double y);
