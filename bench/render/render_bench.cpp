@@ -7,13 +7,18 @@
 //   BM_Encode/W/H             libx264 encode only (pre-rendered frame)
 //   BM_RenderOverlay/W/H/t    render with the typical overlay, t=1 also with the text box
 //   BM_RenderEncode/W/H       the --video pipeline: render with overlay + text, then encode
-//   BM_RenderQuality/W/H/q    render with q=1: 4× MSAA, q=2: shadows, q=3: reflections — the
-//                             cost of the features that are off by default
+//   BM_RenderQuality/W/H/q    render with q=0: defaults (baseline), 1: 4× MSAA, 2: shadows,
+//                             3: reflections (off by default), 4: coarse tessellation (12 slices,
+//                             6 stacks instead of the model's 28/16)
+// Counters: fps (wall clock) and cpu_ms_per_frame (process CPU time of all threads per frame; the
+// better number on a loaded machine).
 // Set BIPEDNAV_RENDER_BENCH_PNG=/path/frame.png to also write one rendered frame for inspection.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -160,6 +165,10 @@ std::unique_ptr<OffscreenRenderer> MakeRenderer(int w, int h, int quality) {
   if (quality == 1) config.quality.multisamples = 4;
   if (quality == 2) config.quality.shadows = true;
   if (quality == 3) config.reflections = true;
+  if (quality == 4) {
+    config.quality.geom_slices = 12;
+    config.quality.geom_stacks = 6;
+  }
   auto r = OffscreenRenderer::Create(*TheWorld().model, config);
   if (!r.ok()) std::abort();
   return std::move(r).value();
@@ -181,7 +190,19 @@ std::unique_ptr<VideoEncoder> MakeEncoder(int w, int h) {
   return std::move(e).value();
 }
 
-void SetFps(benchmark::State& state) {
+// Process CPU time (all threads: llvmpipe rasterises and x264 encodes on worker threads), which
+// is far less sensitive than wall time to other processes sharing the machine.
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+void SetFps(benchmark::State& state, double cpu_start) {
+  const double frames =
+      static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+  state.counters["cpu_ms_per_frame"] = 1000.0 * (ProcessCpuSeconds() - cpu_start) / frames;
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -189,11 +210,12 @@ void SetFps(benchmark::State& state) {
 void BM_Render(benchmark::State& state) {
   auto r = MakeRenderer(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 0);
   std::int64_t frame = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     auto img = r->Render(*TheWorld().data, ViewAt(frame++));
     benchmark::DoNotOptimize(img);
   }
-  SetFps(state);
+  SetFps(state, cpu_start);
 }
 
 void BM_Encode(benchmark::State& state) {
@@ -204,12 +226,13 @@ void BM_Encode(benchmark::State& state) {
   const RgbImage frame_b = *r->Render(*TheWorld().data, ViewAt(20)).value();
   auto e = MakeEncoder(w, h);
   std::int64_t frame = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     if (!e->PushFrame((frame++ / 15) % 2 == 0 ? frame_a : frame_b).ok()) std::abort();
   }
   e->Close();
   std::filesystem::remove(VideoPath());
-  SetFps(state);
+  SetFps(state, cpu_start);
 }
 
 void BM_RenderEncode(benchmark::State& state) {
@@ -219,6 +242,7 @@ void BM_RenderEncode(benchmark::State& state) {
   auto e = MakeEncoder(w, h);
   const OverlayScene overlay = TypicalOverlay();
   std::int64_t frame = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     const TextOverlay text = MakeStatusText(frame / 30.0, "FOLLOWING", 0.3, 0.05);
     auto img = r->Render(*TheWorld().data, ViewAt(frame++), overlay, text);
@@ -229,7 +253,7 @@ void BM_RenderEncode(benchmark::State& state) {
   state.counters["overlay_geoms"] = r->last_overlay_stats().geoms_added;
   state.counters["model_geoms"] = TheWorld().model->ngeom;
   state.counters["digit"] = TheWorld().has_digit ? 1 : 0;
-  SetFps(state);
+  SetFps(state, cpu_start);
   if (const char* png = std::getenv("BIPEDNAV_RENDER_BENCH_PNG")) {
     WritePng(png + std::string("_") + std::to_string(w) + ".png",
              **r->Render(*TheWorld().data, ViewAt(0), overlay,
@@ -242,24 +266,26 @@ void BM_RenderOverlay(benchmark::State& state) {
   const OverlayScene overlay = TypicalOverlay();
   const bool with_text = state.range(2) != 0;
   std::int64_t frame = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     const TextOverlay text =
         with_text ? MakeStatusText(frame / 30.0, "FOLLOWING", 0.3, 0.05) : TextOverlay{};
     auto img = r->Render(*TheWorld().data, ViewAt(frame++), overlay, text);
     benchmark::DoNotOptimize(img);
   }
-  SetFps(state);
+  SetFps(state, cpu_start);
 }
 
 void BM_RenderQuality(benchmark::State& state) {
   auto r = MakeRenderer(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                         static_cast<int>(state.range(2)));
   std::int64_t frame = 0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     auto img = r->Render(*TheWorld().data, ViewAt(frame++));
     benchmark::DoNotOptimize(img);
   }
-  SetFps(state);
+  SetFps(state, cpu_start);
 }
 
 BENCHMARK(BM_Render)
@@ -283,6 +309,8 @@ BENCHMARK(BM_RenderEncode)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_RenderQuality)
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 4})
     ->Args({640, 480, 1})
     ->Args({640, 480, 2})
     ->Args({640, 480, 3})

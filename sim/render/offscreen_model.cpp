@@ -13,6 +13,8 @@ void PrepareOffscreenModel(mjModel* m, int width, int height, const OffscreenQua
   EnsureOffscreenSize(m, width, height);
   m->vis.quality.offsamples = std::max(0, quality.multisamples);
   if (!quality.shadows) m->vis.quality.shadowsize = 0;
+  if (quality.geom_slices > 0) m->vis.quality.numslices = quality.geom_slices;
+  if (quality.geom_stacks > 0) m->vis.quality.numstacks = quality.geom_stacks;
   // Clip planes are znear/zfar times the model extent.
   const double extent = m->stat.extent > 0.0 ? m->stat.extent : 1.0;
   const double zfar_needed = quality.max_view_distance_m / extent;

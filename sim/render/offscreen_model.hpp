@@ -15,6 +15,9 @@ namespace bipednav::sim::render {
 struct OffscreenQuality {
   int multisamples = 0;  // MSAA samples of the offscreen FBO (m->vis.quality.offsamples)
   bool shadows = false;  // shadow-map pass (mjRND_SHADOW); also sizes shadowsize
+  int geom_slices =
+      0;  // tessellation of built-in round shapes (vis.quality.numslices); 0 = model's
+  int geom_stacks = 0;                 // likewise vis.quality.numstacks; 0 = model's
   double max_view_distance_m = 200.0;  // far clip plane is raised to at least this (m), so a
                                        // top-down camera over a large room is never clipped
 };
@@ -22,7 +25,8 @@ struct OffscreenQuality {
 /// Grows m->vis.global.offwidth/offheight to at least width × height (never shrinks them).
 void EnsureOffscreenSize(mjModel* m, int width, int height);
 
-/// EnsureOffscreenSize() plus the quality settings above (offsamples, shadowsize, zfar).
+/// EnsureOffscreenSize() plus the quality settings above (offsamples, shadowsize, zfar,
+/// numslices/numstacks).
 void PrepareOffscreenModel(mjModel* m, int width, int height, const OffscreenQuality& quality);
 
 }  // namespace bipednav::sim::render
