@@ -12,6 +12,7 @@ bipednav_library(NAME bipednav_sim_digit_link
     digit_session.cpp
     host_port.cpp
     resolve_host.cpp
+    world_alignment.cpp
     ws_client.cpp
   DEPS bipednav_nav_common Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

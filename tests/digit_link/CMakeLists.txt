@@ -16,6 +16,7 @@ bipednav_test(NAME bipednav_digit_link_test
     digit_link_failure_test.cpp
     digit_link_test.cpp
     host_port_test.cpp
+    world_alignment_test.cpp
   DEPS bipednav_sim_digit_link bipednav_fake_digit nlohmann_json::nlohmann_json
   LABELS unit
   TIMEOUT 60)
