@@ -6,6 +6,7 @@
 
 #include "nav/planning/teb/feasibility.hpp"
 #include "nav/planning/teb/segment_kinematics.hpp"
+#include "nav/planning/teb/teb_optimizer.hpp"
 #include "nav/planning/teb/teb_planner.hpp"
 #include "nav/planning/teb/term_kinematics_nh.hpp"
 
@@ -344,6 +345,27 @@ TEST(TebPlanner, CreateRejectsBadConfig) {
   c.dt_hysteresis = c.dt_ref;
   EXPECT_FALSE(TebPlanner::Create(c).ok());
   EXPECT_TRUE(TebPlanner::Create(TebConfig{}).ok());
+}
+
+// A via-point beside a straight band pulls the band through it; without it the band stays put.
+TEST(TebOptimizer, ViaPointPullsTheBand) {
+  TebConfig c;
+  c.weight_viapoint = 10.0;
+  c.no_outer_iterations = 4;
+  const std::vector<Eigen::Vector2d> line = {{0, 0}, {2.0, 0}};
+  const std::vector<Eigen::Vector2d> via = {{1.0, 0.3}};
+  auto nearest = [&](const Band& b) {
+    double best = 1e9;
+    for (int k = 0; k < b.NumPoses(); ++k) best = std::min(best, (b.Position(k) - via[0]).norm());
+    return best;
+  };
+  Band with = InitBandAlongPath(line, 0.0, 0.0, c), without = with;
+  ProblemInputs in;
+  for (int cycle = 0; cycle < 3; ++cycle) OptimizeBand(without, in, c);
+  in.via_points = &via;
+  for (int cycle = 0; cycle < 3; ++cycle) OptimizeBand(with, in, c);  // three warm-started cycles
+  EXPECT_GT(nearest(without), 0.29);
+  EXPECT_LT(nearest(with), 0.1);
 }
 
 }  // namespace

@@ -50,14 +50,14 @@ struct TebConfig {
   // --- Obstacles (distances from the robot centre to the obstacle surface) ---
   double min_obstacle_dist = 0.35;   // m, ρ_min of the paper
   double inflation_dist = 0.6;       // m, soft buffer (penalised, not forbidden)
-  double obstacle_association_margin = 0.3;  // m beyond inflation_dist to attach obstacles to poses
-  int max_obstacles_per_pose = 8;            // nearest obstacles attached to each pose
+  double obstacle_association_margin = 0.3;  // m beyond inflation_dist to attach obstacles to segments
+  int max_obstacles_per_pose = 8;            // nearest obstacles attached to each band segment
 
   // --- Optimisation (penalised least squares solved with NLopt LD_LBFGS) ---
   // no_inner_iterations is the NLopt evaluation budget per outer iteration (teb_local_planner
   // counts Levenberg–Marquardt iterations; a quasi-Newton step needs more, cheaper evaluations).
-  int no_inner_iterations = 40;
-  int no_outer_iterations = 3;       // the band is resized between outer iterations
+  int no_inner_iterations = 60;
+  int no_outer_iterations = 2;       // the band is resized between outer iterations
   // Outer iterations for the alternatives that are not the currently selected band (homotopy
   // planning): they are warm-started every cycle too, so they converge over a few cycles while
   // the executed band gets the full budget. <= 0: same as no_outer_iterations.

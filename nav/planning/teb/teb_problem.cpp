@@ -30,7 +30,7 @@ TebProblem BuildProblem(const Band& band, const ProblemInputs& in, const TebConf
   if (in.obstacles && !in.obstacles->empty()) {
     const double reach = std::max(c.min_obstacle_dist + c.penalty_epsilon, c.inflation_dist) +
                          c.obstacle_association_margin;
-    std::vector<PoseObstaclePair> pairs = AttachObstacles(band, *in.obstacles, reach, c.max_obstacles_per_pose);
+    std::vector<SegmentObstaclePair> pairs = AttachObstacles(band, *in.obstacles, reach, c.max_obstacles_per_pose);
     if (!pairs.empty() && c.weight_inflation > 0.0 && c.inflation_dist > 0.0) {
       terms.push_back(InflationTerm{c.weight_inflation, c.inflation_dist, pairs});
     }

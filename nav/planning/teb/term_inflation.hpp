@@ -1,5 +1,5 @@
 // Inflation term (teb_local_planner's inflation edge): a soft buffer beyond ρ_min. For every
-// attached (pose, obstacle) pair, e = χ(d ≥ inflation_dist, 0) with d the surface distance of
+// attached (segment, obstacle) pair, e = χ(d ≥ inflation_dist, 0) with d the surface distance of
 // term_obstacle.hpp; cost weight_inflation · Σ e². It penalises, but does not forbid, passing
 // closer than inflation_dist (like the local costmap's inflated cells).
 #pragma once
@@ -16,7 +16,7 @@ namespace bipednav::planning {
 struct InflationTerm {
   double weight = 0.5;         // weight_inflation
   double inflation_dist = 0.6; // m
-  std::vector<PoseObstaclePair> pairs;
+  std::vector<SegmentObstaclePair> pairs;
 
   double Evaluate(const Band& band, const BandKinematics& kin, Eigen::VectorXd* grad) const;
 };

@@ -1,27 +1,39 @@
 #include "nav/planning/teb/term_obstacle.hpp"
 
-#include "nav/planning/teb/penalty.hpp"
-
 #include <algorithm>
+
+#include "nav/planning/teb/penalty.hpp"
 
 namespace bipednav::planning {
 
-std::vector<PoseObstaclePair> AttachObstacles(const Band& band, const ObstacleList& obstacles,
-                                              double reach, int max_per_pose) {
-  std::vector<PoseObstaclePair> pairs;
+namespace {
+
+// Closest point parameter u* ∈ [0, 1] of segment a–b to c.
+double ClosestU(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d d = b - a;
+  const double len2 = d.squaredNorm();
+  if (len2 < 1e-18) return 0.0;
+  return std::clamp((c - a).dot(d) / len2, 0.0, 1.0);
+}
+
+}  // namespace
+
+std::vector<SegmentObstaclePair> AttachObstacles(const Band& band, const ObstacleList& obstacles,
+                                                 double reach, int max_per_segment) {
+  std::vector<SegmentObstaclePair> pairs;
   struct Near { double d; std::size_t i; };
   std::vector<Near> near;
-  for (int k = 1; k + 1 < band.NumPoses(); ++k) {
-    const Eigen::Vector2d p = band.Position(k);
+  for (int k = 0; k + 1 < band.NumPoses(); ++k) {
+    const Eigen::Vector2d a = band.Position(k), b = band.Position(k + 1);
     near.clear();
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const Obstacle& o = obstacles[i];
       if (o.IsDynamic()) continue;
-      const double d = (p - o.position).norm() - o.radius;
+      const double d = SegmentSurfaceDistance(a, b, o.position, o.radius, nullptr, nullptr);
       if (d < reach) near.push_back({d, i});
     }
-    const auto cmp = [](const Near& a, const Near& b) { return a.d < b.d || (a.d == b.d && a.i < b.i); };
-    const std::size_t keep = std::min(near.size(), static_cast<std::size_t>(std::max(max_per_pose, 0)));
+    const auto cmp = [](const Near& x, const Near& y) { return x.d < y.d || (x.d == y.d && x.i < y.i); };
+    const std::size_t keep = std::min(near.size(), static_cast<std::size_t>(std::max(max_per_segment, 0)));
     std::partial_sort(near.begin(), near.begin() + static_cast<long>(keep), near.end(), cmp);
     for (std::size_t j = 0; j < keep; ++j) {
       const Obstacle& o = obstacles[near[j].i];
@@ -29,6 +41,17 @@ std::vector<PoseObstaclePair> AttachObstacles(const Band& band, const ObstacleLi
     }
   }
   return pairs;
+}
+
+double SegmentSurfaceDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                              const Eigen::Vector2d& c, double r, Eigen::Vector2d* dd_da,
+                              Eigen::Vector2d* dd_db) {
+  const double u = ClosestU(a, b, c);
+  Eigen::Vector2d n;
+  const double d = SurfaceDistance(a + u * (b - a), c, r, &n);
+  if (dd_da) *dd_da = (1.0 - u) * n;
+  if (dd_db) *dd_db = u * n;
+  return d;
 }
 
 double SurfaceDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double r,
@@ -39,19 +62,30 @@ double SurfaceDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& c, doubl
   return n - r;
 }
 
-double ObstacleTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
+double SegmentObstaclePenalty(const Band& band, const std::vector<SegmentObstaclePair>& pairs,
+                              double weight, double bound, double eps, Eigen::VectorXd* grad) {
   double f = 0.0;
-  for (const PoseObstaclePair& pr : pairs) {
-    const double lim = min_obstacle_dist + epsilon + pr.radius;  // no penalty beyond: skip sqrt
-    if ((band.Position(pr.pose) - pr.center).squaredNorm() >= lim * lim) continue;
-    Eigen::Vector2d dd;
-    const double d = SurfaceDistance(band.Position(pr.pose), pr.center, pr.radius, &dd);
-    const Penalty p = PenaltyBelow(d, min_obstacle_dist, epsilon);
+  for (const SegmentObstaclePair& pr : pairs) {
+    const Eigen::Vector2d a = band.Position(pr.segment), b = band.Position(pr.segment + 1);
+    const double lim = bound + eps + pr.radius;  // both ends and the centre beyond: no penalty
+    const double u = ClosestU(a, b, pr.center);
+    const Eigen::Vector2d q = a + u * (b - a);
+    if ((q - pr.center).squaredNorm() >= lim * lim) continue;
+    Eigen::Vector2d da, db;
+    const double d = SegmentSurfaceDistance(a, b, pr.center, pr.radius, &da, &db);
+    const Penalty p = PenaltyBelow(d, bound, eps);
     if (p.e == 0.0) continue;
     f += weight * p.e * p.e;
-    if (grad) grad->segment<2>(4 * pr.pose) += (2.0 * weight * p.e * p.de) * dd;
+    if (!grad) continue;
+    const double g = 2.0 * weight * p.e * p.de;
+    grad->segment<2>(4 * pr.segment) += g * da;
+    grad->segment<2>(4 * pr.segment + 4) += g * db;
   }
   return f;
+}
+
+double ObstacleTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
+  return SegmentObstaclePenalty(band, pairs, weight, min_obstacle_dist, epsilon, grad);
 }
 
 }  // namespace bipednav::planning
