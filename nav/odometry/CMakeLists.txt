@@ -1,0 +1,18 @@
+# LOAM LiDAR odometry (issue #4): features, de-skew, scan-to-scan and scan-to-map registration.
+bipednav_library(NAME bipednav_nav_odometry
+  SOURCES
+    so3.cpp
+    voxel_filter.cpp
+    feature_extractor.cpp
+    deskew.cpp
+    kd_index.cpp
+    residuals.cpp
+    degeneracy.cpp
+    lm_solver.cpp
+    registration.cpp
+    correspondences.cpp
+    local_map.cpp
+    lidar_odometry.cpp
+    trajectory_metrics.cpp
+  DEPS bipednav_nav_common
+  PRIVATE_DEPS bipednav_pcl)

@@ -1,0 +1,110 @@
+// LOAM LiDAR odometry and mapping (Zhang & Singh 2014; paper Sec. II: 10 Hz, Levenberg–Marquardt,
+// map origin at the initial LiDAR pose) for one spinning LiDAR (VLP-16 in bipednav).
+//
+// Per sweep: (1) curvature features per ring (feature_extractor.hpp); (2) de-skew into the
+// sweep-end frame with the constant-velocity motion (deskew.hpp); (3) scan-to-scan registration
+// against the previous sweep (point-to-line / point-to-plane, LM, Cauchy weights); (4) every
+// `mapping_interval`-th sweep, scan-to-map refinement against the bounded local map, and map
+// insertion (the map starts with the second sweep, the first one's motion being unknown);
+// (5) outputs.
+//
+// Frames and timing (all poses are "parent_from_child" isometries):
+//   origin  L0: the LiDAR frame at the END of the first sweep (LOAM's map origin).
+//   odom    O : the frame in which the base starts at `initial_base_in_odom` (default identity:
+//               odom = the initial base/pelvis frame; Digit starts upright, so z is ~up and the
+//               2-D pose is taken directly in it). Pass the start pose (e.g. the scenario's
+//               [x, y, yaw] at pelvis height) to get the outputs in the world frame instead.
+//   base_in_odom = initial_base_in_odom * S * lidar_in_origin * S^-1, S = sensor_to_base of
+//               the first sweep (constant extrinsics assumed).
+//   Every estimate refers to the sweep's end time, stamp = sweep.stamp + sweep.period.
+#pragma once
+
+#include <optional>
+
+#include "nav/common/pose2d.hpp"
+#include "nav/common/result.hpp"
+#include "nav/common/sensor_data.hpp"
+#include "nav/odometry/correspondences.hpp"
+#include "nav/odometry/feature_extractor.hpp"
+#include "nav/odometry/local_map.hpp"
+#include "nav/odometry/registration.hpp"
+
+namespace bipednav::odometry {
+
+struct LidarOdometryConfig {
+  FeatureExtractorConfig features;
+  RegistrationConfig scan_to_scan;            // LOAM odometry step
+  CorrespondenceConfig scan_to_scan_matching = {0.5, 2.0, 5, 2, 3.0, 0.02, 0.02};
+  RegistrationConfig scan_to_map;             // LOAM mapping step
+  CorrespondenceConfig scan_to_map_matching;  // defaults: 5 NN within 1 m, as LOAM's mapping
+  LocalMapConfig map;
+  int mapping_interval = 2;            // scan-to-map every N-th sweep (1 = every sweep)
+  double mapping_edge_voxel = 0.1;     // m, downsampling of the sweep's edges for mapping
+  double mapping_plane_voxel = 0.25;   // m, of its planar points
+  bool deskew = true;                  // motion-compensate sweeps
+  bool redeskew = false;               // re-de-skew with the scan-to-scan estimate and re-register
+  Eigen::Isometry3d initial_base_in_odom = Eigen::Isometry3d::Identity();
+};
+
+/// Features of one sweep with the sweep's timing, between the pipeline stages.
+struct SweepFeatures {
+  double stamp = 0.0;   // s, first firing
+  double period = 0.1;  // s
+  Eigen::Isometry3d sensor_to_base = Eigen::Isometry3d::Identity();
+  FeatureSet raw;       // as extracted (each point at its firing time)
+  FeatureSet deskewed;  // sweep-end frame (filled by the odometry stage)
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();  // previous-end -> this-end, LiDAR
+  Degeneracy odometry_degeneracy;
+};
+
+struct OdometryEstimate {
+  double stamp = 0.0;  // s, end of the sweep
+  Eigen::Isometry3d lidar_in_origin = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d base_in_odom = Eigen::Isometry3d::Identity();
+  Pose2D pose2d;       // base x, y (m), yaw (rad) in odom, for the costmaps and planners
+  Eigen::Isometry3d sweep_motion = Eigen::Isometry3d::Identity();  // LiDAR, previous-end -> end
+  bool mapped = false;        // scan-to-map refined this estimate
+  Degeneracy degeneracy;      // of the stage that produced the pose (mapping if mapped)
+  Degeneracy odometry_degeneracy;
+  int sharp = 0, flat = 0, less_sharp = 0, less_flat = 0;  // feature counts
+  std::size_t map_edges = 0, map_planes = 0;               // local map size
+};
+
+class LidarOdometry {
+ public:
+  static Result<LidarOdometry> Create(const LidarOdometryConfig& config);
+
+  /// The whole pipeline for one sweep (sweeps in time order).
+  OdometryEstimate Process(const LidarSweep& sweep);
+
+  /// The same, stage by stage (for benchmarks): Process = Mapping(Odometry(ExtractFeatures)).
+  SweepFeatures ExtractFeatures(const LidarSweep& sweep) const;
+  void Odometry(SweepFeatures* sweep);
+  OdometryEstimate Mapping(SweepFeatures* sweep);
+
+  bool initialized() const { return initialized_; }
+  const LocalMap& map() const { return map_; }
+  const LidarOdometryConfig& config() const { return config_; }
+
+ private:
+  LidarOdometry(const LidarOdometryConfig& c, FeatureExtractor fe, LocalMap map)
+      : config_(c), extractor_(std::move(fe)), map_(std::move(map)) {}
+  Eigen::Isometry3d RegisterToPrevious(const SweepFeatures& s, const Eigen::Isometry3d& initial,
+                                       Degeneracy* degeneracy) const;
+  void Deskew(const Eigen::Isometry3d& motion, SweepFeatures* s) const;
+
+  LidarOdometryConfig config_;
+  FeatureExtractor extractor_;
+  LocalMap map_;
+  bool initialized_ = false;
+  long sweep_count_ = 0;
+  double last_stamp_ = 0.0;
+  double last_dt_ = 0.1;
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();         // lidar_in_origin
+  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  // over last_dt_
+  Eigen::Isometry3d sensor_to_base_ = Eigen::Isometry3d::Identity();
+  RingIndexedCloud prev_edges_;
+  RingIndexedCloud prev_planes_;
+};
+
+}  // namespace bipednav::odometry

@@ -1,0 +1,98 @@
+// Registration of synthetic sweeps: a known rigid motion, degeneracy, moving obstacles.
+#include <gtest/gtest.h>
+
+#include "tests/odometry/test_util.hpp"
+
+namespace bipednav::odometry {
+namespace {
+
+using namespace testing;
+
+// Two static sweeps (no motion during either) from poses related by a known transform.
+struct PairResult {
+  OdometryEstimate second;
+  Eigen::Isometry3d truth;
+};
+PairResult RunPair(const Scene& scene, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                   LidarOdometryConfig config, const SweepOptions& opt = {}) {
+  auto odo = LidarOdometry::Create(config);
+  EXPECT_TRUE(odo.ok());
+  odo->Process(CastSweep(scene, Static(a), 0.0, opt));
+  PairResult r;
+  r.second = odo->Process(CastSweep(scene, Static(b), 0.1, opt));
+  r.truth = a.inverse() * b;
+  return r;
+}
+
+TEST(Registration, RecoversKnownTransformFullResolution) {
+  const Scene scene = Scene::Hall();
+  const Eigen::Isometry3d a = Pose(0.5, 0.3, 1.5, 0.2);
+  const Eigen::Isometry3d d = Pose(0.04, -0.02, 0.01, 0.03, 0.005, -0.004);
+  for (const int interval : {1000, 1}) {  // mapping interval: the second sweep starts the map
+    LidarOdometryConfig cfg;
+    cfg.mapping_interval = interval;
+    cfg.deskew = false;  // both sweeps are taken at rest
+    const PairResult r = RunPair(scene, a, a * d, cfg);
+    EXPECT_LT(TranslationError(r.second.sweep_motion, r.truth), 0.01) << interval;
+    EXPECT_LT(RotationErrorDeg(r.second.sweep_motion, r.truth), 0.1) << interval;
+    EXPECT_FALSE(r.second.degeneracy.degenerate) << r.second.degeneracy.reason;
+  }
+}
+
+TEST(Registration, OpenFieldIsFlaggedDegenerate) {
+  Scene field;
+  field.planes.push_back(ScenePlane{Eigen::Vector3d::UnitZ(), 0.0});
+  LidarOdometryConfig cfg;
+  cfg.deskew = false;
+  // Noise-free: with range noise the 3-point plane normals tilt by noise/spacing and fake some
+  // horizontal information (a known limit of the eigenvalue test; see degeneracy.hpp).
+  SweepOptions opt;
+  const PairResult r = RunPair(field, Pose(0, 0, 1.5, 0), Pose(0.05, 0, 1.5, 0.02), cfg, opt);
+  EXPECT_TRUE(r.second.degeneracy.degenerate) << r.second.degeneracy.eigenvalues.transpose() << " flat " << r.second.flat;
+  EXPECT_NE(r.second.degeneracy.reason.find("planar"), std::string::npos) << r.second.degeneracy.reason;
+  // A furnished room is well conditioned in the plane.
+  const PairResult room = RunPair(Scene::FurnishedRoom(), Pose(0, 0, 1.5, 0), Pose(0.05, 0, 1.5, 0.02), cfg, opt);
+  EXPECT_FALSE(room.second.degeneracy.degenerate) << room.second.degeneracy.reason;
+}
+
+TEST(Registration, EmptySweepReportsFewFeatures) {
+  auto odo = LidarOdometry::Create({});
+  odo->Process(LidarSweep{});
+  LidarSweep empty;
+  empty.stamp = 0.1;
+  const OdometryEstimate e = odo->Process(empty);
+  EXPECT_TRUE(e.degeneracy.degenerate);
+  EXPECT_NE(e.degeneracy.reason.find("few features"), std::string::npos);
+  EXPECT_TRUE(e.lidar_in_origin.matrix().allFinite());
+}
+
+// A robot at rest while a tall box crosses the view 2 m ahead at 1 m/s.
+double MovingObstacleError(RobustKernel kernel) {
+  Scene scene = Scene::FurnishedRoom();
+  scene.boxes.push_back(SceneBox{{2.0, -1.6}, {0.6, 0.6}, 0.0, 0.0, 1.9, {0.0, 1.0}});
+  LidarOdometryConfig cfg;
+  cfg.scan_to_scan.lm.kernel = kernel;
+  cfg.scan_to_map.lm.kernel = kernel;
+  auto odo = LidarOdometry::Create(cfg);
+  const Eigen::Isometry3d pose = Pose(0.0, 0.0, 1.5, 0.0);
+  SweepOptions o;
+  o.columns = 900;
+  double worst = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    const OdometryEstimate e = odo->Process(CastSweep(scene, Static(pose), 0.1 * k, o));
+    worst = std::max(worst, TranslationError(e.lidar_in_origin, Eigen::Isometry3d::Identity()) +
+                                0.01 * RotationErrorDeg(e.lidar_in_origin, Eigen::Isometry3d::Identity()));
+  }
+  return worst;
+}
+
+TEST(Registration, MovingObstacleDoesNotPullTheEstimate) {
+  const double robust = MovingObstacleError(RobustKernel::kCauchy);
+  const double plain = MovingObstacleError(RobustKernel::kNone);
+  std::printf("moving obstacle: worst error robust %.4f, least squares %.4f\n", robust, plain);
+  EXPECT_LT(robust, 0.04);  // m (+ 1 cm per degree), while the box moves 3 m
+  EXPECT_LT(robust, 0.5 * plain);
+}
+
+}  // namespace
+}  // namespace bipednav::odometry
