@@ -39,7 +39,14 @@ PathProjection Project(const std::vector<Eigen::Vector2d>& path, const Eigen::Ve
   return best;
 }
 
-// Smallest distance from the polyline (sampled every 5 cm) to a static obstacle's surface.
+std::vector<double> ArcLengths(const std::vector<Eigen::Vector2d>& path) {
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
+  return s;
+}
+
+}  // namespace
+
 double PolylineClearance(const std::vector<Eigen::Vector2d>& path, const ObstacleList& obstacles) {
   double best = 1e300;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -54,14 +61,6 @@ double PolylineClearance(const std::vector<Eigen::Vector2d>& path, const Obstacl
   }
   return best;
 }
-
-std::vector<double> ArcLengths(const std::vector<Eigen::Vector2d>& path) {
-  std::vector<double> s(path.size(), 0.0);
-  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
-  return s;
-}
-
-}  // namespace
 
 std::vector<ObstacleCluster> ClusterObstacles(const ObstacleList& obstacles, double link_dist) {
   const int n = static_cast<int>(obstacles.size());

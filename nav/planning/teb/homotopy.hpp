@@ -30,6 +30,10 @@ HomotopySignature WindingSignature(const std::vector<Eigen::Vector2d>& path,
 
 bool SameHomotopyClass(const HomotopySignature& a, const HomotopySignature& b);
 
+/// Smallest distance (m) from a polyline, sampled every 5 cm, to a static obstacle's surface
+/// (moving obstacles are skipped: their current position is not where the band meets them).
+double PolylineClearance(const std::vector<Eigen::Vector2d>& path, const ObstacleList& obstacles);
+
 /// Candidate initial paths from reference.front() (robot) to reference.back() (local goal):
 /// the reference itself first, then for the clusters nearest the reference (closer than
 /// homotopy_obstacle_dist, nearest first) a detour passing left and one passing right of each,

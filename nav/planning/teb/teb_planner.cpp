@@ -44,6 +44,24 @@ Twist2D CommandFromBand(const Band& band, const TebConfig& c) {
   return cmd;
 }
 
+// The shortest candidate whose clearance reaches min_dist, else the one with the most clearance.
+std::size_t PickClearCandidate(const std::vector<std::vector<Eigen::Vector2d>>& cands,
+                               const ObstacleList& obstacles, double min_dist) {
+  std::size_t pick = 0;
+  double best_clear = -1e300, best_len = 1e300;
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    double len = 0.0;
+    for (std::size_t j = 1; j < cands[i].size(); ++j) len += (cands[i][j] - cands[i][j - 1]).norm();
+    const double cl = std::min(PolylineClearance(cands[i], obstacles), min_dist);
+    if (cl > best_clear || (cl == best_clear && len < best_len)) {
+      best_clear = cl;
+      best_len = len;
+      pick = i;
+    }
+  }
+  return pick;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> LocalPlan(const std::vector<Eigen::Vector2d>& global_path,
@@ -174,31 +192,9 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
       if (!dup) AddBand(InitBandAlongPath(cand, in.start.yaw, goal_yaw, c), clusters);
     }
   } else if (bands_.empty()) {
-    // One class: start from the shortest candidate that keeps clear of the obstacles, else the
-    // one with the most clearance, so the band does not start inside a static obstacle.
+    // One class: start from the shortest candidate clear of the static obstacles.
     const auto cands = CandidatePaths(local, in.obstacles, clusters, c);
-    ObstacleList fixed;  // moving obstacles are left to the optimiser's prediction
-    for (const Obstacle& o : in.obstacles) {
-      if (!o.IsDynamic()) fixed.push_back(o);
-    }
-    std::size_t pick = 0;
-    double best_clear = -1e300, best_len = 1e300;
-    for (std::size_t i = 0; i < cands.size(); ++i) {
-      const std::vector<double> ones(cands[i].size() - 1, 1.0);
-      std::vector<Pose2D> poses;
-      double len = 0.0;
-      for (std::size_t j = 0; j < cands[i].size(); ++j) {
-        poses.push_back({cands[i][j].x(), cands[i][j].y(), 0.0});
-        if (j > 0) len += (cands[i][j] - cands[i][j - 1]).norm();
-      }
-      const double cl = std::min(BandClearance(Band::FromPoses(poses, ones), fixed, 0.05),
-                                 c.min_obstacle_dist);  // clear enough counts as clear
-      if (cl > best_clear || (cl == best_clear && len < best_len)) {
-        best_clear = cl;
-        best_len = len;
-        pick = i;
-      }
-    }
+    const std::size_t pick = PickClearCandidate(cands, in.obstacles, c.min_obstacle_dist);
     AddBand(InitBandAlongPath(cands[pick], in.start.yaw, goal_yaw, c), clusters);
   }
 

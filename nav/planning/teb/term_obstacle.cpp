@@ -1,6 +1,7 @@
 #include "nav/planning/teb/term_obstacle.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "nav/planning/teb/penalty.hpp"
 
@@ -69,10 +70,13 @@ double SegmentObstaclePenalty(const Band& band, const std::vector<SegmentObstacl
     const Eigen::Vector2d a = band.Position(pr.segment), b = band.Position(pr.segment + 1);
     const double lim = bound + eps + pr.radius;  // both ends and the centre beyond: no penalty
     const double u = ClosestU(a, b, pr.center);
-    const Eigen::Vector2d q = a + u * (b - a);
-    if ((q - pr.center).squaredNorm() >= lim * lim) continue;
-    Eigen::Vector2d da, db;
-    const double d = SegmentSurfaceDistance(a, b, pr.center, pr.radius, &da, &db);
+    const Eigen::Vector2d diff = a + u * (b - a) - pr.center;
+    const double n2 = diff.squaredNorm();
+    if (n2 >= lim * lim) continue;
+    const double n = std::sqrt(n2);
+    const double d = n - pr.radius;
+    const Eigen::Vector2d unit = n > 1e-12 ? Eigen::Vector2d(diff / n) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d da = (1.0 - u) * unit, db = u * unit;
     const Penalty p = PenaltyBelow(d, bound, eps);
     if (p.e == 0.0) continue;
     f += weight * p.e * p.e;
