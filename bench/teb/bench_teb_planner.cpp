@@ -4,8 +4,9 @@
 // the selected trajectory. Worlds: paper sim 1 (nine r = 0.15 m cylinders on a 1.5 m grid, the
 // straight global path runs through three of them) and hw 1 (two 0.5 × 1.0 m boxes).
 // Each configuration reports mean/p50/p99/max of one cycle (extraction + Plan) as counters, plus
-// the same from the thread's CPU clock (cpu_*: robust on a shared machine), goals reached, collisions (clearance < footprint) and infeasible cycles, so speed is read
-// next to what the planner achieved.
+// the same from the thread's CPU clock (cpu_*: robust on a shared machine), goals reached and
+// the mean simulated time to reach them (goal_time_s), collisions (clearance < footprint) and
+// infeasible cycles, so speed is read next to what the planner achieved.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -113,7 +114,7 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
   CostGrid grid;
   std::vector<double> ms, cpu_ms;
   double min_clear = 1e9;
-  int goals = 0, collisions = 0, infeasible = 0, cycles_in_run = 0;
+  int goals = 0, collisions = 0, infeasible = 0, cycles_in_run = 0, cycles_to_goals = 0;
   for (auto _ : state) {
     Rasterise(w, robot, grid);
     const auto t0 = std::chrono::steady_clock::now();
@@ -132,7 +133,10 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
     cpu_ms.push_back(ThreadCpuMs() - c0);
     ++cycles_in_run;
     const bool done = plan.status == TebStatus::kGoalReached || cycles_in_run > 600;
-    if (plan.status == TebStatus::kGoalReached) ++goals;
+    if (plan.status == TebStatus::kGoalReached) {
+      ++goals;
+      cycles_to_goals += cycles_in_run;
+    }
     if (plan.status == TebStatus::kNoFeasibleTrajectory) ++infeasible;
     if (plan.status == TebStatus::kOk) {
       robot = Interpolate(*plan.Selected(), 0.1);  // 10 Hz control: follow the band for 0.1 s
@@ -161,6 +165,7 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
   state.counters["cpu_p50_ms"] = Percentile(cpu_ms, 0.5);
   state.counters["cpu_p99_ms"] = Percentile(cpu_ms, 0.99);
   state.counters["goals"] = goals;
+  state.counters["goal_time_s"] = goals > 0 ? 0.1 * cycles_to_goals / goals : 0.0;  // sim time
   state.counters["collisions"] = collisions;
   state.counters["infeasible"] = infeasible;
   state.counters["min_clear_m"] = min_clear;

@@ -58,10 +58,11 @@ struct TebConfig {
   // counts Levenberg–Marquardt iterations; a quasi-Newton step needs more, cheaper evaluations).
   int no_inner_iterations = 60;
   int no_outer_iterations = 2;       // the band is resized between outer iterations
-  // Outer iterations for the alternatives that are not the currently selected band (homotopy
-  // planning): they are warm-started every cycle too, so they converge over a few cycles while
-  // the executed band gets the full budget. <= 0: same as no_outer_iterations.
+  // Budget of the alternatives that are not the currently selected band (homotopy planning):
+  // they are warm-started every cycle too, so they converge over a few cycles while the executed
+  // band gets the full budget. <= 0: same as no_outer_iterations / no_inner_iterations.
   int no_outer_iterations_alternatives = 1;
+  int no_inner_iterations_alternatives = 40;
   double penalty_epsilon = 0.05;     // ε of φ/χ: margin inside each bound
   double sigmoid_gain = 100.0;       // γ(u) = g u / (1 + |g u|), the paper's smooth sign
   double dt_min = 0.02;              // s, lower bound on every ΔT_k

@@ -205,6 +205,9 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
     if (t.id != selected_id_ && c.no_outer_iterations_alternatives > 0) {
       budget.no_outer_iterations = std::min(c.no_outer_iterations, c.no_outer_iterations_alternatives);
     }
+    if (t.id != selected_id_ && c.no_inner_iterations_alternatives > 0) {
+      budget.no_inner_iterations = std::min(c.no_inner_iterations, c.no_inner_iterations_alternatives);
+    }
     const OptimizeStats st = OptimizeBand(t.band, pin, budget);
     plan.evaluations += st.evaluations;
     t.cost = st.cost;
