@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "nav/planning/teb/feasibility.hpp"
 #include "nav/planning/teb/segment_kinematics.hpp"
@@ -335,6 +336,19 @@ TEST(TebPlanner, HysteresisKeepsTheSelectedClass) {
     ASSERT_EQ(plan.status, TebStatus::kOk);
     EXPECT_EQ(MaxY(*plan.Selected()) > 0.1, first_left) << i;
   }
+}
+
+TEST(TebPlanner, NonFiniteInputIsRejected) {
+  TebPlanner planner = MakePlanner(TebConfig{});
+  TebInputs in;
+  in.goal = {1.0, 0.0, 0.0};
+  in.start.x = std::nan("");
+  const TebPlan plan = planner.Plan(in);
+  EXPECT_EQ(plan.status, TebStatus::kInvalidInput);
+  EXPECT_EQ(plan.command.vx, 0.0);
+  in.start.x = 0.0;
+  in.obstacles.push_back({{0.5, 0.5}, 0.1, {std::numeric_limits<double>::infinity(), 0.0}});
+  EXPECT_EQ(planner.Plan(in).status, TebStatus::kInvalidInput);
 }
 
 TEST(TebPlanner, CreateRejectsBadConfig) {

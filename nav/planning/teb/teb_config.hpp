@@ -70,6 +70,10 @@ struct TebConfig {
   int lbfgs_storage = 6;             // L-BFGS correction pairs kept
 
   // --- Weights (teb_local_planner names; 0 removes the term) ---
+  // The penalties are soft: at the optimum a limit is exceeded where its gradient balances the
+  // time term's. teb_local_planner's weight_max_vel_x = 2 lets a 0.15 m segment overshoot by
+  // ~0.09 m/s; 10 keeps velocities within ~0.03 m/s of the limit (tested), weight_obstacle = 100
+  // keeps ρ_min within ~2 cm. Higher weights hold tighter but slow L-BFGS (ill-conditioning).
   double weight_max_vel_x = 10.0;
   double weight_max_vel_y = 10.0;
   double weight_max_vel_theta = 10.0;

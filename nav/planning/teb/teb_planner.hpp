@@ -9,6 +9,9 @@
 //   TebPlan plan = planner.Plan(in);
 //   switch (plan.status) { kOk: send plan.command; kGoalReached: stop; kNoFeasibleTrajectory:
 //                          stop and recover (e.g. back off), then call Plan again; }
+// Obstacles: CostGridObstacleExtractor turns the local costmap's lethal cells into points; moving
+// obstacles reported by the mapping are appended with their velocity. One planner instance per
+// control loop (Plan mutates the warm-start state; not thread-safe). Deterministic.
 #pragma once
 
 #include <Eigen/Core>
