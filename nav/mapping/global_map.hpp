@@ -44,6 +44,9 @@ class GlobalMap {
   /// Grows the grid if needed, applies the buffered observations, reports the changed cells.
   MapChange Update(const Pose2D& robot);
 
+  /// Makes the next Update() grow the map (if needed) to cover this point, e.g. a new goal.
+  void EnsureCovers(double x, double y) { NeedRoom(x, y); }
+
   const CostGrid& grid() const { return costmap_->grid(); }
   const GridGeometry& geometry() const { return costmap_->grid().geometry; }
   const ObstacleLayer& obstacle_layer() const { return *obstacle_; }

@@ -75,6 +75,8 @@ class MapBuilder {
   void AddObservation(const Observation& observation);
 
   MapChange UpdateGlobalMap(const Pose2D& robot) { return global_.Update(robot); }
+  /// The next UpdateGlobalMap() covers this point (a goal beyond the explored map).
+  void EnsureGlobalMapCovers(double x, double y) { global_.EnsureCovers(x, y); }
   MapChange UpdateLocalMap(const Pose2D& robot) { return local_.Update(robot); }
 
   const GlobalMap& global_map() const { return global_; }

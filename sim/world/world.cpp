@@ -65,6 +65,7 @@ World::~World() {
 }
 
 void World::SetObstacleTime(double t) {
+  data_->time = t;
   for (std::size_t i = 0; i < obstacle_mocap_.size(); ++i) {
     const int mocap = obstacle_mocap_[i];
     if (mocap < 0) continue;

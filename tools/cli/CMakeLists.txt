@@ -4,5 +4,7 @@ bipednav_library(NAME bipednav_cli
     check_command.cpp
     cli_app.cpp
     scenario_summary.cpp
-  DEPS bipednav_sim_scenario CLI11::CLI11)
+    run_command.cpp
+    run_observers.cpp
+  DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker CLI11::CLI11)
 target_compile_definitions(bipednav_cli PRIVATE BIPEDNAV_VERSION="${PROJECT_VERSION}")

@@ -37,6 +37,9 @@ using CommandRegistrar = Command (*)(CLI::App& parent, const CommandIo& io);
 /// The subcommands of `bipednav`, in the order `--help` lists them.
 const std::vector<CommandRegistrar>& BuiltinCommands();
 
+/// `bipednav run SCENARIO.yaml [options]` (run_command.cpp).
+Command AddRunCommand(CLI::App& parent, const CommandIo& io);
+
 /// `bipednav check FILE.yaml [FILE...]` (check_command.cpp).
 Command AddCheckCommand(CLI::App& parent, const CommandIo& io);
 

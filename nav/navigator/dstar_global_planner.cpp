@@ -1,0 +1,74 @@
+#include "nav/navigator/dstar_global_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace bipednav::nav {
+
+Result<std::shared_ptr<DStarGlobalPlanner>> DStarGlobalPlanner::Create(const planning::DStarLiteConfig& p,
+                                                                       const planning::PathSmootherConfig& s) {
+  auto planner = planning::DStarLite::Create(p);
+  if (!planner) return MakeError("global_planner: " + planner.error());
+  auto smoother = planning::PathSmoother::Create(s);
+  if (!smoother) return MakeError("global_planner.smoother: " + smoother.error());
+  return std::shared_ptr<DStarGlobalPlanner>(new DStarGlobalPlanner(std::move(*planner), std::move(*smoother)));
+}
+
+void DStarGlobalPlanner::OnMapUpdate(const CostGrid& map, const MapChange& change) {
+  if (!have_map_) {
+    planner_.SetMap(map);
+    have_map_ = true;
+    if (have_goal_) planner_.SetGoal(goal_.x, goal_.y);
+    return;
+  }
+  if (change.geometry_changed || !change.changed_cells.empty()) planner_.ApplyMapChange(map, change);
+}
+
+void DStarGlobalPlanner::SetGoal(const Pose2D& goal) {
+  goal_ = goal;
+  have_goal_ = true;
+  if (have_map_) planner_.SetGoal(goal.x, goal.y);
+}
+
+GlobalPlan DStarGlobalPlanner::Plan(const Pose2D& start) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GlobalPlan plan = PlanUntimed(start);
+  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return plan;
+}
+
+GlobalPlan DStarGlobalPlanner::PlanUntimed(const Pose2D& start) {
+  GlobalPlan plan;
+  if (!have_map_ || !have_goal_) {
+    plan.status = GlobalPlanStatus::kNoPath;
+    return plan;
+  }
+  planner_.SetStart(start.x, start.y);
+  last_ = planner_.ComputePlan();
+  switch (last_.status) {
+    case planning::PlanStatus::kOk: break;
+    case planning::PlanStatus::kStartBlocked:
+    case planning::PlanStatus::kStartOutsideMap: plan.status = GlobalPlanStatus::kStartBlocked; return plan;
+    case planning::PlanStatus::kGoalBlocked:
+    case planning::PlanStatus::kGoalOutsideMap: plan.status = GlobalPlanStatus::kGoalBlocked; return plan;
+    default: plan.status = GlobalPlanStatus::kNoPath; return plan;
+  }
+  std::vector<Eigen::Vector2d> points = smoother_.Smooth(planner_.map(), last_.cells);
+  if (points.empty()) {
+    plan.status = GlobalPlanStatus::kNoPath;
+    return plan;
+  }
+  // The path runs from the robot's own position (not its cell centre) to the exact goal.
+  points.front() = Eigen::Vector2d(start.x, start.y);
+  if (!last_.goal_snapped) points.back() = Eigen::Vector2d(goal_.x, goal_.y);
+  plan.status = GlobalPlanStatus::kOk;
+  plan.cost = last_.cost;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Pose2D p{points[i].x(), points[i].y(), goal_.yaw};
+    if (i + 1 < points.size()) p.yaw = std::atan2(points[i + 1].y() - points[i].y(), points[i + 1].x() - points[i].x());
+    plan.path.push_back(p);
+  }
+  return plan;
+}
+
+}  // namespace bipednav::nav

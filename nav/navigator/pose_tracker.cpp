@@ -1,0 +1,41 @@
+#include "nav/navigator/pose_tracker.hpp"
+
+#include <cmath>
+
+namespace bipednav::nav {
+
+Pose2D ToPose2D(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x_axis = pose.linear().col(0);
+  return Pose2D{pose.translation().x(), pose.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
+}
+
+Eigen::Isometry3d FromPose2D(const Pose2D& p, double z) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.x, p.y, z);
+  return t;
+}
+
+void PoseTracker::SetFix(const Eigen::Isometry3d& base_in_odom, double stamp) {
+  fix_ = base_in_odom;
+  fix_stamp_ = stamp;
+  pose_ = base_in_odom;
+  stamp_ = stamp;
+}
+
+void PoseTracker::Predict(double now, const Twist2D& v) {
+  const double dt = now - stamp_;
+  if (!(dt > 0.0) || !std::isfinite(v.vx) || !std::isfinite(v.vy) || !std::isfinite(v.wz)) return;
+  // Planar motion in the heading frame: rotate about world z, translate along the heading.
+  const double yaw = ToPose2D(pose_).yaw;
+  const double mid = yaw + 0.5 * v.wz * dt;
+  const Eigen::Vector3d step(std::cos(mid) * v.vx * dt - std::sin(mid) * v.vy * dt,
+                             std::sin(mid) * v.vx * dt + std::cos(mid) * v.vy * dt, 0.0);
+  pose_.translation() += step;
+  pose_.linear() = Eigen::AngleAxisd(v.wz * dt, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose_.linear();
+  stamp_ = now;
+}
+
+Pose2D PoseTracker::pose2d() const { return ToPose2D(pose_); }
+
+}  // namespace bipednav::nav

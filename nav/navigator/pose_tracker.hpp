@@ -1,0 +1,40 @@
+// The navigator's current belief of the robot base pose in the odometry frame: the latest fix
+// from the localisation source (LOAM at 10 Hz, or ground truth), carried forward between fixes by
+// dead reckoning of the measured body-frame velocity (the walking controller's report), so a
+// depth frame taken between two LiDAR sweeps is placed with the pose of its own time.
+// Frames: odometry frame (REP-103), metres, radians.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "nav/common/pose2d.hpp"
+
+namespace bipednav::nav {
+
+class PoseTracker {
+ public:
+  explicit PoseTracker(const Eigen::Isometry3d& initial_base_in_odom, double stamp = 0.0)
+      : fix_(initial_base_in_odom), fix_stamp_(stamp), pose_(initial_base_in_odom), stamp_(stamp) {}
+
+  /// A new localisation fix for the base at `stamp`.
+  void SetFix(const Eigen::Isometry3d& base_in_odom, double stamp);
+  /// Advances the dead-reckoned pose to `now` with the measured body velocity.
+  void Predict(double now, const Twist2D& body_velocity);
+
+  const Eigen::Isometry3d& base_in_odom() const { return pose_; }
+  Pose2D pose2d() const;
+  double stamp() const { return stamp_; }
+
+ private:
+  Eigen::Isometry3d fix_;
+  double fix_stamp_;
+  Eigen::Isometry3d pose_;
+  double stamp_;
+};
+
+/// Planar projection of a 3-D base pose: x, y and the heading of the base x axis.
+Pose2D ToPose2D(const Eigen::Isometry3d& pose);
+/// The 3-D pose of a planar pose at height z.
+Eigen::Isometry3d FromPose2D(const Pose2D& pose, double z);
+
+}  // namespace bipednav::nav

@@ -1,0 +1,167 @@
+#include "sim/run/scenario_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "sim/world/mujoco_messages.hpp"
+
+namespace bipednav::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+Pose2D Planar(const Eigen::Isometry3d& base) { return nav::ToPose2D(base); }
+
+// Running localisation error against ground truth (planar base position).
+struct LocalizationError {
+  double sum_sq = 0.0;
+  long samples = 0;
+  double last = 0.0;
+  void Add(const Pose2D& estimate, const Pose2D& truth) {
+    last = Distance(estimate, truth);
+    sum_sq += last * last;
+    ++samples;
+  }
+  double Rmse() const { return samples ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0; }
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ScenarioRunner>> ScenarioRunner::Create(const Scenario& scenario, const RunOptions& options,
+                                                               std::unique_ptr<WalkingController> controller) {
+  std::unique_ptr<ScenarioRunner> r(new ScenarioRunner());
+  r->scenario_ = scenario;
+  if (options.seed) r->scenario_.seed = *options.seed;
+  r->options_ = options;
+  const double start_time = controller ? controller->State().stamp : 0.0;
+  auto sim = Simulation::Create(r->scenario_, options.simulation, std::move(controller));
+  if (!sim) return MakeError(sim.error());
+  r->sim_ = std::move(*sim);
+  // The odometry frame is anchored at the robot's known start pose, so it coincides with the world.
+  auto nav = nav::Navigator::Create(options.nav, r->sim_->GroundTruth().base_in_world, start_time);
+  if (!nav) return MakeError(nav.error());
+  r->navigator_ = std::move(*nav);
+  return r;
+}
+
+RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
+  RunMetrics m;
+  m.scenario = scenario_.name;
+  m.seed = scenario_.seed;
+  m.localization.source = odometry::ToString(options_.nav.localization);
+  TimingStats timing;
+  LocalizationError loc;
+  const auto wall_start = Clock::now();
+  const double t_start = sim_->time();
+  int goal_index = -1;
+  bool goal_done = false;  // the current goal was reached
+  Twist2D command;
+  bool finished = false;
+  auto finish = [&](RunOutcome outcome, std::string detail) {
+    m.outcome = outcome;
+    m.outcome_detail = std::move(detail);
+    finished = true;
+  };
+  try {
+    while (!finished) {
+      const double t = sim_->time();
+      // Hand over every goal whose time has come (each replaces the previous).
+      while (goal_index + 1 < static_cast<int>(scenario_.goals.size()) && scenario_.goals[goal_index + 1].time <= t + 1e-9) {
+        ++goal_index;
+        goal_done = false;
+        const Goal& g = scenario_.goals[goal_index];
+        // The navigator aims tighter than the judge, so localisation error does not fail the run.
+        const double f = options_.nav.goal_tolerance_fraction;
+        navigator_->SetGoal(g.pose, f * scenario_.success.xy_tolerance, f * scenario_.success.yaw_tolerance);
+      }
+      if (t - t_start >= scenario_.duration - 1e-9) {
+        finish(RunOutcome::kTimeout, "the last goal was not reached within " + std::to_string(scenario_.duration) + " s");
+        break;
+      }
+      SensorOutput out;
+      {
+        ScopedTimer st(timing, "sensor_simulation");
+        out = sim_->Step(command);
+      }
+      if (!sim_->controller_status().ok) {
+        finish(RunOutcome::kFailed, "walking controller: " + sim_->controller_status().message);
+        break;
+      }
+      if (!sim_->warnings().empty()) {
+        finish(RunOutcome::kFailed, "MuJoCo warning: " + sim_->warnings().front());
+        break;
+      }
+      const BaseState truth = sim_->GroundTruth();
+      navigator_->SetGroundTruth(truth.base_in_world, truth.stamp);
+      if (out.lidar) {
+        navigator_->AddLidarSweep(*out.lidar);
+        loc.Add(navigator_->EstimatedPose(), Planar(truth.base_in_world));
+      }
+      navigator_->AddDepthFrames(out.depth);
+      const nav::ExecutiveOutput exec = navigator_->Tick(sim_->time(), truth.velocity);
+      for (const nav::StageTiming& s : navigator_->TakeTimings()) timing.Add(s.stage, s.ms);
+      command = exec.command;
+      if (observer) observer(StepView{*sim_, *navigator_, exec, goal_index});
+
+      if (sim_->safety().collisions() > 0) {
+        finish(RunOutcome::kCollision, "the robot touched an obstacle or a wall");
+        break;
+      }
+      if (goal_index >= 0 && !goal_done && exec.state == nav::ExecutiveState::kSucceeded) {
+        const Goal& g = scenario_.goals[goal_index];
+        const Pose2D p = sim_->controller().PlanarPose();
+        const double exy = Distance(p, g.pose), eyaw = std::abs(AngleDiff(p.yaw, g.pose.yaw));
+        if (exy <= scenario_.success.xy_tolerance && eyaw <= scenario_.success.yaw_tolerance) {
+          goal_done = true;
+          ++m.goals_reached;
+          if (goal_index + 1 == static_cast<int>(scenario_.goals.size())) {
+            finish(RunOutcome::kSucceeded, "");
+            break;
+          }
+        } else {
+          finish(RunOutcome::kFailed, "the navigator believed it reached goal " + std::to_string(goal_index) +
+                                          " but the robot is " + std::to_string(exy) + " m / " + std::to_string(eyaw) +
+                                          " rad from it (localisation error)");
+          break;
+        }
+      }
+      if (exec.state == nav::ExecutiveState::kFailed) {
+        finish(RunOutcome::kFailed, std::string("navigation failed: ") + nav::ToString(exec.outcome) + " (" +
+                                        navigator_->executive().last_reason() + ")");
+        break;
+      }
+      if (options_.realtime || sim_->controller().RequiresRealtime()) {
+        const double ahead = (sim_->time() - t_start) - Seconds(Clock::now() - wall_start);
+        if (ahead > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
+      }
+    }
+  } catch (const std::exception& e) {
+    finish(RunOutcome::kFailed, std::string("internal error: ") + e.what());
+    sim_->controller().Stop(sim_->time());
+  }
+  m.sim_time_s = sim_->time() - t_start;
+  m.wall_time_s = Seconds(Clock::now() - wall_start);
+  m.real_time_factor = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;
+  m.path_length_m = sim_->safety().path_length();
+  m.min_clearance_m = sim_->safety().min_clearance();
+  m.collisions = sim_->safety().collisions();
+  const nav::ExecutiveCounters& c = navigator_->executive().counters();
+  m.replans = c.replans;
+  m.recoveries = c.recoveries;
+  if (!scenario_.goals.empty()) {
+    const Pose2D& goal = scenario_.goals[std::max(goal_index, 0)].pose;
+    const Pose2D p = sim_->controller().PlanarPose();
+    m.final_xy_error_m = Distance(p, goal);
+    m.final_yaw_error_rad = std::abs(AngleDiff(p.yaw, goal.yaw));
+  }
+  m.localization.ate_rmse_m = loc.Rmse();
+  m.localization.final_drift_pct = m.path_length_m > 0.5 ? 100.0 * loc.last / m.path_length_m : 0.0;
+  m.timing_ms = timing.Summaries();
+  return m;
+}
+
+}  // namespace bipednav::sim

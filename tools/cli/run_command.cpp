@@ -1,0 +1,133 @@
+// `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--seed N] [--realtime]`
+// (DESIGN.md §3.2): builds the world, runs sensors, navigator and walking controller in one
+// process and reports. Exit 0 success; 1 collision, timeout or navigation failure; 2 bad input.
+// The metrics file is written on every path that got as far as running (also on failures).
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "sim/metrics/run_metrics.hpp"
+#include "sim/run/scenario_runner.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "tools/cli/command.hpp"
+#include "tools/cli/run_observers.hpp"
+
+namespace bipednav::cli {
+namespace {
+
+struct RunCliOptions {
+  std::string scenario;
+  std::string metrics;
+  std::string video;
+  std::string video_size = "1280x720";
+  int video_fps = 30;
+  bool top_down = false;
+  std::int64_t seed = -1;
+  bool realtime = false;
+  std::string localization;  // empty: the default (loam)
+  bool no_progress = false;
+};
+
+bool ParseSize(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    w = std::stoi(s.substr(0, x));
+    h = std::stoi(s.substr(x + 1));
+  } catch (...) {
+    return false;
+  }
+  return w >= 16 && h >= 16 && w <= 3840 && h <= 2160 && w % 2 == 0 && h % 2 == 0;
+}
+
+int RunRun(const RunCliOptions& o, const CommandIo& io) {
+  auto scenario = sim::LoadScenario(o.scenario);
+  if (!scenario) {
+    io.err << scenario.error() << "\n";
+    return kExitBadInput;
+  }
+  sim::RunOptions options;
+  options.metrics_path = o.metrics;
+  options.video_path = o.video;
+  if (!ParseSize(o.video_size, options.video_width, options.video_height)) {
+    io.err << "bipednav run: --video-size must be WIDTHxHEIGHT with even numbers in [16, 3840] x [16, 2160], got '"
+           << o.video_size << "'\n";
+    return kExitBadInput;
+  }
+  options.video_fps = o.video_fps;
+  options.video_top_down = o.top_down;
+  if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
+  options.realtime = o.realtime;
+  options.progress = !o.no_progress && isatty(STDERR_FILENO);
+  if (!o.localization.empty()) {
+    auto source = odometry::ParseLocalizationSource(o.localization);
+    if (!source) {
+      io.err << "bipednav run: --localization: " << source.error() << "\n";
+      return kExitBadInput;
+    }
+    options.nav.localization = *source;
+  }
+  if (scenario->nav.size() > 0 || scenario->sensors.size() > 0) {
+    io.err << scenario->source << ": nav/sensors parameter overrides are not supported by this build yet\n";
+    return kExitBadInput;
+  }
+  if (scenario->robot.controller != sim::ControllerKind::kStandin) {
+    io.err << scenario->source << ": robot.controller: 'digit' needs --digit-host, which this build does not offer yet\n";
+    return kExitBadInput;
+  }
+  auto walker = sim::StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
+  if (!walker) {
+    io.err << "bipednav run: " << walker.error() << "\n";
+    return kExitBadInput;
+  }
+  auto runner = sim::ScenarioRunner::Create(*scenario, options, std::make_unique<sim::StandInWalker>(std::move(*walker)));
+  if (!runner) {
+    io.err << o.scenario << ": " << runner.error() << "\n";
+    return kExitBadInput;
+  }
+  auto observers = RunObservers::Create(options, (*runner)->simulation(), *scenario, io);
+  if (!observers) {
+    io.err << "bipednav run: " << observers.error() << "\n";
+    return kExitBadInput;
+  }
+  const sim::RunMetrics metrics = (*runner)->Run([&](const sim::StepView& v) { (*observers)->OnStep(v); });
+  (*observers)->Finish((*runner)->simulation(), metrics);
+  if (!options.metrics_path.empty()) {
+    auto written = sim::WriteMetricsFile(metrics, options.metrics_path);
+    if (!written) {
+      io.err << "bipednav run: " << written.error() << "\n";
+      return kExitBadInput;
+    }
+  } else {
+    io.out << sim::SummaryLine(metrics) << "\n";
+  }
+  if (!metrics.success()) io.err << "bipednav run: " << sim::ToString(metrics.outcome) << ": " << metrics.outcome_detail << "\n";
+  return metrics.success() ? kExitSuccess : kExitRunFailed;
+}
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
+  auto o = std::make_shared<RunCliOptions>();
+  CLI::App* app = parent.add_subcommand("run", "Run a scenario closed-loop: simulated Digit, sensors and the whole navigation stack");
+  app->add_option("SCENARIO.yaml", o->scenario, "Scenario file (DESIGN.md section 3.1)")->required()->type_name("");
+  app->add_option("--metrics", o->metrics, "Write the run's metrics as JSON to this file (DESIGN.md section 3.3); "
+                                           "without it a one-line summary goes to stdout")->type_name("FILE.json");
+  app->add_option("--video", o->video, "Render the run headlessly into this H.264 MP4 file")->type_name("FILE.mp4");
+  app->add_option("--video-size", o->video_size, "Video frame size (default 1280x720)")->type_name("WxH");
+  app->add_option("--video-fps", o->video_fps, "Video frames per second of sim time (default 30)")
+      ->check(CLI::Range(1, 120))->type_name("N");
+  app->add_flag("--top-down", o->top_down, "Fixed top-down video camera instead of the chase camera");
+  app->add_option("--seed", o->seed, "Override the scenario's seed (same seed, same result)")
+      ->check(CLI::NonNegativeNumber)->type_name("N");
+  app->add_flag("--realtime", o->realtime, "Pace sim time to the wall clock");
+  app->add_option("--localization", o->localization, "Localisation source: loam (default, as in the paper) or ground_truth")
+      ->type_name("SOURCE");
+  app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
+  app->footer("Exit status: 0 success; 1 collision, timeout or navigation failure (metrics still written); 2 bad input or usage.");
+  return Command{app, [o, io]() { return RunRun(*o, io); }};
+}
+
+}  // namespace bipednav::cli

@@ -1,0 +1,75 @@
+#include "tools/cli/run_observers.hpp"
+
+#include <cstdio>
+#include <iomanip>
+
+#include "sim/render/text_overlay.hpp"
+#include "sim/run/nav_overlay.hpp"
+
+namespace bipednav::cli {
+
+Result<std::unique_ptr<RunObservers>> RunObservers::Create(const sim::RunOptions& options, const sim::Simulation& sim,
+                                                           const sim::Scenario& scenario, const CommandIo& io) {
+  std::unique_ptr<RunObservers> o(new RunObservers(options, scenario, io));
+  if (!options.video_path.empty()) {
+    sim::render::VideoRecorderConfig v;
+    v.path = options.video_path;
+    v.width = options.video_width;
+    v.height = options.video_height;
+    v.fps = options.video_fps;
+    v.target_body = "base";
+    if (options.video_top_down) {
+      v.camera = sim::render::CameraMode::kTopDown;
+      if (scenario.walls) {
+        v.top_down_bounds.min = scenario.walls->min;
+        v.top_down_bounds.max = scenario.walls->max;
+      } else {
+        v.top_down_bounds.min = Eigen::Vector2d(scenario.robot.start.x - 5, scenario.robot.start.y - 5);
+        v.top_down_bounds.max = Eigen::Vector2d(scenario.robot.start.x + 5, scenario.robot.start.y + 5);
+      }
+    }
+    try {
+      auto rec = sim::render::VideoRecorder::Create(*sim.world().model(), v);
+      if (!rec) return MakeError("--video " + options.video_path + ": " + rec.error());
+      o->video_ = std::move(*rec);
+    } catch (const std::exception& e) {
+      return MakeError("--video " + options.video_path + ": " + e.what());
+    }
+  }
+  return o;
+}
+
+void RunObservers::OnStep(const sim::StepView& v) {
+  const double t = v.sim.time();
+  const Pose2D planar = v.sim.GroundTruth().stamp >= 0 ? nav::ToPose2D(v.sim.GroundTruth().base_in_world) : Pose2D{};
+  if (travelled_.empty() || (travelled_.back() - Eigen::Vector2d(planar.x, planar.y)).norm() > 0.05) {
+    travelled_.emplace_back(planar.x, planar.y);
+  }
+  if (video_ && video_error_.empty() && video_->FrameDue(t)) {
+    const sim::render::OverlayScene overlay =
+        sim::BuildNavOverlay(sim::OverlayInputs{v.navigator, scenario_, v.goal_index, travelled_});
+    const auto text = sim::render::MakeStatusText(t, nav::ToString(v.exec.state), v.exec.command.vx, v.exec.command.wz);
+    auto pushed = video_->Capture(*v.sim.world().data(), overlay, text);
+    if (!pushed) video_error_ = pushed.error();
+  }
+  if (options_.progress && t - last_progress_ >= 0.5) {
+    last_progress_ = t;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    io_.err << "\r" << scenario_.name << "  t=" << std::fixed << std::setprecision(1) << t << "/" << scenario_.duration
+            << " s  " << nav::ToString(v.exec.state) << "  goal " << (v.goal_index + 1) << "/" << scenario_.goals.size()
+            << "  RTF " << std::setprecision(1) << (wall > 0 ? t / wall : 0.0);
+    if (video_) io_.err << "  video " << video_->frames_written() << " frames";
+    io_.err << "   " << std::flush;
+  }
+}
+
+void RunObservers::Finish(const sim::Simulation& /*sim*/, const sim::RunMetrics& /*metrics*/) {
+  if (options_.progress) io_.err << "\n";
+  if (video_) {
+    auto closed = video_->Close();
+    if (!closed) video_error_ = closed.error();
+    if (!video_error_.empty()) io_.err << "bipednav run: video: " << video_error_ << "\n";
+  }
+}
+
+}  // namespace bipednav::cli
