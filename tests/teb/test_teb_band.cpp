@@ -135,6 +135,12 @@ TEST(Feasibility, CostmapFootprint) {
   grid.At(Cell{20, 20}) = cost::kInscribed;  // centre cell inscribed: collision
   EXPECT_FALSE(FootprintFree(grid, 1.01, 1.01, 0.0));
   EXPECT_TRUE(FootprintFree(grid, 3.0, 3.0, 0.3));  // partly outside the map: unknown is free
+  // Band check: a band into the lethal cell fails at its first pose that touches it …
+  const Band into = Band::FromPoses({{0.5, 1.025, 0}, {0.8, 1.025, 0}, {1.1, 1.025, 0}}, {0.5, 0.5});
+  EXPECT_EQ(FirstCostmapCollision(grid, into, 5, 0.3), 2);
+  // … but a robot already too close may move (the obstacle-list check governs backing off).
+  const Band away = Band::FromPoses({{1.2, 1.025, M_PI}, {1.0, 1.025, M_PI}}, {0.5});
+  EXPECT_EQ(FirstCostmapCollision(grid, away, 5, 0.3), -1);
 }
 
 TEST(CostGridObstacles, LethalCellsWithinRadiusDecimated) {

@@ -56,6 +56,7 @@ bool FootprintFree(const CostGrid& grid, double x, double y, double r) {
 int FirstCostmapCollision(const CostGrid& grid, const Band& band, int num_poses, double r) {
   const int last = std::min(num_poses, band.NumPoses() - 1);
   const double step = std::max(grid.geometry.resolution, 0.02);
+  if (!FootprintFree(grid, band.X(0), band.Y(0), r)) return -1;
   for (int k = 1; k <= last; ++k) {
     const Eigen::Vector2d a = band.Position(k - 1), b = band.Position(k);
     const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));

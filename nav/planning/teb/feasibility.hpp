@@ -30,7 +30,8 @@ bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double f
 bool FootprintFree(const CostGrid& grid, double x, double y, double footprint_radius);
 
 /// Index of the first of poses 1 … num_poses (and points between) whose footprint is not free,
-/// or −1 if all are free.
+/// or −1 if all are free. When the start itself is not free (the robot already stands too close)
+/// the check passes (−1): only the obstacle-list check, which lets the robot back off, applies.
 int FirstCostmapCollision(const CostGrid& grid, const Band& band, int num_poses,
                           double footprint_radius);
 
