@@ -71,16 +71,16 @@ void RunStage(benchmark::State& state, int stage, int mapping_interval) {
 
 void BM_Features(benchmark::State& s) { RunStage(s, 0, 2); }
 void BM_Odometry(benchmark::State& s) { RunStage(s, 1, 2); }
-void BM_MappingEvery2nd(benchmark::State& s) { RunStage(s, 2, 2); }
+void BM_MappingEvery3rd(benchmark::State& s) { RunStage(s, 2, 3); }
 void BM_MappingEverySweep(benchmark::State& s) { RunStage(s, 2, 1); }
-void BM_PipelineMappingEvery2nd(benchmark::State& s) { RunStage(s, 3, 2); }
+void BM_PipelineMappingEvery3rd(benchmark::State& s) { RunStage(s, 3, 3); }
 void BM_PipelineMappingEverySweep(benchmark::State& s) { RunStage(s, 3, 1); }
 
 BENCHMARK(BM_Features)->Unit(benchmark::kMillisecond)->Iterations(120);
 BENCHMARK(BM_Odometry)->Unit(benchmark::kMillisecond)->Iterations(120);
-BENCHMARK(BM_MappingEvery2nd)->Unit(benchmark::kMillisecond)->Iterations(120);
+BENCHMARK(BM_MappingEvery3rd)->Unit(benchmark::kMillisecond)->Iterations(120);
 BENCHMARK(BM_MappingEverySweep)->Unit(benchmark::kMillisecond)->Iterations(120);
-BENCHMARK(BM_PipelineMappingEvery2nd)->Unit(benchmark::kMillisecond)->Iterations(120);
+BENCHMARK(BM_PipelineMappingEvery3rd)->Unit(benchmark::kMillisecond)->Iterations(120);
 BENCHMARK(BM_PipelineMappingEverySweep)->Unit(benchmark::kMillisecond)->Iterations(120);
 
 }  // namespace

@@ -50,12 +50,13 @@ int RingIndexedCloud::NearestInRing(int ring, const Eigen::Vector3f& q, int excl
   const float horizontal = std::max(std::hypot(q.x(), q.y()), 0.3f);
   // A point within sqrt(max_d2) of q at horizontal range >= horizontal/2 lies within this
   // azimuth half-window of q.
-  const float window = std::min(static_cast<float>(M_PI), 2.0f * std::sqrt(max_d2) / horizontal);
   const float az = std::atan2(q.y(), q.x());
   const int n = static_cast<int>(line.size());
   const int start = static_cast<int>(std::lower_bound(line.begin(), line.end(), std::make_pair(az, -1)) - line.begin());
   int best = -1;
   float best_d2 = max_d2;
+  // The window shrinks with the best distance found so far.
+  float window = std::min(static_cast<float>(M_PI), 2.0f * std::sqrt(best_d2) / horizontal);
   for (const int dir : {1, -1}) {
     for (int step = (dir == 1 ? 0 : 1); step < n; ++step) {
       const int k = ((start + dir * step) % n + n) % n;
@@ -68,6 +69,7 @@ int RingIndexedCloud::NearestInRing(int ring, const Eigen::Vector3f& q, int excl
       if (dd < best_d2) {
         best_d2 = dd;
         best = g;
+        window = std::min(static_cast<float>(M_PI), 2.0f * std::sqrt(best_d2) / horizontal);
       }
     }
   }

@@ -21,7 +21,7 @@ namespace bipednav::odometry {
 struct CorrespondenceConfig {
   double max_distance = 1.0;          // m, nearest neighbours farther than this are not used
   double max_support_distance = 2.0;  // m, scan-to-scan: other-ring points (rings are far apart on the ground)
-  int knn = 5;                        // neighbours searched (scan-to-map: fitted; scan-to-scan: 2x)
+  int knn = 8;                        // scan-to-map: neighbours fitted (LOAM: 5; 8 is steadier)
   int max_ring_offset = 2;            // scan-to-scan edges: rings of the two line points
   double line_eigen_ratio = 3.0;      // scan-to-map edges (LOAM mapping: 3)
   double plane_fit_tolerance = 0.02;  // m, scan-to-map planes

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "nav/odometry/voxel_filter.hpp"
 
@@ -65,14 +64,16 @@ void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, F
   std::vector<float> curv(static_cast<std::size_t>(n), 0.0f);
   std::vector<int> gaps_prefix(static_cast<std::size_t>(n + 1), 0);
   for (int i = 0; i < n; ++i) gaps_prefix[i + 1] = gaps_prefix[i] + broken[i];
+  // Window sums by prefix sums (double, so the differences stay exact to well below 1e-6 m).
+  std::vector<Eigen::Vector3d> prefix(static_cast<std::size_t>(n + 1), Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + ring[i]->position.cast<double>();
   for (int i = 0; i < n; ++i) {
     if (i < K || i >= n - K || gaps_prefix[i + K] - gaps_prefix[i - K] > 0) {
       picked[i] = 1;  // window leaves the ring or crosses a missing return
       continue;
     }
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    for (int j = i - K; j <= i + K; ++j) sum += ring[j]->position;
-    sum -= static_cast<float>(2 * K + 1) * ring[i]->position;
+    const Eigen::Vector3f sum = (prefix[i + K + 1] - prefix[i - K]).cast<float>() -
+                                static_cast<float>(2 * K + 1) * ring[i]->position;
     curv[i] = sum.norm() / (static_cast<float>(2 * K) * range[i]);
   }
   const float occl = static_cast<float>(config_.occlusion_depth_ratio);
@@ -112,15 +113,14 @@ void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, F
     const int b = K + (n - 2 * K) * s / S;
     const int e = K + (n - 2 * K) * (s + 1) / S;
     if (e <= b) continue;
-    order.resize(static_cast<std::size_t>(e - b));
-    std::iota(order.begin(), order.end(), b);
-    std::sort(order.begin(), order.end(), [&](int a, int c) {
-      return curv[a] != curv[c] ? curv[a] < curv[c] : a < c;
-    });
+    const auto less = [&](int a, int c) { return curv[a] != curv[c] ? curv[a] < curv[c] : a < c; };
+    // Edge candidates, strongest first.
+    order.clear();
+    for (int i = b; i < e; ++i)
+      if (!picked[i] && curv[i] > edge_t) order.push_back(i);
+    std::sort(order.begin(), order.end(), [&](int a, int c) { return less(c, a); });
     int count = 0;
-    for (auto it = order.rbegin(); it != order.rend(); ++it) {
-      const int i = *it;
-      if (curv[i] <= edge_t) break;
+    for (const int i : order) {
       if (picked[i]) continue;
       ++count;
       if (count > config_.max_less_sharp_per_sector) break;
@@ -129,9 +129,21 @@ void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, F
       label[i] = 1;
       suppress(i);
     }
+    // Planar candidates, flattest first; only the head of the order is needed, so it is sorted
+    // in growing chunks.
+    order.clear();
+    for (int i = b; i < e; ++i)
+      if (!picked[i] && curv[i] < flat_t) order.push_back(i);
     count = 0;
-    for (int i : order) {
-      if (curv[i] >= flat_t || count >= config_.max_flat_per_sector) break;
+    std::size_t sorted_end = 0;
+    for (std::size_t k = 0; k < order.size() && count < config_.max_flat_per_sector; ++k) {
+      if (k == sorted_end) {
+        const std::size_t next = std::min(order.size(), std::max<std::size_t>(2 * sorted_end, 32));
+        std::partial_sort(order.begin() + static_cast<long>(sorted_end), order.begin() + static_cast<long>(next),
+                          order.end(), less);
+        sorted_end = next;
+      }
+      const int i = order[k];
       if (picked[i]) continue;
       ++count;
       out->flat.push_back(to_feature(i));

@@ -31,16 +31,23 @@
 
 namespace bipednav::odometry {
 
+/// Registration defaults with two correspondence rounds (consecutive sweeps start close).
+inline RegistrationConfig FastRegistration() {
+  RegistrationConfig c;
+  c.max_rounds = 2;
+  return c;
+}
+
 struct LidarOdometryConfig {
   FeatureExtractorConfig features;
-  RegistrationConfig scan_to_scan;            // LOAM odometry step
+  RegistrationConfig scan_to_scan = FastRegistration();  // LOAM odometry step: 2 rounds
   CorrespondenceConfig scan_to_scan_matching = {0.5, 2.0, 5, 2, 3.0, 0.02, 0.02};
   RegistrationConfig scan_to_map;             // LOAM mapping step
-  CorrespondenceConfig scan_to_map_matching;  // defaults: 5 NN within 1 m, as LOAM's mapping
+  CorrespondenceConfig scan_to_map_matching;  // defaults: 8 NN within 1 m (LOAM's mapping: 5)
   LocalMapConfig map;
-  int mapping_interval = 2;            // scan-to-map every N-th sweep (1 = every sweep)
+  int mapping_interval = 3;            // scan-to-map every N-th sweep (1 = every sweep)
   double mapping_edge_voxel = 0.1;     // m, downsampling of the sweep's edges for mapping
-  double mapping_plane_voxel = 0.25;   // m, of its planar points
+  double mapping_plane_voxel = 0.3;    // m, of its planar points
   bool deskew = true;                  // motion-compensate sweeps
   bool redeskew = false;               // re-de-skew with the scan-to-scan estimate and re-register
   Eigen::Isometry3d initial_base_in_odom = Eigen::Isometry3d::Identity();

@@ -13,7 +13,7 @@
 namespace bipednav::odometry {
 
 struct LmConfig {
-  int max_iterations = 6;
+  int max_iterations = 5;
   double initial_lambda = 1e-3;   // relative to diag(J^T W J)
   double lambda_increase = 10.0;
   double lambda_decrease = 0.3;
