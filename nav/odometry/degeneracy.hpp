@@ -8,9 +8,10 @@
 // A weak direction is "planar" when more than `planar_share` of its (unit) eigenvector lies on
 // yaw, x and y: those matter to the 2-D navigator and set `degenerate`; weak directions in
 // z/roll/pitch only (e.g. no ground in view) set `vertical_degenerate`.
-// Limit: range noise tilts the fitted plane normals (by ~noise / point spacing), which adds
-// spurious horizontal information; with 1 cm noise a ground-only sweep reaches planar
-// eigenvalues of ~0.03, above the default threshold, so an open field is then not flagged.
+// Limit: range noise tilts fitted plane normals (by ~noise / point spacing) and so adds spurious
+// horizontal information. Scan-to-map planes (8-NN fits) are barely affected (a ground-only
+// sweep with 1 cm noise: planar eigenvalues ~1e-4); scan-to-scan planes (3 points) reach
+// ~0.005-0.02, close to the default threshold, so the mapping step's flag is the reliable one.
 #pragma once
 
 #include <string>

@@ -120,6 +120,13 @@ Scene Scene::Hall() {
   return s;
 }
 
+Scene Scene::PaperSim1() {
+  Scene s = Room({-0.5, -0.5}, {6.5, 6.5}, 1.5);
+  for (const double x : {1.5, 3.0, 4.5})
+    for (const double y : {1.5, 3.0, 4.5}) s.cylinders.push_back(SceneCylinder{{x, y}, 0.15, 0.0, 1.2, {0, 0}});
+  return s;
+}
+
 LidarSweep CastSweep(const Scene& scene, const Trajectory& trajectory, double stamp, const SweepOptions& o,
                      std::vector<Hit>* hits) {
   LidarSweep sweep;

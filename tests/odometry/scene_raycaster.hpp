@@ -58,6 +58,10 @@ struct Scene {
   /// A 20 x 16 m hall with boxes and cylinders: from its middle the ground is in view all
   /// around (the lowest rings reach it beyond 5.6 m), so all six DoF are observable.
   static Scene Hall();
+  /// The paper's sim 1 world as the simulator builds it: walls 1.5 m high around
+  /// [-0.5, 6.5]^2 (level with the LiDAR, so the upper rings see nothing) and nine cylinders
+  /// r = 0.15 m, 1.2 m high, at 1.5 / 3.0 / 4.5 m.
+  static Scene PaperSim1();
 };
 
 struct SweepOptions {

@@ -40,18 +40,29 @@ TEST(Registration, RecoversKnownTransformFullResolution) {
 }
 
 TEST(Registration, OpenFieldIsFlaggedDegenerate) {
+  // Ground only, 1 cm range noise, walking slowly forward: x, y and yaw are unobservable.
   Scene field;
   field.planes.push_back(ScenePlane{Eigen::Vector3d::UnitZ(), 0.0});
+  auto odo = LidarOdometry::Create({});
+  int mapped = 0;
+  for (int k = 0; k < 8; ++k) {
+    SweepOptions o;
+    o.range_noise_sigma = 0.01;
+    o.seed = static_cast<std::uint64_t>(k);
+    const OdometryEstimate e = odo->Process(CastSweep(field, Static(Pose(0.02 * k, 0, 1.5, 0)), 0.1 * k, o));
+    if (k == 0) continue;  // the origin sweep has nothing to register to
+    EXPECT_TRUE(e.degeneracy.degenerate) << k << " " << e.degeneracy.eigenvalues.transpose();
+    EXPECT_NE(e.degeneracy.reason.find("planar"), std::string::npos) << e.degeneracy.reason;
+    if (e.mapped) {
+      ++mapped;
+      EXPECT_GE(e.degeneracy.weak_directions, 3) << e.degeneracy.eigenvalues.transpose();
+    }
+  }
+  EXPECT_GE(mapped, 1);
+  // The same motion in the furnished room is well conditioned in the plane.
   LidarOdometryConfig cfg;
   cfg.deskew = false;
-  // Noise-free: with range noise the 3-point plane normals tilt by noise/spacing and fake some
-  // horizontal information (a known limit of the eigenvalue test; see degeneracy.hpp).
-  SweepOptions opt;
-  const PairResult r = RunPair(field, Pose(0, 0, 1.5, 0), Pose(0.05, 0, 1.5, 0.02), cfg, opt);
-  EXPECT_TRUE(r.second.degeneracy.degenerate) << r.second.degeneracy.eigenvalues.transpose() << " flat " << r.second.flat;
-  EXPECT_NE(r.second.degeneracy.reason.find("planar"), std::string::npos) << r.second.degeneracy.reason;
-  // A furnished room is well conditioned in the plane.
-  const PairResult room = RunPair(Scene::FurnishedRoom(), Pose(0, 0, 1.5, 0), Pose(0.05, 0, 1.5, 0.02), cfg, opt);
+  const PairResult room = RunPair(Scene::FurnishedRoom(), Pose(0, 0, 1.5, 0), Pose(0.05, 0, 1.5, 0.02), cfg);
   EXPECT_FALSE(room.second.degeneracy.degenerate) << room.second.degeneracy.reason;
 }
 

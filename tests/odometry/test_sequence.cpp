@@ -2,7 +2,7 @@
 // trajectory error against the ray caster's ground truth.
 #include <gtest/gtest.h>
 
-#include "nav/odometry/trajectory_metrics.hpp"
+#include "nav/odometry/odometry_evaluator.hpp"
 #include "tests/odometry/test_util.hpp"
 
 namespace bipednav::odometry {
@@ -21,20 +21,47 @@ TEST(Sequence, RoomWalkDriftsWellUnderOnePercent) {
   o.seed = 11;
   const RunResult r = RunSequence(Scene::FurnishedRoom(), WalkingBaseTrajectory(w), 120, o, LidarOdometryConfig{});
   ASSERT_EQ(r.estimates.size(), 120u);
-  const auto m = ComputeTrajectoryMetrics(r.estimate_base, r.truth_base);
+  OdometryEvaluator eval;  // the simulator-in-the-loop entry point, fed from the ray caster here
+  for (std::size_t k = 0; k < r.estimates.size(); ++k) eval.Add(r.estimates[k], r.truth_base[k]);
+  const auto m = eval.Metrics();
   ASSERT_TRUE(m.ok());
-  int degenerate = 0;
-  for (const auto& e : r.estimates) degenerate += e.degeneracy.degenerate;
+  const int degenerate = eval.degenerate_count();
   std::printf("room walk: %.2f m, ATE RMSE %.4f m, max %.4f m, final %.4f m = %.3f %%, yaw %.4f rad\n",
               m->distance_travelled_m, m->ate_rmse_m, m->max_error_m, m->final_error_m, m->final_drift_pct,
               m->final_yaw_error_rad);
   EXPECT_GT(m->distance_travelled_m, 4.0);
-  EXPECT_LT(m->ate_rmse_m, 0.04);
-  EXPECT_LT(m->final_drift_pct, 0.8);
-  EXPECT_LT(m->final_yaw_error_rad, 0.02);
+  EXPECT_LT(m->ate_rmse_m, 0.03);
+  EXPECT_LT(m->final_drift_pct, 0.5);
+  EXPECT_LT(m->final_yaw_error_rad, 0.01);
   EXPECT_EQ(degenerate, 0);
   // The 2-D pose is the base pose's x, y, yaw.
   EXPECT_NEAR(r.estimates.back().pose2d.x, r.estimate_base.back().translation().x(), 1e-12);
+}
+
+TEST(Sequence, PaperSim1WorldWithLowWalls) {
+  // Along the south aisle (y = 0.75) at 0.5 m/s, then a left turn into the x = 5.25 aisle.
+  WalkOptions w;
+  w.start = Eigen::Vector3d(0.5, 0.75, 0.0);
+  w.speed = 0.5;
+  w.yaw_rate = {{9.0, 0.0}, {12.0, 0.52}, {30.0, 0.0}};
+  SweepOptions o;
+  o.columns = 900;
+  o.range_noise_sigma = 0.01;
+  o.seed = 5;
+  const RunResult r = RunSequence(Scene::PaperSim1(), WalkingBaseTrajectory(w), 140, o, LidarOdometryConfig{});
+  OdometryEvaluator eval;
+  for (std::size_t k = 0; k < r.estimates.size(); ++k) eval.Add(r.estimates[k], r.truth_base[k]);
+  const auto m = eval.Metrics();
+  ASSERT_TRUE(m.ok());
+  std::printf("paper sim 1 walk: %.2f m, ATE RMSE %.4f m, max %.4f m, final %.4f m = %.3f %%, yaw %.4f rad, "
+              "degenerate %d\n",
+              m->distance_travelled_m, m->ate_rmse_m, m->max_error_m, m->final_error_m, m->final_drift_pct,
+              m->final_yaw_error_rad, eval.degenerate_count());
+  EXPECT_GT(m->distance_travelled_m, 6.0);
+  EXPECT_LT(m->ate_rmse_m, 0.04);
+  EXPECT_LT(m->final_drift_pct, 0.8);
+  EXPECT_LT(m->final_yaw_error_rad, 0.02);
+  EXPECT_EQ(eval.degenerate_count(), 0);
 }
 
 }  // namespace
