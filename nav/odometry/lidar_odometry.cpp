@@ -68,7 +68,9 @@ void LidarOdometry::Odometry(SweepFeatures* s) {
   const Eigen::Isometry3d predicted = ScaleMotion(last_motion_, dt / last_dt_);
   Deskew(ScaleMotion(last_motion_, s->period / last_dt_), s);
   s->motion = RegisterToPrevious(*s, predicted, &s->odometry_degeneracy);
-  if (config_.deskew && config_.redeskew) {
+  // (Not on the second sweep: the first one could not be de-skewed, and registering a
+  // de-skewed sweep to a skewed one would bias the motion.)
+  if (config_.deskew && config_.redeskew && sweep_count_ >= 2) {
     Deskew(ScaleMotion(s->motion, s->period / dt), s);
     s->motion = RegisterToPrevious(*s, s->motion, &s->odometry_degeneracy);
   }
