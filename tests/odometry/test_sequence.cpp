@@ -38,6 +38,28 @@ TEST(Sequence, RoomWalkDriftsWellUnderOnePercent) {
   EXPECT_NEAR(r.estimates.back().pose2d.x, r.estimate_base.back().translation().x(), 1e-12);
 }
 
+TEST(Sequence, WalkWithObstacleCrossingTheView) {
+  // The room walk while a 0.6 m box (1.9 m high) crosses 1-2 m ahead of the robot at 0.8 m/s.
+  Scene scene = Scene::FurnishedRoom();
+  scene.boxes.push_back(SceneBox{{1.6, -3.0}, {0.6, 0.6}, 0.0, 0.0, 1.9, {0.0, 0.8}});
+  WalkOptions w;
+  w.start = Eigen::Vector3d(-1.0, -0.5, 0.0);
+  w.speed = 0.3;
+  SweepOptions o;
+  o.columns = 900;
+  o.range_noise_sigma = 0.01;
+  o.seed = 21;
+  const RunResult r = RunSequence(scene, WalkingBaseTrajectory(w), 80, o, LidarOdometryConfig{});
+  OdometryEvaluator eval;
+  for (std::size_t k = 0; k < r.estimates.size(); ++k) eval.Add(r.estimates[k], r.truth_base[k]);
+  const auto m = eval.Metrics();
+  ASSERT_TRUE(m.ok());
+  std::printf("walk with crossing obstacle: %.2f m, ATE RMSE %.4f m, final %.4f m = %.3f %%\n",
+              m->distance_travelled_m, m->ate_rmse_m, m->final_error_m, m->final_drift_pct);
+  EXPECT_LT(m->ate_rmse_m, 0.03);
+  EXPECT_LT(m->final_drift_pct, 1.0);
+}
+
 TEST(Sequence, PaperSim1WorldWithLowWalls) {
   // Along the south aisle (y = 0.75) at 0.5 m/s, then a left turn into the x = 5.25 aisle.
   WalkOptions w;
