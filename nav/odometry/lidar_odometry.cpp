@@ -36,6 +36,7 @@ SweepFeatures LidarOdometry::ExtractFeatures(const LidarSweep& sweep) const {
   SweepFeatures s;
   s.stamp = sweep.stamp;
   s.period = sweep.period > 0.0 ? sweep.period : 0.1;
+  s.num_rings = sweep.num_rings;
   s.sensor_to_base = sweep.sensor_to_base;
   s.raw = extractor_.Extract(sweep);
   return s;
@@ -113,8 +114,8 @@ OdometryEstimate LidarOdometry::Mapping(SweepFeatures* s) {
   last_stamp_ = s->stamp;
   initialized_ = true;
   ++sweep_count_;
-  prev_edges_.Build(s->deskewed.less_sharp, 16);
-  prev_planes_.Build(s->deskewed.less_flat, 16);
+  prev_edges_.Build(s->deskewed.less_sharp, s->num_rings);
+  prev_planes_.Build(s->deskewed.less_flat, s->num_rings);
 
   out.stamp = s->stamp + s->period;
   out.lidar_in_origin = pose_;

@@ -57,6 +57,7 @@ struct LidarOdometryConfig {
 struct SweepFeatures {
   double stamp = 0.0;   // s, first firing
   double period = 0.1;  // s
+  int num_rings = 16;
   Eigen::Isometry3d sensor_to_base = Eigen::Isometry3d::Identity();
   FeatureSet raw;       // as extracted (each point at its firing time)
   FeatureSet deskewed;  // sweep-end frame (filled by the odometry stage)
