@@ -105,5 +105,23 @@ TEST(Registration, MovingObstacleDoesNotPullTheEstimate) {
   EXPECT_LT(robust, 0.5 * plain);
 }
 
+TEST(Registration, ScanToMapKeepsKnownTransform) {
+  // Sweeps at a, a*d, a*d: the third is refined against the map (started by the second).
+  const Scene scene = Scene::Hall();
+  const Eigen::Isometry3d a = Pose(0.5, 0.3, 1.5, 0.2);
+  const Eigen::Isometry3d d = Pose(0.04, -0.02, 0.01, 0.03, 0.005, -0.004);
+  LidarOdometryConfig cfg;
+  cfg.mapping_interval = 1;
+  cfg.deskew = false;
+  auto odo = LidarOdometry::Create(cfg);
+  odo->Process(CastSweep(scene, Static(a), 0.0, {}));
+  odo->Process(CastSweep(scene, Static(a * d), 0.1, {}));
+  const OdometryEstimate e = odo->Process(CastSweep(scene, Static(a * d), 0.2, {}));
+  EXPECT_TRUE(e.mapped);
+  EXPECT_LT(TranslationError(e.lidar_in_origin, d), 0.01);
+  EXPECT_LT(RotationErrorDeg(e.lidar_in_origin, d), 0.1);
+  EXPECT_GT(e.map_planes, 500u);
+}
+
 }  // namespace
 }  // namespace bipednav::odometry
