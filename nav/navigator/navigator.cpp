@@ -25,6 +25,7 @@ Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& give
   NavigatorConfig c = given;
   if (!(c.footprint_radius > 0.0 && c.footprint_radius < 2.0)) return MakeError("nav.footprint_radius must be in (0, 2) m");
   if (!(c.global_map_frequency > 0.0 && c.global_map_frequency <= 50.0)) return MakeError("nav.global_map_frequency must be in (0, 50] Hz");
+  if (!(c.localization_fusion_gain > 0.0 && c.localization_fusion_gain <= 1.0)) return MakeError("nav.localization_fusion_gain must be in (0, 1]");
   if (!(c.goal_tolerance_fraction > 0.0 && c.goal_tolerance_fraction <= 1.0)) return MakeError("nav.goal_tolerance_fraction must be in (0, 1]");
   if (!(c.local_map_frequency > 0.0 && c.local_map_frequency <= 100.0)) return MakeError("nav.local_map_frequency must be in (0, 100] Hz");
   c.mapping.global_map.inflation.robot_radius = c.footprint_radius;
@@ -50,7 +51,9 @@ Navigator::Navigator(const NavigatorConfig& c, mapping::MapBuilder maps, odometr
                      std::shared_ptr<CostmapFreeSpace> free_space, Executive exec, const Eigen::Isometry3d& start,
                      double t)
     : config_(c), maps_(std::move(maps)), loam_(std::move(loam)), global_(std::move(global)), local_(std::move(local)),
-      free_space_(std::move(free_space)), executive_(std::move(exec)), tracker_(start, t), start_time_(t) {}
+      free_space_(std::move(free_space)), executive_(std::move(exec)),
+      tracker_(start, t, c.localization == odometry::LocalizationSource::kLoam ? c.localization_fusion_gain : 1.0),
+      start_time_(t) {}
 
 bool Navigator::SetGoal(const Pose2D& goal, double xy_tolerance, double yaw_tolerance) {
   // The goal may lie beyond the explored map: grow the map over it before the executive plans.

@@ -4,6 +4,8 @@
 //   - the global map is inflated (robot radius) so that D* Lite never routes the robot through a
 //     gap narrower than its footprint (doorways, forests); the paper's map is two-state, and the
 //     inflation only adds costs around its occupied cells;
+//   - RANSAC's inlier band is 8 cm (the simulated D430's far-range noise, see DefaultMapping);
+//   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
 //   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check.
 #pragma once
 
@@ -26,16 +28,30 @@ struct NavigatorConfig {
   // The navigator stops when its *estimate* is within this fraction of the scenario's goal
   // tolerances, so that the true pose (judged by the run) is inside them despite odometry error.
   double goal_tolerance_fraction = 0.5;
+  // Complementary-filter gain of LOAM fixes against dead reckoning (pose_tracker.hpp); 1 = raw.
+  double localization_fusion_gain = 0.3;
   mapping::MapBuilderConfig mapping = DefaultMapping();
   odometry::LidarOdometryConfig odometry;
   planning::DStarLiteConfig global_planner;
   planning::PathSmootherConfig path_smoother;
-  planning::TebConfig local_planner;
+  planning::TebConfig local_planner = DefaultTeb();
   planning::CostGridObstacleConfig local_obstacles;
   ExecutiveConfig executive;
 
+  // TEB's own goal check stays inside the executive's, which decides when the goal is reached.
+  static planning::TebConfig DefaultTeb() {
+    planning::TebConfig t;
+    t.xy_goal_tolerance = 0.05;
+    t.yaw_goal_tolerance = 0.05;
+    return t;
+  }
+
   static mapping::MapBuilderConfig DefaultMapping() {
     mapping::MapBuilderConfig m;
+    // D430 depth noise grows as 0.0036 z^2 (3 cm at the 2.9 m crop): a 4 cm inlier band would
+    // label a fifth of the far floor points obstacles. 8 cm keeps false marks rare and still
+    // catches anything a biped could trip over.
+    m.ground_segmentation.distance_threshold = 0.08;
     m.global_map.inflate = true;
     m.global_map.inflation.inflation_radius = 0.6;
     return m;

@@ -1,5 +1,6 @@
 #include "nav/navigator/pose_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bipednav::nav {
@@ -17,10 +18,20 @@ Eigen::Isometry3d FromPose2D(const Pose2D& p, double z) {
 }
 
 void PoseTracker::SetFix(const Eigen::Isometry3d& base_in_odom, double stamp) {
-  fix_ = base_in_odom;
-  fix_stamp_ = stamp;
-  pose_ = base_in_odom;
-  stamp_ = stamp;
+  if (gain_ >= 1.0) {
+    pose_ = base_in_odom;
+    stamp_ = stamp;
+    return;
+  }
+  const Pose2D predicted = ToPose2D(pose_);
+  const Pose2D fix = ToPose2D(base_in_odom);
+  const Pose2D blended{predicted.x + gain_ * (fix.x - predicted.x), predicted.y + gain_ * (fix.y - predicted.y),
+                       NormalizeAngle(predicted.yaw + gain_ * AngleDiff(fix.yaw, predicted.yaw))};
+  // Keep the fix's tilt and height; replace its heading and planar position by the blend.
+  const Eigen::Matrix3d undo_yaw = Eigen::AngleAxisd(-fix.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose_.linear() = Eigen::AngleAxisd(blended.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * undo_yaw * base_in_odom.linear();
+  pose_.translation() = Eigen::Vector3d(blended.x, blended.y, base_in_odom.translation().z());
+  stamp_ = std::max(stamp_, stamp);
 }
 
 void PoseTracker::Predict(double now, const Twist2D& v) {

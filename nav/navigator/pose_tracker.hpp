@@ -1,7 +1,11 @@
-// The navigator's current belief of the robot base pose in the odometry frame: the latest fix
-// from the localisation source (LOAM at 10 Hz, or ground truth), carried forward between fixes by
-// dead reckoning of the measured body-frame velocity (the walking controller's report), so a
-// depth frame taken between two LiDAR sweeps is placed with the pose of its own time.
+// The navigator's current belief of the robot base pose in the odometry frame: dead reckoning of
+// the measured body-frame velocity (the walking controller's report) between fixes, so a depth
+// frame taken between two LiDAR sweeps is placed with the pose of its own time, corrected at each
+// fix from the localisation source (LOAM at 10 Hz, or ground truth) as a complementary filter:
+//   planar pose += gain * (fix - predicted)      (x, y, yaw; gain 1 takes the fix as it is)
+// while height, roll and pitch are taken from the fix. A gain below 1 smooths the few-centimetre
+// sweep-to-sweep jitter of scan matching, which a planner would otherwise chase near the goal,
+// and keeps LOAM's long-term accuracy (the correction converges geometrically).
 // Frames: odometry frame (REP-103), metres, radians.
 #pragma once
 
@@ -13,10 +17,10 @@ namespace bipednav::nav {
 
 class PoseTracker {
  public:
-  explicit PoseTracker(const Eigen::Isometry3d& initial_base_in_odom, double stamp = 0.0)
-      : fix_(initial_base_in_odom), fix_stamp_(stamp), pose_(initial_base_in_odom), stamp_(stamp) {}
+  explicit PoseTracker(const Eigen::Isometry3d& initial_base_in_odom, double stamp = 0.0, double gain = 1.0)
+      : gain_(gain), pose_(initial_base_in_odom), stamp_(stamp) {}
 
-  /// A new localisation fix for the base at `stamp`.
+  /// A new localisation fix for the base at `stamp` (blended with the filter gain).
   void SetFix(const Eigen::Isometry3d& base_in_odom, double stamp);
   /// Advances the dead-reckoned pose to `now` with the measured body velocity.
   void Predict(double now, const Twist2D& body_velocity);
@@ -26,8 +30,7 @@ class PoseTracker {
   double stamp() const { return stamp_; }
 
  private:
-  Eigen::Isometry3d fix_;
-  double fix_stamp_;
+  double gain_;
   Eigen::Isometry3d pose_;
   double stamp_;
 };

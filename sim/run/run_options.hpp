@@ -18,6 +18,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;   // overrides the scenario's seed
   bool realtime = false;               // pace sim time to the wall clock
   bool progress = false;               // live progress line on stderr
+  bool verbose = false;                // navigator state transitions on stderr
   nav::NavigatorConfig nav;            // effective navigation parameters (defaults + overrides)
   SimulationConfig simulation;         // effective sensor and loop parameters
   StandInWalkerConfig walker;          // stand-in walker limits

@@ -28,6 +28,7 @@ struct RunCliOptions {
   bool realtime = false;
   std::string localization;  // empty: the default (loam)
   bool no_progress = false;
+  bool verbose = false;
 };
 
 bool ParseSize(const std::string& s, int& w, int& h) {
@@ -60,6 +61,7 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
   options.video_top_down = o.top_down;
   if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
   options.realtime = o.realtime;
+  options.verbose = o.verbose;
   options.progress = !o.no_progress && isatty(STDERR_FILENO);
   if (!o.localization.empty()) {
     auto source = odometry::ParseLocalizationSource(o.localization);
@@ -125,6 +127,7 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_flag("--realtime", o->realtime, "Pace sim time to the wall clock");
   app->add_option("--localization", o->localization, "Localisation source: loam (default, as in the paper) or ground_truth")
       ->type_name("SOURCE");
+  app->add_flag("-v,--verbose", o->verbose, "Print the navigator's state transitions (with sim time and reason) on stderr");
   app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
   app->footer("Exit status: 0 success; 1 collision, timeout or navigation failure (metrics still written); 2 bad input or usage.");
   return Command{app, [o, io]() { return RunRun(*o, io); }};

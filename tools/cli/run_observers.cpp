@@ -45,6 +45,22 @@ void RunObservers::OnStep(const sim::StepView& v) {
   if (travelled_.empty() || (travelled_.back() - Eigen::Vector2d(planar.x, planar.y)).norm() > 0.05) {
     travelled_.emplace_back(planar.x, planar.y);
   }
+  if (options_.verbose) {
+    for (const nav::ExecutiveEvent& e : v.exec.events) {
+      io_.err << "[t=" << std::fixed << std::setprecision(2) << e.time << "] " << nav::ToString(e.from) << " -> "
+              << nav::ToString(e.to) << ": " << e.reason << "\n";
+    }
+  }
+  if (options_.verbose && t - last_verbose_ >= 1.0 - 1e-9) {
+    last_verbose_ = t;
+    const Pose2D e = v.navigator.EstimatedPose();
+    const Pose2D g = v.navigator.executive().goal().pose;
+    io_.err << "[t=" << std::fixed << std::setprecision(2) << t << "] " << nav::ToString(v.exec.state)
+            << " estimate (" << e.x << ", " << e.y << ", " << e.yaw << ") truth (" << planar.x << ", " << planar.y << ", "
+            << planar.yaw << ") to goal " << Distance(e, g) << " m, " << AngleDiff(g.yaw, e.yaw) << " rad; teb "
+            << static_cast<int>(v.navigator.local_plan().status) << " cmd (" << v.exec.command.vx << ", "
+            << v.exec.command.wz << ")\n";
+  }
   if (video_ && video_error_.empty() && video_->FrameDue(t)) {
     const sim::render::OverlayScene overlay =
         sim::BuildNavOverlay(sim::OverlayInputs{v.navigator, scenario_, v.goal_index, travelled_});

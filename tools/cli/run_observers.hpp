@@ -31,6 +31,7 @@ class RunObservers {
   std::string video_error_;
   std::vector<Eigen::Vector2d> travelled_;
   double last_progress_ = -1.0;
+  double last_verbose_ = -1.0;
   std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
 };
 
