@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine, builds everything and runs every test (unit, sim, scenario).
-# Extra arguments go to ctest, e.g. `scripts/test.sh -L unit`.
+# Extra arguments go to ctest, e.g. `scripts/test.sh -L unit`. Benchmarks are not built here
+# (they are not tests; scripts/build.sh builds them for the main job).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+BIPEDNAV_BENCHMARKS=OFF bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
