@@ -8,3 +8,14 @@ if(TARGET bipednav_cli_tests)
     BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(bipednav_cli_tests bipednav)
 endif()
+
+bipednav_test(NAME bipednav_run_tests
+  SOURCES test_run_command.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS unit TIMEOUT 300)
+if(TARGET bipednav_run_tests)
+  target_compile_definitions(bipednav_run_tests PRIVATE
+    BIPEDNAV_BINARY="$<TARGET_FILE:bipednav>"
+    BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(bipednav_run_tests bipednav)
+endif()

@@ -10,49 +10,12 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli/run_bipednav.hpp"
 #include "tests/scenario/malformed_cases.hpp"
 
 namespace bipednav {
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs `bipednav ARGS` (ARGS already shell-quoted where needed), capturing stdout and stderr.
-Outcome RunBipednav(const std::string& args) {
-  // Unique per process: ctest runs each test case as its own process, possibly in parallel.
-  const std::string stem = ::testing::TempDir() + "/bipednav_cli_test_" + std::to_string(getpid());
-  const std::string out = stem + ".out";
-  const std::string err = stem + ".err";
-  const std::string cmd =
-      std::string("'") + BIPEDNAV_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = ReadAll(out);
-  o.err = ReadAll(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return o;
-}
-
-std::string Scenario(const std::string& file) {
-  return "'" + std::string(BIPEDNAV_SOURCE_DIR) + "/scenarios/" + file + "'";
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 TEST(BipednavCli, HelpListsTheSubcommandsAndExitStatus) {
   const Outcome o = RunBipednav("--help");
