@@ -23,6 +23,7 @@ bool Due(double now, double start, double frequency, long& count) {
 Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& given, const Eigen::Isometry3d& start,
                                                      double start_time) {
   NavigatorConfig c = given;
+  if (!(c.base_height > 0.0 && c.base_height < 3.0)) return MakeError("nav.base_height must be in (0, 3) m");
   if (!(c.footprint_radius > 0.0 && c.footprint_radius < 2.0)) return MakeError("nav.footprint_radius must be in (0, 2) m");
   if (!(c.global_map_frequency > 0.0 && c.global_map_frequency <= 50.0)) return MakeError("nav.global_map_frequency must be in (0, 50] Hz");
   if (!(c.localization_fusion_gain > 0.0 && c.localization_fusion_gain <= 1.0)) return MakeError("nav.localization_fusion_gain must be in (0, 1]");
@@ -71,7 +72,12 @@ void Navigator::AddLidarSweep(const LidarSweep& sweep) {
       ++degenerate_sweeps_;
       degeneracy_reason_ = est.degeneracy.reason;
     }
-    tracker_.SetFix(est.base_in_odom, est.stamp);
+    // A walking robot's base height is known (it stands at base_height) and barely observable
+    // for LOAM where floor and ceiling are out of view (it then drifts): pin it, keep x, y, yaw,
+    // roll and pitch from the scan matching.
+    Eigen::Isometry3d fix = est.base_in_odom;
+    fix.translation().z() = config_.base_height;
+    tracker_.SetFix(fix, est.stamp);
     tracker_.Predict(std::max(est.stamp, tracker_.stamp()), last_velocity_);
   }
   if (config_.mapping.use_lidar) {

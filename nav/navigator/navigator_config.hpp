@@ -23,6 +23,7 @@ namespace bipednav::nav {
 struct NavigatorConfig {
   odometry::LocalizationSource localization = odometry::LocalizationSource::kLoam;
   double footprint_radius = 0.3;      // m, planar circle around the base (models/digit.urdf)
+  double base_height = 1.0;           // m, base above the ground when standing (models/digit.urdf)
   double global_map_frequency = 2.0;  // Hz (paper)
   double local_map_frequency = 10.0;  // Hz (paper)
   // The navigator stops when its *estimate* is within this fraction of the scenario's goal

@@ -6,5 +6,6 @@ bipednav_library(NAME bipednav_cli
     scenario_summary.cpp
     run_command.cpp
     run_observers.cpp
-  DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker CLI11::CLI11)
-target_compile_definitions(bipednav_cli PRIVATE BIPEDNAV_VERSION="${PROJECT_VERSION}")
+  DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot CLI11::CLI11)
+target_compile_definitions(bipednav_cli PRIVATE BIPEDNAV_VERSION="${PROJECT_VERSION}"
+  BIPEDNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/metrics/run_metrics.hpp"
+#include "sim/robot/urdf_robot_description.hpp"
 #include "sim/run/scenario_runner.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/cli/command.hpp"
@@ -29,6 +30,8 @@ struct RunCliOptions {
   std::string localization;  // empty: the default (loam)
   bool no_progress = false;
   bool verbose = false;
+  std::string robot_mjcf = std::string(BIPEDNAV_MODELS_DIR) + "/digit.xml";
+  std::string robot_urdf = std::string(BIPEDNAV_MODELS_DIR) + "/digit.urdf";
 };
 
 bool ParseSize(const std::string& s, int& w, int& h) {
@@ -79,6 +82,15 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
     io.err << scenario->source << ": robot.controller: 'digit' needs --digit-host, which this build does not offer yet\n";
     return kExitBadInput;
   }
+  // The navigation side's robot description comes from the URDF (footprint, base height).
+  auto robot = sim::LoadRobotDescription(o.robot_urdf);
+  if (!robot) {
+    io.err << "bipednav run: " << robot.error() << "\n";
+    return kExitBadInput;
+  }
+  options.nav.footprint_radius = robot->footprint_radius;
+  options.nav.base_height = robot->base_height;
+  options.simulation.robot_mjcf = o.robot_mjcf;
   auto walker = sim::StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
   if (!walker) {
     io.err << "bipednav run: " << walker.error() << "\n";
@@ -127,6 +139,10 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_flag("--realtime", o->realtime, "Pace sim time to the wall clock");
   app->add_option("--localization", o->localization, "Localisation source: loam (default, as in the paper) or ground_truth")
       ->type_name("SOURCE");
+  app->add_option("--robot-mjcf", o->robot_mjcf, "Robot model for the simulator (default: the source tree's models/digit.xml)")
+      ->check(CLI::ExistingFile)->type_name("FILE");
+  app->add_option("--robot-urdf", o->robot_urdf, "Robot description for the navigation stack (default: the source tree's models/digit.urdf)")
+      ->check(CLI::ExistingFile)->type_name("FILE");
   app->add_flag("-v,--verbose", o->verbose, "Print the navigator's state transitions (with sim time and reason) on stderr");
   app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
   app->footer("Exit status: 0 success; 1 collision, timeout or navigation failure (metrics still written); 2 bad input or usage.");
