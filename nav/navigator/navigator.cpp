@@ -31,6 +31,7 @@ Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& give
   if (!(c.local_map_frequency > 0.0 && c.local_map_frequency <= 100.0)) return MakeError("nav.local_map_frequency must be in (0, 100] Hz");
   c.mapping.global_map.inflation.robot_radius = c.footprint_radius;
   c.mapping.local_map.inflation.robot_radius = c.footprint_radius;
+  c.local_planner.footprint_radius = c.footprint_radius;
   c.odometry.initial_base_in_odom = start;
   auto maps = mapping::MapBuilder::Create(c.mapping);
   if (!maps) return MakeError("nav.mapping: " + maps.error());

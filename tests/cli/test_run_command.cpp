@@ -86,3 +86,51 @@ goals: [{time: 0, pose: [4.0, 0.0, 0.0]}]
 
 }  // namespace
 }  // namespace bipednav
+
+namespace bipednav {
+namespace {
+
+TEST(ConfigCommand, PrintsDefaultsAndAppliesScenarioOverrides) {
+  const Outcome d = RunBipednav("config");
+  EXPECT_EQ(d.exit_code, 0);
+  EXPECT_TRUE(Contains(d.out, "max_vel_x: 0.5")) << d.out;
+  EXPECT_TRUE(Contains(d.out, "azimuth_resolution_deg: 0.2")) << d.out;
+  const std::string path = WriteScenario("overrides", R"(
+name: overrides
+duration: 10
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [2, 0, 0]}]
+nav: {max_vel_x: 0.3, enable_homotopy_class_planning: false}
+sensors: {lidar: {rate_hz: 5}, depth: {width: 212, height: 120}}
+)");
+  const Outcome o = RunBipednav("config '" + path + "'");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(Contains(o.out, "max_vel_x: 0.3")) << o.out;
+  EXPECT_TRUE(Contains(o.out, "enable_homotopy_class_planning: false")) << o.out;
+  EXPECT_TRUE(Contains(o.out, "rate_hz: 5")) << o.out;
+  EXPECT_TRUE(Contains(o.out, "width: 212")) << o.out;
+}
+
+TEST(ConfigCommand, UnknownOrMistypedOverridesAreBadInputNamingTheKey) {
+  const std::string path = WriteScenario("bad_overrides", R"(
+name: bad_overrides
+duration: 10
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [2, 0, 0]}]
+nav:
+  max_vel_x: fast
+  no_such_parameter: 1
+sensors:
+  lidar: {rate_hz: -3}
+)");
+  for (const char* cmd : {"config", "run"}) {
+    const Outcome o = RunBipednav(std::string(cmd) + " '" + path + "'");
+    EXPECT_EQ(o.exit_code, 2) << cmd;
+    EXPECT_TRUE(Contains(o.err, "nav.max_vel_x")) << o.err;
+    EXPECT_TRUE(Contains(o.err, "nav.no_such_parameter")) << o.err;
+    EXPECT_TRUE(Contains(o.err, "sensors.lidar.rate_hz")) << o.err;
+  }
+}
+
+}  // namespace
+}  // namespace bipednav

@@ -5,6 +5,8 @@ bipednav_library(NAME bipednav_cli
     cli_app.cpp
     scenario_summary.cpp
     run_command.cpp
+    config_command.cpp
+    parameters.cpp
     run_observers.cpp
   DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot CLI11::CLI11)
 target_compile_definitions(bipednav_cli PRIVATE BIPEDNAV_VERSION="${PROJECT_VERSION}"

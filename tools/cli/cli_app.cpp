@@ -12,7 +12,7 @@
 namespace bipednav::cli {
 
 const std::vector<CommandRegistrar>& BuiltinCommands() {
-  static const std::vector<CommandRegistrar> kCommands = {&AddRunCommand, &AddCheckCommand};
+  static const std::vector<CommandRegistrar> kCommands = {&AddRunCommand, &AddCheckCommand, &AddConfigCommand};
   return kCommands;
 }
 

@@ -40,6 +40,9 @@ const std::vector<CommandRegistrar>& BuiltinCommands();
 /// `bipednav run SCENARIO.yaml [options]` (run_command.cpp).
 Command AddRunCommand(CLI::App& parent, const CommandIo& io);
 
+/// `bipednav config [SCENARIO.yaml]` (config_command.cpp).
+Command AddConfigCommand(CLI::App& parent, const CommandIo& io);
+
 /// `bipednav check FILE.yaml [FILE...]` (check_command.cpp).
 Command AddCheckCommand(CLI::App& parent, const CommandIo& io);
 

@@ -13,6 +13,7 @@
 #include "sim/run/scenario_runner.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/cli/command.hpp"
+#include "tools/cli/parameters.hpp"
 #include "tools/cli/run_observers.hpp"
 
 namespace bipednav::cli {
@@ -74,8 +75,9 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
     }
     options.nav.localization = *source;
   }
-  if (scenario->nav.size() > 0 || scenario->sensors.size() > 0) {
-    io.err << scenario->source << ": nav/sensors parameter overrides are not supported by this build yet\n";
+  auto overrides = ApplyParameterOverrides(scenario->nav, scenario->sensors, scenario->source, options);
+  if (!overrides) {
+    io.err << overrides.error() << "\n";
     return kExitBadInput;
   }
   if (scenario->robot.controller != sim::ControllerKind::kStandin) {

@@ -1,0 +1,205 @@
+#include "tools/cli/parameters.hpp"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <vector>
+
+namespace bipednav::cli {
+namespace {
+
+enum class Kind { kNumber, kInteger, kBool, kText };
+
+struct Parameter {
+  const char* key;   // "nav.max_vel_x"
+  Kind kind;
+  const char* help;  // unit and meaning
+  std::function<std::string(const sim::RunOptions&)> get;
+  std::function<std::string(const YAML::Node&, sim::RunOptions&)> set;  // "" or what is wrong
+};
+
+std::string Show(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+Parameter Number(const char* key, const char* help, std::function<double&(sim::RunOptions&)> field, double lo, double hi) {
+  return Parameter{key, Kind::kNumber, help,
+                   [field](const sim::RunOptions& o) { return Show(field(const_cast<sim::RunOptions&>(o))); },
+                   [field, lo, hi](const YAML::Node& n, sim::RunOptions& o) -> std::string {
+                     double v = 0.0;
+                     try {
+                       v = n.as<double>();
+                     } catch (const YAML::Exception&) {
+                       return "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
+                     }
+                     if (!std::isfinite(v) || v < lo || v > hi) return "must be in [" + Show(lo) + ", " + Show(hi) + "], got " + Show(v);
+                     field(o) = v;
+                     return "";
+                   }};
+}
+
+Parameter Integer(const char* key, const char* help, std::function<int&(sim::RunOptions&)> field, int lo, int hi) {
+  return Parameter{key, Kind::kInteger, help,
+                   [field](const sim::RunOptions& o) { return std::to_string(field(const_cast<sim::RunOptions&>(o))); },
+                   [field, lo, hi](const YAML::Node& n, sim::RunOptions& o) -> std::string {
+                     int v = 0;
+                     try {
+                       v = n.as<int>();
+                     } catch (const YAML::Exception&) {
+                       return "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
+                     }
+                     if (v < lo || v > hi) return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v);
+                     field(o) = v;
+                     return "";
+                   }};
+}
+
+Parameter Flag(const char* key, const char* help, std::function<bool&(sim::RunOptions&)> field) {
+  return Parameter{key, Kind::kBool, help,
+                   [field](const sim::RunOptions& o) { return field(const_cast<sim::RunOptions&>(o)) ? "true" : "false"; },
+                   [field](const YAML::Node& n, sim::RunOptions& o) -> std::string {
+                     try {
+                       field(o) = n.as<bool>();
+                     } catch (const YAML::Exception&) {
+                       return "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
+                     }
+                     return "";
+                   }};
+}
+
+#define F(expr) [](sim::RunOptions& o) -> auto& { return o.expr; }
+
+const std::vector<Parameter>& Registry() {
+  static const std::vector<Parameter> kParameters = {
+      Parameter{"nav.localization", Kind::kText, "loam (paper) | ground_truth",
+                [](const sim::RunOptions& o) { return std::string(odometry::ToString(o.nav.localization)); },
+                [](const YAML::Node& n, sim::RunOptions& o) -> std::string {
+                  auto s = odometry::ParseLocalizationSource(n.IsScalar() ? n.Scalar() : "");
+                  if (!s) return s.error();
+                  o.nav.localization = *s;
+                  return "";
+                }},
+      Number("nav.max_vel_x", "m/s, TEB forward limit", F(nav.local_planner.max_vel_x), 0.01, 2.0),
+      Number("nav.max_vel_x_backwards", "m/s, TEB backward limit", F(nav.local_planner.max_vel_x_backwards), 0.0, 1.0),
+      Number("nav.max_vel_theta", "rad/s, TEB yaw-rate limit", F(nav.local_planner.max_vel_theta), 0.01, 3.0),
+      Number("nav.acc_lim_x", "m/s^2, TEB acceleration limit", F(nav.local_planner.acc_lim_x), 0.01, 5.0),
+      Number("nav.acc_lim_theta", "rad/s^2, TEB angular acceleration limit", F(nav.local_planner.acc_lim_theta), 0.01, 10.0),
+      Number("nav.min_obstacle_dist", "m, TEB minimum separation from obstacles (rho_min)", F(nav.local_planner.min_obstacle_dist), 0.0, 2.0),
+      Number("nav.inflation_dist", "m, TEB soft obstacle buffer", F(nav.local_planner.inflation_dist), 0.0, 3.0),
+      Number("nav.dt_ref", "s, TEB desired time step", F(nav.local_planner.dt_ref), 0.05, 2.0),
+      Number("nav.dt_hysteresis", "s, TEB resize hysteresis", F(nav.local_planner.dt_hysteresis), 0.01, 1.0),
+      Number("nav.max_global_plan_lookahead_dist", "m, global path followed by TEB", F(nav.local_planner.max_global_plan_lookahead_dist), 0.5, 10.0),
+      Flag("nav.enable_homotopy_class_planning", "TEB alternatives in distinct homotopy classes", F(nav.local_planner.enable_homotopy_class_planning)),
+      Integer("nav.max_number_classes", "TEB alternatives at most", F(nav.local_planner.max_number_classes), 1, 10),
+      Integer("nav.no_inner_iterations", "TEB NLopt evaluations per outer iteration", F(nav.local_planner.no_inner_iterations), 1, 1000),
+      Integer("nav.no_outer_iterations", "TEB outer iterations (resize between)", F(nav.local_planner.no_outer_iterations), 1, 20),
+      Number("nav.inflation_radius", "m, local costmap inflation radius", F(nav.mapping.local_map.inflation.inflation_radius), 0.0, 3.0),
+      Number("nav.cost_scaling_factor", "1/m, local costmap inflation decay", F(nav.mapping.local_map.inflation.cost_scaling_factor), 0.01, 100.0),
+      Number("nav.global_inflation_radius", "m, global costmap inflation radius", F(nav.mapping.global_map.inflation.inflation_radius), 0.0, 3.0),
+      Flag("nav.global_inflation", "inflate the global map (the paper's is two-state)", F(nav.mapping.global_map.inflate)),
+      Flag("nav.use_lidar", "LiDAR obstacle points feed the maps too", F(nav.mapping.use_lidar)),
+      Flag("nav.use_depth_cameras", "depth cameras feed the maps (paper)", F(nav.mapping.use_depth_cameras)),
+      Number("nav.ground_distance_threshold", "m, RANSAC inlier band D_threshold", F(nav.mapping.ground_segmentation.distance_threshold), 0.005, 0.5),
+      Number("nav.depth_max_range", "m, depth range crop (paper 2.9)", F(nav.mapping.depth_filter.max_range), 0.3, 10.0),
+      Number("nav.voxel_leaf_size", "m, voxel grid leaf (0 disables)", F(nav.mapping.depth_filter.voxel_leaf_size), 0.0, 1.0),
+      Number("nav.global_map_frequency", "Hz, global map updates (paper 2)", F(nav.global_map_frequency), 0.1, 50.0),
+      Number("nav.local_map_frequency", "Hz, local map updates (paper 10)", F(nav.local_map_frequency), 0.1, 100.0),
+      Number("nav.planner_frequency", "Hz, D* Lite replanning (paper 5)", F(nav.executive.planner_frequency), 0.1, 50.0),
+      Number("nav.controller_frequency", "Hz, TEB (paper 10)", F(nav.executive.controller_frequency), 0.1, 100.0),
+      Number("nav.planner_patience", "s without a valid plan before giving up", F(nav.executive.planner_patience), 0.1, 1000.0),
+      Number("nav.controller_patience", "s without a valid command before giving up", F(nav.executive.controller_patience), 0.1, 1000.0),
+      Flag("nav.recovery_enabled", "stop, back off and replan when blocked", F(nav.executive.recovery_enabled)),
+      Number("nav.recovery_backoff_speed", "m/s, backing-off speed", F(nav.executive.recovery_backoff_speed), 0.01, 1.0),
+      Number("nav.recovery_backoff_max_distance", "m, backing-off distance at most", F(nav.executive.recovery_backoff_max_distance), 0.0, 5.0),
+      Number("nav.goal_tolerance_fraction", "navigator aims within this share of the goal tolerances", F(nav.goal_tolerance_fraction), 0.05, 1.0),
+      Number("nav.localization_fusion_gain", "LOAM fix blending against dead reckoning (1 = raw)", F(nav.localization_fusion_gain), 0.01, 1.0),
+      Flag("sensors.lidar.enabled", "simulate the VLP-16", F(simulation.sensors.lidar.enabled)),
+      Number("sensors.lidar.azimuth_resolution_deg", "deg between columns (0.2: 1800 per sweep)", F(simulation.sensors.lidar.azimuth_resolution_deg), 0.05, 30.0),
+      Number("sensors.lidar.rate_hz", "sweeps per second", F(simulation.sensors.lidar.rate_hz), 1.0, 50.0),
+      Number("sensors.lidar.range_noise_stddev", "m, range noise", F(simulation.sensors.lidar.range_noise_stddev), 0.0, 0.5),
+      Number("sensors.lidar.max_range", "m", F(simulation.sensors.lidar.max_range), 1.0, 200.0),
+      Flag("sensors.depth.enabled", "simulate both D430s", F(simulation.sensors.depth_front.enabled)),
+      Integer("sensors.depth.width", "px (native 848)", F(simulation.sensors.depth_front.width), 2, 4096),
+      Integer("sensors.depth.height", "px (native 480)", F(simulation.sensors.depth_front.height), 2, 4096),
+      Number("sensors.depth.rate_hz", "frames per second (native 30)", F(simulation.sensors.depth_front.rate_hz), 0.5, 120.0),
+      Number("sensors.depth.depth_noise_coeff", "1/m, noise stddev = coeff * depth^2", F(simulation.sensors.depth_front.depth_noise_coeff), 0.0, 0.5),
+      Number("sensors.depth.max_range", "m", F(simulation.sensors.depth_front.max_range), 0.5, 50.0),
+  };
+  return kParameters;
+}
+
+#undef F
+
+// Walks a section map, applying every leaf; nested maps extend the key ("sensors.lidar.rate_hz").
+void ApplySection(const YAML::Node& node, const std::string& prefix, const std::string& source, sim::RunOptions& o,
+                  std::vector<std::string>& errors) {
+  for (const auto& kv : node) {
+    const std::string key = prefix + "." + kv.first.as<std::string>();
+    const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + key + ": ";
+    if (kv.second.IsMap()) {
+      ApplySection(kv.second, key, source, o, errors);
+      continue;
+    }
+    const Parameter* found = nullptr;
+    for (const Parameter& p : Registry()) {
+      if (key == p.key) found = &p;
+    }
+    if (!found) {
+      errors.push_back(where + "unknown parameter (bipednav config lists them)");
+      continue;
+    }
+    const std::string problem = found->set(kv.second, o);
+    if (!problem.empty()) errors.push_back(where + problem);
+  }
+}
+
+}  // namespace
+
+Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& sensors, const std::string& source,
+                                     sim::RunOptions& options) {
+  std::vector<std::string> errors;
+  if (nav && nav.IsMap()) ApplySection(nav, "nav", source, options, errors);
+  if (sensors && sensors.IsMap()) ApplySection(sensors, "sensors", source, options, errors);
+  // One depth setting serves both cameras.
+  const bool enabled = options.simulation.sensors.depth_front.enabled;
+  options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
+  options.simulation.sensors.depth_rear.enabled = enabled;
+  if (errors.empty()) return true;
+  std::string all;
+  for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
+  return MakeError(all);
+}
+
+std::string FormatParameters(const sim::RunOptions& options) {
+  std::ostringstream out;
+  std::string section;
+  std::string subsection;
+  for (const Parameter& p : Registry()) {
+    const std::string key = p.key;
+    const std::size_t dot = key.find('.');
+    const std::string top = key.substr(0, dot);
+    std::string rest = key.substr(dot + 1);
+    if (top != section) {
+      out << top << ":\n";
+      section = top;
+      subsection.clear();
+    }
+    std::string indent = "  ";
+    const std::size_t dot2 = rest.find('.');
+    if (dot2 != std::string::npos) {
+      const std::string sub = rest.substr(0, dot2);
+      if (sub != subsection) {
+        out << "  " << sub << ":\n";
+        subsection = sub;
+      }
+      rest = rest.substr(dot2 + 1);
+      indent = "    ";
+    }
+    out << indent << rest << ": " << p.get(options) << "  # " << p.help << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace bipednav::cli
