@@ -1,0 +1,83 @@
+// Perception and mapping in the simulator (issue 3): a cylinder walks across in front of the
+// standing robot. While it is in view the local map has lethal cells where it truly is; after it
+// has left and its corridor has been seen free again, no lethal cell is left behind (no ghosts).
+// Static obstacles in view are mapped where they are.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "nav/mapping/map_builder.hpp"
+#include "nav/navigator/navigator_config.hpp"
+#include "nav/navigator/pose_tracker.hpp"
+#include "sim/core/simulation.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "sim/walker/standin_walker.hpp"
+#include "sim/world/mujoco_messages.hpp"
+
+namespace bipednav {
+namespace {
+
+constexpr const char* kCrossing = R"(
+name: crossing_in_view
+duration: 20
+world:
+  obstacles:
+    - {shape: cylinder, xy: [1.6, -1.0], radius: 0.15, height: 1.2}
+    - shape: cylinder
+      radius: 0.25
+      height: 1.7
+      motion: {waypoints: [[2.0, -2.5], [2.0, 4.0]], speed: 0.8, start: 1.0, mode: once}
+robot: {start: [0.0, 0.0, 0.0]}
+goals: [{time: 0, pose: [-2.0, 0.0, 0.0]}]
+)";
+
+int LethalNear(const CostGrid& g, double x, double y, double radius) {
+  int n = 0;
+  for (std::size_t k = 0; k < g.cells.size(); ++k) {
+    if (g.cells[k] != cost::kLethal) continue;
+    const Cell c = g.geometry.CellOf(k);
+    if (std::hypot(g.geometry.CellCenterX(c.i) - x, g.geometry.CellCenterY(c.j) - y) <= radius) ++n;
+  }
+  return n;
+}
+
+TEST(MappingInSim, MovingObstacleIsMappedWhileInViewAndLeavesNoGhost) {
+  sim::InstallMujocoMessageHandlers();
+  auto scenario = sim::ParseScenario(kCrossing, "crossing_in_view.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  auto walker = sim::StandInWalker::Create(sim::StandInWalkerConfig{}, scenario->robot.start, 0.0);
+  sim::SimulationConfig c;
+  c.sensors.lidar.enabled = false;
+  auto sim = sim::Simulation::Create(*scenario, c, std::make_unique<sim::StandInWalker>(*walker));
+  ASSERT_TRUE(sim.ok()) << sim.error();
+  auto maps = mapping::MapBuilder::Create(nav::NavigatorConfig::DefaultMapping());
+  ASSERT_TRUE(maps.ok()) << maps.error();
+  bool seen_in_passing = false;
+  int static_hits = 0;
+  double next_update = 0.1;
+  while ((*sim)->time() < 9.0) {
+    sim::SensorOutput out = (*sim)->Step(Twist2D{});
+    const Eigen::Isometry3d base = (*sim)->GroundTruth().base_in_world;
+    if (!out.depth.empty()) maps->AddSensorFrames(out.depth, nullptr, base);
+    if ((*sim)->time() + 1e-9 < next_update) continue;
+    next_update += 0.1;
+    maps->UpdateLocalMap(nav::ToPose2D(base));
+    const double t = (*sim)->time();
+    const CostGrid& local = maps->local_map().grid();
+    // The mover is at (2, -2.5 + 0.8 (t - 1)); in the camera's view for |y| < ~1.4.
+    const double y = -2.5 + 0.8 * (t - 1.0);
+    if (std::abs(y) < 0.6 && LethalNear(local, 2.0, y, 0.35) > 0) seen_in_passing = true;
+    static_hits = LethalNear(local, 1.6, -1.0, 0.25);
+  }
+  EXPECT_TRUE(seen_in_passing) << "the moving cylinder never showed up where it was";
+  EXPECT_GT(static_hits, 0) << "the static cylinder in view is not mapped";
+  // At t = 9 s the mover is at y = 3.9, out of view: its corridor in view must be free again.
+  const CostGrid& local = maps->local_map().grid();
+  int ghosts = 0;
+  for (double y = -0.8; y <= 0.8; y += 0.1) ghosts += LethalNear(local, 2.0, y, 0.3);
+  EXPECT_EQ(ghosts, 0) << "lethal cells left behind where the cylinder passed";
+  EXPECT_TRUE((*sim)->warnings().empty());
+}
+
+}  // namespace
+}  // namespace bipednav
