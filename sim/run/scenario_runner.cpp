@@ -143,6 +143,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
     finish(RunOutcome::kFailed, std::string("internal error: ") + e.what());
     sim_->controller().Stop(sim_->time());
   }
+  sim_->controller().Stop(sim_->time());  // a real robot must not walk on after the run
   m.sim_time_s = sim_->time() - t_start;
   m.wall_time_s = Seconds(Clock::now() - wall_start);
   m.real_time_factor = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;

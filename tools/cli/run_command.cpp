@@ -8,6 +8,9 @@
 #include <memory>
 #include <string>
 
+#include "sim/controller/aligned_controller.hpp"
+#include "sim/digit_link/digit_link.hpp"
+#include "sim/digit_link/world_alignment.hpp"
 #include "sim/metrics/run_metrics.hpp"
 #include "sim/robot/urdf_robot_description.hpp"
 #include "sim/run/scenario_runner.hpp"
@@ -31,6 +34,8 @@ struct RunCliOptions {
   std::string localization;  // empty: the default (loam)
   bool no_progress = false;
   bool verbose = false;
+  std::string controller;  // empty: the scenario's robot.controller
+  std::string digit_host;
   std::string robot_mjcf = std::string(BIPEDNAV_MODELS_DIR) + "/digit.xml";
   std::string robot_urdf = std::string(BIPEDNAV_MODELS_DIR) + "/digit.urdf";
 };
@@ -80,8 +85,14 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
     io.err << overrides.error() << "\n";
     return kExitBadInput;
   }
-  if (scenario->robot.controller != sim::ControllerKind::kStandin) {
-    io.err << scenario->source << ": robot.controller: 'digit' needs --digit-host, which this build does not offer yet\n";
+  std::string controller = o.controller.empty() ? sim::ToString(scenario->robot.controller) : o.controller;
+  if (controller != "standin" && controller != "digit") {
+    io.err << "bipednav run: --controller must be standin or digit, got '" << controller << "'\n";
+    return kExitBadInput;
+  }
+  if (controller == "digit" && o.digit_host.empty()) {
+    io.err << (o.controller.empty() ? scenario->source + ": robot.controller: 'digit'" : std::string("--controller digit"))
+           << " needs --digit-host HOST[:PORT]\n";
     return kExitBadInput;
   }
   // The navigation side's robot description comes from the URDF (footprint, base height).
@@ -93,12 +104,30 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
   options.nav.footprint_radius = robot->footprint_radius;
   options.nav.base_height = robot->base_height;
   options.simulation.robot_mjcf = o.robot_mjcf;
-  auto walker = sim::StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
-  if (!walker) {
-    io.err << "bipednav run: " << walker.error() << "\n";
-    return kExitBadInput;
+  std::unique_ptr<sim::WalkingController> walking;
+  if (controller == "digit") {
+    auto link_config = sim::DigitLinkConfigForHost(o.digit_host);
+    if (!link_config) {
+      io.err << "bipednav run: --digit-host: " << link_config.error() << "\n";
+      return kExitBadInput;
+    }
+    auto link = sim::DigitLink::Create(*link_config);
+    if (!link) {
+      io.err << "bipednav run: Digit link: " << link.error() << "\n";
+      return kExitRunFailed;
+    }
+    // The simulated world follows the robot: its reported start is the scenario's start.
+    const Eigen::Isometry3d align = sim::ScenarioFromRobotWorld((*link)->State().base_in_world, scenario->robot.start);
+    walking = std::make_unique<sim::AlignedController>(std::move(*link), align);
+  } else {
+    auto walker = sim::StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
+    if (!walker) {
+      io.err << "bipednav run: " << walker.error() << "\n";
+      return kExitBadInput;
+    }
+    walking = std::make_unique<sim::StandInWalker>(std::move(*walker));
   }
-  auto runner = sim::ScenarioRunner::Create(*scenario, options, std::make_unique<sim::StandInWalker>(std::move(*walker)));
+  auto runner = sim::ScenarioRunner::Create(*scenario, options, std::move(walking));
   if (!runner) {
     io.err << o.scenario << ": " << runner.error() << "\n";
     return kExitBadInput;
@@ -141,6 +170,12 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_flag("--realtime", o->realtime, "Pace sim time to the wall clock");
   app->add_option("--localization", o->localization, "Localisation source: loam (default, as in the paper) or ground_truth")
       ->type_name("SOURCE");
+  app->add_option("--controller", o->controller, "Walking controller: standin (simulated) or digit (the real robot or "
+                                                 "Agility's simulator over the JSON API); default: the scenario's robot.controller")
+      ->type_name("KIND");
+  app->add_option("--digit-host", o->digit_host, "Digit's JSON API endpoint (port 8080 by default); the run is paced to "
+                                                 "the wall clock and the simulated sensors see the scenario around the robot")
+      ->type_name("HOST[:PORT]");
   app->add_option("--robot-mjcf", o->robot_mjcf, "Robot model for the simulator (default: the source tree's models/digit.xml)")
       ->check(CLI::ExistingFile)->type_name("FILE");
   app->add_option("--robot-urdf", o->robot_urdf, "Robot description for the navigation stack (default: the source tree's models/digit.urdf)")
