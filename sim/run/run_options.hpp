@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "nav/navigator/navigator_config.hpp"
 #include "sim/core/simulation.hpp"
@@ -15,6 +16,8 @@ struct RunOptions {
   std::string video_path;              // empty: no video
   int video_width = 1280, video_height = 720, video_fps = 30;
   bool video_top_down = false;         // fixed top-down camera instead of the chase camera
+  std::string figure_path;             // empty: no figure strip
+  std::vector<double> figure_times;    // sim times of the figure's panels (s)
   std::optional<std::uint64_t> seed;   // overrides the scenario's seed
   bool realtime = false;               // pace sim time to the wall clock
   bool progress = false;               // live progress line on stderr

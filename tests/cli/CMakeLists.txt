@@ -19,3 +19,14 @@ if(TARGET bipednav_run_tests)
     BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(bipednav_run_tests bipednav)
 endif()
+
+bipednav_test(NAME bipednav_run_video_tests
+  SOURCES test_run_video.cpp
+  DEPS bipednav_sim_render nlohmann_json::nlohmann_json
+  LABELS sim TIMEOUT 300)
+if(TARGET bipednav_run_video_tests)
+  target_compile_definitions(bipednav_run_video_tests PRIVATE
+    BIPEDNAV_BINARY="$<TARGET_FILE:bipednav>"
+    BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(bipednav_run_video_tests bipednav)
+endif()

@@ -29,6 +29,8 @@ struct RunCliOptions {
   std::string video_size = "1280x720";
   int video_fps = 30;
   bool top_down = false;
+  std::string figure;
+  std::vector<double> figure_times;
   std::int64_t seed = -1;
   bool realtime = false;
   std::string localization;  // empty: the default (loam)
@@ -68,6 +70,12 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
   }
   options.video_fps = o.video_fps;
   options.video_top_down = o.top_down;
+  options.figure_path = o.figure;
+  options.figure_times = o.figure_times;
+  if (!o.figure.empty() && o.figure_times.empty()) {
+    io.err << "bipednav run: --figure needs --figure-times t1,t2,...\n";
+    return kExitBadInput;
+  }
   if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
   options.realtime = o.realtime;
   options.verbose = o.verbose;
@@ -164,6 +172,10 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_option("--video-size", o->video_size, "Video frame size (default 1280x720)")->type_name("WxH");
   app->add_option("--video-fps", o->video_fps, "Video frames per second of sim time (default 30)")
       ->check(CLI::Range(1, 120))->type_name("N");
+  app->add_option("--figure", o->figure, "Write top-down snapshots at --figure-times side by side into this PNG "
+                                         "(the paper's figure strips)")->type_name("FILE.png");
+  app->add_option("--figure-times", o->figure_times, "Sim times of the figure's panels, comma separated")
+      ->delimiter(',')->check(CLI::NonNegativeNumber)->type_name("t1,t2,...");
   app->add_flag("--top-down", o->top_down, "Fixed top-down video camera instead of the chase camera");
   app->add_option("--seed", o->seed, "Override the scenario's seed (same seed, same result)")
       ->check(CLI::NonNegativeNumber)->type_name("N");

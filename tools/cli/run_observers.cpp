@@ -36,7 +36,30 @@ Result<std::unique_ptr<RunObservers>> RunObservers::Create(const sim::RunOptions
       return MakeError("--video " + options.video_path + ": " + e.what());
     }
   }
+  if (!options.figure_path.empty()) {
+    sim::render::FigureRecorderConfig f;
+    f.path = options.figure_path;
+    f.times_s = options.figure_times;
+    if (scenario.walls) {
+      f.bounds.min = scenario.walls->min;
+      f.bounds.max = scenario.walls->max;
+    } else {
+      f.bounds.min = Eigen::Vector2d(scenario.robot.start.x - 5, scenario.robot.start.y - 5);
+      f.bounds.max = Eigen::Vector2d(scenario.robot.start.x + 5, scenario.robot.start.y + 5);
+    }
+    try {
+      auto rec = sim::render::FigureRecorder::Create(*sim.world().model(), f);
+      if (!rec) return MakeError("--figure " + options.figure_path + ": " + rec.error());
+      o->figure_ = std::move(*rec);
+    } catch (const std::exception& e) {
+      return MakeError("--figure " + options.figure_path + ": " + e.what());
+    }
+  }
   return o;
+}
+
+sim::render::OverlayScene RunObservers::Overlay(const sim::StepView& v) const {
+  return sim::BuildNavOverlay(sim::OverlayInputs{v.navigator, scenario_, v.goal_index, travelled_});
 }
 
 void RunObservers::OnStep(const sim::StepView& v) {
@@ -62,11 +85,16 @@ void RunObservers::OnStep(const sim::StepView& v) {
             << v.exec.command.wz << ")\n";
   }
   if (video_ && video_error_.empty() && video_->FrameDue(t)) {
-    const sim::render::OverlayScene overlay =
-        sim::BuildNavOverlay(sim::OverlayInputs{v.navigator, scenario_, v.goal_index, travelled_});
+    const sim::render::OverlayScene overlay = Overlay(v);
     const auto text = sim::render::MakeStatusText(t, nav::ToString(v.exec.state), v.exec.command.vx, v.exec.command.wz);
     auto pushed = video_->Capture(*v.sim.world().data(), overlay, text);
     if (!pushed) video_error_ = pushed.error();
+  }
+  navigator_ = &v.navigator;
+  goal_index_ = v.goal_index;
+  if (figure_ && figure_error_.empty() && figure_->SnapshotDue(t)) {
+    auto added = figure_->Capture(*v.sim.world().data(), Overlay(v));
+    if (!added) figure_error_ = added.error();
   }
   if (options_.progress && t - last_progress_ >= 0.5) {
     last_progress_ = t;
@@ -79,8 +107,15 @@ void RunObservers::OnStep(const sim::StepView& v) {
   }
 }
 
-void RunObservers::Finish(const sim::Simulation& /*sim*/, const sim::RunMetrics& /*metrics*/) {
+void RunObservers::Finish(const sim::Simulation& sim, const sim::RunMetrics& /*metrics*/) {
   if (options_.progress) io_.err << "\n";
+  if (figure_ && figure_error_.empty()) {
+    sim::render::OverlayScene overlay;
+    if (navigator_) overlay = sim::BuildNavOverlay(sim::OverlayInputs{*navigator_, scenario_, goal_index_, travelled_});
+    auto done = figure_->Finish(*sim.world().data(), overlay);
+    if (!done) figure_error_ = done.error();
+  }
+  if (!figure_error_.empty()) io_.err << "bipednav run: figure: " << figure_error_ << "\n";
   if (video_) {
     auto closed = video_->Close();
     if (!closed) video_error_ = closed.error();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/metrics/run_metrics.hpp"
+#include "sim/render/figure_recorder.hpp"
 #include "sim/render/video_recorder.hpp"
 #include "sim/run/scenario_runner.hpp"
 #include "tools/cli/command.hpp"
@@ -22,12 +23,21 @@ class RunObservers {
   void Finish(const sim::Simulation& sim, const sim::RunMetrics& metrics);
 
  private:
+  sim::render::OverlayScene Overlay(const sim::StepView& v) const;
+  const nav::Navigator* navigator_ = nullptr;  // set by the first step, for the final figure panel
+
+ public:
+
+ private:
   RunObservers(const sim::RunOptions& o, const sim::Scenario& s, const CommandIo& io) : options_(o), scenario_(s), io_(io) {}
 
   sim::RunOptions options_;
   sim::Scenario scenario_;
   CommandIo io_;
   std::unique_ptr<sim::render::VideoRecorder> video_;
+  std::unique_ptr<sim::render::FigureRecorder> figure_;
+  std::string figure_error_;
+  int goal_index_ = -1;
   std::string video_error_;
   std::vector<Eigen::Vector2d> travelled_;
   double last_progress_ = -1.0;
