@@ -6,6 +6,8 @@
 #include <mujoco/mujoco.h>
 
 #include "sim/core/simulation.hpp"
+#include "sim/sensors/culled_ray_caster.hpp"
+#include "sim/sensors/mujoco_ray_caster.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/walker/standin_walker.hpp"
 
@@ -64,6 +66,15 @@ void Backend(benchmark::State& state, const Simulation& sim, const std::vector<R
   state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+void Culled(benchmark::State& state, const Simulation& sim, const std::vector<Ray>& rays) {
+  CulledRayCaster caster(sim.world().model(), sim.world().data(), 0);
+  std::vector<double> ranges;
+  for (auto _ : state) caster.Cast(rays, 100.0, ranges);
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_LidarSweep_Culled(benchmark::State& s) { auto sim = MakeSim({}); Culled(s, *sim, LidarRays(*sim)); }
+void BM_DepthFrame_Culled(benchmark::State& s) { auto sim = MakeSim({}); Culled(s, *sim, DepthRays(*sim)); }
 void BM_LidarSweep_PlainMjRay(benchmark::State& s) { auto sim = MakeSim({}); PlainLoop(s, *sim, LidarRays(*sim)); }
 void BM_LidarSweep_Backend(benchmark::State& s) { auto sim = MakeSim({}); Backend(s, *sim, LidarRays(*sim)); }
 void BM_DepthFrame_PlainMjRay(benchmark::State& s) { auto sim = MakeSim({}); PlainLoop(s, *sim, DepthRays(*sim)); }
@@ -96,7 +107,9 @@ void BM_SimSecond_NoSensors(benchmark::State& s) {
 
 BENCHMARK(BM_LidarSweep_PlainMjRay)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LidarSweep_Backend)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LidarSweep_Culled)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthFrame_PlainMjRay)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DepthFrame_Culled)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthFrame_Backend)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimSecond_NoSensors)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimSecond_DefaultSensors)->Unit(benchmark::kMillisecond);

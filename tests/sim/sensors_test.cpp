@@ -6,6 +6,8 @@
 #include <random>
 
 #include "sim/core/simulation.hpp"
+#include "sim/sensors/culled_ray_caster.hpp"
+#include "sim/sensors/mujoco_ray_caster.hpp"
 #include "sim/walker/standin_walker.hpp"
 #include "sim_test_util.hpp"
 
@@ -106,8 +108,17 @@ TEST_F(SensorsTest, RayCasterMatchesAnalyticPlaneCylinderAndBox) {
     rays.push_back(Ray{o, d});
     truth.push_back(t);
   }
-  std::vector<double> ranges;
+  std::vector<double> ranges, culled_ranges;
   caster.Cast(rays, 100.0, ranges);
+  CulledRayCaster culled(sim->world().model(), sim->world().data(), 2);  // the simulator's backend
+  culled.Cast(rays, 100.0, culled_ranges);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (truth[i] > 100.0) {
+      EXPECT_EQ(culled_ranges[i], kNoHit) << i;
+    } else {
+      EXPECT_NEAR(culled_ranges[i], truth[i], 1e-3) << "culled ray " << i;
+    }
+  }
   int hits = 0, cyl_or_box = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     if (truth[i] > 100.0) {
@@ -120,6 +131,31 @@ TEST_F(SensorsTest, RayCasterMatchesAnalyticPlaneCylinderAndBox) {
   }
   EXPECT_GT(hits, 1500);
   EXPECT_GT(cyl_or_box, 150);  // the obstacles really were tested, not just the floor
+}
+
+TEST_F(SensorsTest, CulledBackendMatchesMjRayOnEveryRay) {
+  const Scenario s = ScenarioFromYaml(kTestWorld);
+  auto sim = MakeSim(s, NoNoise());
+  ASSERT_TRUE(sim);
+  MujocoRayCaster reference(sim->world().model(), sim->world().data(), 1);
+  CulledRayCaster culled(sim->world().model(), sim->world().data(), 2);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Ray> rays;
+  const Eigen::Vector3d o = sim->world().SitePose(sim->world().SiteId("lidar")).translation();
+  for (int i = 0; i < 20000; ++i) rays.push_back(Ray{o, Eigen::Vector3d(u(rng), u(rng), 0.4 * u(rng)).normalized()});
+  std::vector<double> a, b;
+  reference.Cast(rays, 30.0, a);
+  culled.Cast(rays, 30.0, b);
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(a[i] == kNoHit, b[i] == kNoHit) << "ray " << i;
+    if (a[i] != kNoHit) {
+      ++hits;
+      EXPECT_NEAR(a[i], b[i], 1e-9) << "ray " << i;
+    }
+  }
+  EXPECT_GT(hits, 5000);
 }
 
 TEST_F(SensorsTest, LidarRingsAzimuthAndTiming) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/core/simulation.hpp"
+#include "sim/sensors/mujoco_ray_caster.hpp"
 #include "sim/walker/standin_walker.hpp"
 #include "sim_test_util.hpp"
 
