@@ -14,8 +14,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-Pose2D Planar(const Eigen::Isometry3d& base) { return nav::ToPose2D(base); }
-
 // Running localisation error against ground truth (planar base position).
 struct LocalizationError {
   double sum_sq = 0.0;
@@ -99,7 +97,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       navigator_->SetGroundTruth(truth.base_in_world, truth.stamp);
       if (out.lidar) {
         navigator_->AddLidarSweep(*out.lidar);
-        loc.Add(navigator_->EstimatedPose(), Planar(truth.base_in_world));
+        loc.Add(navigator_->EstimatedPose(), nav::ToPose2D(truth.base_in_world));
       }
       navigator_->AddDepthFrames(out.depth);
       const nav::ExecutiveOutput exec = navigator_->Tick(sim_->time(), truth.velocity);
