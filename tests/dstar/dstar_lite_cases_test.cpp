@@ -7,6 +7,7 @@
 
 #include "nav/planning/dstar/cell_snap.hpp"
 #include "nav/planning/dstar/dstar_lite.hpp"
+#include "tests/dstar/planner_fixtures.hpp"
 #include "tests/dstar/reference_grid.hpp"
 
 namespace bipednav::planning {
@@ -16,27 +17,10 @@ using testing::DijkstraCost;
 using testing::RefCostModel;
 using testing::ValidatePath;
 
-CostGrid FreeGrid(int w, int h, double res = 0.1, double ox = 0.0, double oy = 0.0) {
-  GridGeometry g;
-  g.resolution = res;
-  g.origin_x = ox;
-  g.origin_y = oy;
-  g.width = w;
-  g.height = h;
-  return CostGrid(g, cost::kFree);
-}
-
-DStarLite MakePlanner(double snap = 0.5, double weight = 2.0) {
-  DStarLiteConfig cfg;
-  cfg.max_snap_distance = snap;
-  cfg.cost.cost_travel_multiplier = weight;
-  auto p = DStarLite::Create(cfg);
-  EXPECT_TRUE(p.ok());
-  return std::move(p).value();
-}
-
-double Cx(const CostGrid& m, int i) { return m.geometry.CellCenterX(i); }
-double Cy(const CostGrid& m, int j) { return m.geometry.CellCenterY(j); }
+using testing::Cx;
+using testing::Cy;
+using testing::FreeGrid;
+using testing::MakePlanner;
 
 TEST(DStarLiteConfigTest, RejectsInvalidConfig) {
   DStarLiteConfig cfg;
