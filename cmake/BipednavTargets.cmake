@@ -96,3 +96,17 @@ function(bipednav_add_subdirectories)
     endif()
   endforeach()
 endfunction()
+
+# A test that runs the built `bipednav` program, as a user would: same arguments as
+# bipednav_test; the program's path and the source tree come in as BIPEDNAV_BINARY and
+# BIPEDNAV_SOURCE_DIR, and the program is built before the test.
+function(bipednav_program_test)
+  cmake_parse_arguments(A "" "NAME" "" ${ARGN})
+  bipednav_test(${ARGN})
+  if(TARGET ${A_NAME})
+    target_compile_definitions(${A_NAME} PRIVATE
+      BIPEDNAV_BINARY="$<TARGET_FILE:bipednav>"
+      BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(${A_NAME} bipednav)
+  endif()
+endfunction()

@@ -22,12 +22,7 @@ bipednav_test(NAME bipednav_digit_link_test
   TIMEOUT 60)
 
 # Closed loop through the program: `bipednav run --controller digit` against the fake Digit.
-bipednav_test(NAME bipednav_digit_closed_loop_test
+bipednav_program_test(NAME bipednav_digit_closed_loop_test
   SOURCES digit_closed_loop_test.cpp
   DEPS bipednav_fake_digit nlohmann_json::nlohmann_json
   LABELS sim TIMEOUT 300)
-if(TARGET bipednav_digit_closed_loop_test)
-  target_compile_definitions(bipednav_digit_closed_loop_test PRIVATE
-    BIPEDNAV_BINARY="$<TARGET_FILE:bipednav>" BIPEDNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(bipednav_digit_closed_loop_test bipednav)
-endif()
