@@ -5,18 +5,6 @@
 
 namespace bipednav::nav {
 
-Pose2D ToPose2D(const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d x_axis = pose.linear().col(0);
-  return Pose2D{pose.translation().x(), pose.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
-}
-
-Eigen::Isometry3d FromPose2D(const Pose2D& p, double z) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.x, p.y, z);
-  return t;
-}
-
 void PoseTracker::SetFix(const Eigen::Isometry3d& base_in_odom, double stamp) {
   if (gain_ >= 1.0) {
     pose_ = base_in_odom;

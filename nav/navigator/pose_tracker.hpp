@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "nav/common/planar_projection.hpp"
 #include "nav/common/pose2d.hpp"
 
 namespace bipednav::nav {
@@ -35,9 +36,5 @@ class PoseTracker {
   double stamp_;
 };
 
-/// Planar projection of a 3-D base pose: x, y and the heading of the base x axis.
-Pose2D ToPose2D(const Eigen::Isometry3d& pose);
-/// The 3-D pose of a planar pose at height z.
-Eigen::Isometry3d FromPose2D(const Pose2D& pose, double z);
 
 }  // namespace bipednav::nav

@@ -10,9 +10,9 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <cmath>
 #include <string>
 
+#include "nav/common/planar_projection.hpp"
 #include "nav/common/pose2d.hpp"
 
 namespace bipednav::sim {
@@ -59,10 +59,6 @@ class WalkingController {
   virtual Pose2D PlanarPose() const;
 };
 
-inline Pose2D WalkingController::PlanarPose() const {
-  const BaseState s = State();
-  const Eigen::Vector3d x_axis = s.base_in_world.linear().col(0);
-  return Pose2D{s.base_in_world.translation().x(), s.base_in_world.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
-}
+inline Pose2D WalkingController::PlanarPose() const { return ToPose2D(State().base_in_world); }
 
 }  // namespace bipednav::sim

@@ -97,7 +97,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       navigator_->SetGroundTruth(truth.base_in_world, truth.stamp);
       if (out.lidar) {
         navigator_->AddLidarSweep(*out.lidar);
-        loc.Add(navigator_->EstimatedPose(), nav::ToPose2D(truth.base_in_world));
+        loc.Add(navigator_->EstimatedPose(), ToPose2D(truth.base_in_world));
       }
       navigator_->AddDepthFrames(out.depth);
       const nav::ExecutiveOutput exec = navigator_->Tick(sim_->time(), truth.velocity);

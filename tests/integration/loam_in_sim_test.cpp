@@ -41,7 +41,7 @@ Drift WalkAndLocalize(const std::string& scenario_path, double seconds) {
   Drift d;
   double sum_sq = 0.0, last_err = 0.0;
   int n = 0;
-  Pose2D last_truth = nav::ToPose2D((*sim)->GroundTruth().base_in_world);
+  Pose2D last_truth = ToPose2D((*sim)->GroundTruth().base_in_world);
   while ((*sim)->time() < seconds) {
     const double t = (*sim)->time();
     // 0.4 m/s with a slow left-right weave (yaw rate +-0.25 rad/s, period 8 s)
@@ -49,7 +49,7 @@ Drift WalkAndLocalize(const std::string& scenario_path, double seconds) {
     sim::SensorOutput out = (*sim)->Step(cmd);
     if (!out.lidar) continue;
     const odometry::OdometryEstimate est = loam->Process(*out.lidar);
-    const Pose2D truth = nav::ToPose2D((*sim)->GroundTruth().base_in_world);  // sweep end = now
+    const Pose2D truth = ToPose2D((*sim)->GroundTruth().base_in_world);  // sweep end = now
     d.distance += Distance(truth, last_truth);
     last_truth = truth;
     last_err = Distance(est.pose2d, truth);

@@ -63,7 +63,7 @@ TEST(MappingInSim, MovingObstacleIsMappedWhileInViewAndLeavesNoGhost) {
     if (!out.depth.empty()) maps->AddSensorFrames(out.depth, nullptr, base);
     if ((*sim)->time() + 1e-9 < next_update) continue;
     next_update += 0.1;
-    maps->UpdateLocalMap(nav::ToPose2D(base));
+    maps->UpdateLocalMap(ToPose2D(base));
     const double t = (*sim)->time();
     const CostGrid& local = maps->local_map().grid();
     // The mover is at (2, -2.5 + 0.8 (t - 1)); in the camera's view for |y| < ~1.4.
@@ -123,7 +123,7 @@ TEST(MappingInSim, GlobalMapMatchesTheGroundTruthRasterInThePaperWorld) {
       }
     }
   }
-  maps->UpdateGlobalMap(nav::ToPose2D(noisy->GroundTruth().base_in_world));
+  maps->UpdateGlobalMap(ToPose2D(noisy->GroundTruth().base_in_world));
   const CostGrid& g = maps->global_map().grid();
   std::set<std::pair<int, int>> mapped;
   for (std::size_t k = 0; k < g.cells.size(); ++k) {
