@@ -39,6 +39,9 @@ struct DepthCloud {
   std::vector<Eigen::Vector3f> points;  // sensor frame, m
   int width = 0;             // image size the cloud came from (points.size() <= width*height)
   int height = 0;
+  // Optional, aligned with `points`: the row-major pixel index v * width + u each point came
+  // from. Empty when unknown; image-space filters (perception/depth_median_filter.hpp) need it.
+  std::vector<std::int32_t> pixels;
 };
 
 }  // namespace bipednav

@@ -5,6 +5,10 @@
 //     gap narrower than its footprint (doorways, forests); the paper's map is two-state, and the
 //     inflation only adds costs around its occupied cells;
 //   - RANSAC's inlier band is 8 cm (the simulated D430's far-range noise, see DefaultMapping);
+//     two module defaults beyond the paper serve the same noise: the chosen RANSAC plane is
+//     refit by least squares (ransac_ground_segmenter.hpp) and far depth ranges pass a 3x3
+//     median (depth_median_filter.hpp); together they raise the global map's IoU against the
+//     ground truth from 0.77 to 0.95 in paper sim 1 (tests/integration/mapping_in_sim_test.cpp);
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
 //   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check.
 #pragma once

@@ -15,7 +15,8 @@ struct CloudFilter::Scratch {
   pcl::VoxelGrid<pcl::PointXYZ> grid;
 };
 
-CloudFilter::CloudFilter(const CloudFilterConfig& config) : config_(config), scratch_(std::make_unique<Scratch>()) {
+CloudFilter::CloudFilter(const CloudFilterConfig& config, DepthMedianFilter median)
+    : config_(config), median_(std::move(median)), scratch_(std::make_unique<Scratch>()) {
   const float leaf = static_cast<float>(config_.voxel_leaf_size);
   if (leaf > 0.0f) scratch_->grid.setLeafSize(leaf, leaf, leaf);
 }
@@ -35,12 +36,20 @@ Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
   if (!(c.voxel_leaf_size == 0.0 || c.voxel_leaf_size >= 0.005)) {
     return MakeError("CloudFilterConfig: voxel_leaf_size must be 0 (off) or >= 0.005 m");
   }
-  return CloudFilter(c);
+  auto median = DepthMedianFilter::Create(c.median);
+  if (!median) return MakeError("CloudFilterConfig.median: " + median.error());
+  return CloudFilter(c, std::move(median.value()));
 }
 
 Eigen::Vector3f CloudFilter::CropAndTransform(const DepthCloud& cloud, const Eigen::Isometry3d& base_in_odom,
                                               PointList* out) const {
-  const Eigen::Isometry3f t = (base_in_odom * cloud.sensor_to_base).cast<float>();
+  return CropAndTransformPoints(cloud.points, cloud.sensor_to_base, base_in_odom, out);
+}
+
+Eigen::Vector3f CloudFilter::CropAndTransformPoints(const std::vector<Eigen::Vector3f>& points,
+                                                    const Eigen::Isometry3d& sensor_to_base,
+                                                    const Eigen::Isometry3d& base_in_odom, PointList* out) const {
+  const Eigen::Isometry3f t = (base_in_odom * sensor_to_base).cast<float>();
   const Eigen::Matrix3f r = t.linear();
   const Eigen::Vector3f o = t.translation();
   const float min_r2 = static_cast<float>(config_.min_range * config_.min_range);
@@ -50,8 +59,8 @@ Eigen::Vector3f CloudFilter::CropAndTransform(const DepthCloud& cloud, const Eig
   const float bx = static_cast<float>(base_in_odom.translation().x());
   const float by = static_cast<float>(base_in_odom.translation().y());
   const float self_r2 = static_cast<float>(config_.self_filter_radius * config_.self_filter_radius);
-  out->reserve(out->size() + cloud.points.size());
-  for (const Eigen::Vector3f& p : cloud.points) {
+  out->reserve(out->size() + points.size());
+  for (const Eigen::Vector3f& p : points) {
     const float r2 = p.squaredNorm();
     if (!(r2 >= min_r2 && r2 <= max_r2)) continue;  // also drops NaN
     const Eigen::Vector3f q = r * p + o;
@@ -89,7 +98,8 @@ FilteredCloud CloudFilter::Filter(const std::vector<const DepthCloud*>& clouds,
   for (const DepthCloud* cloud : clouds) {
     if (cloud == nullptr) continue;
     result.stats.points_in += cloud->points.size();
-    result.sensor_origins.push_back(CropAndTransform(*cloud, base_in_odom, &fused));
+    const std::vector<Eigen::Vector3f>& points = median_.Apply(*cloud);
+    result.sensor_origins.push_back(CropAndTransformPoints(points, cloud->sensor_to_base, base_in_odom, &fused));
   }
   result.stats.points_after_crop = fused.size();
   result.points = VoxelDownsample(fused);

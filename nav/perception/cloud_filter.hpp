@@ -2,6 +2,8 @@
 // pass-through on height, fusion of the cameras' clouds and voxel-grid down-sampling.
 //
 // Order of operations per input cloud (cheapest first, so the voxel grid sees few points):
+//   0. spatial median of far ranges in image space (depth_median_filter.hpp; clouds that carry
+//      pixel indices only; an addition to the paper against far-range stereo noise);
 //   1. range crop in the sensor frame: keep min_range <= |p| <= max_range (paper: 2.9 m);
 //      non-finite points are dropped;
 //   2. transform into the odometry frame: p_odom = base_in_odom * sensor_to_base * p;
@@ -23,6 +25,7 @@
 
 #include "nav/common/result.hpp"
 #include "nav/common/sensor_data.hpp"
+#include "nav/perception/depth_median_filter.hpp"
 #include "nav/perception/point_types.hpp"
 
 namespace bipednav::perception {
@@ -34,6 +37,7 @@ struct CloudFilterConfig {
   double ground_min_z = -0.10;        // m, odom frame: lower points are dropped (reflections)
   double max_obstacle_height = 1.8;   // m, odom frame: higher points are dropped (above the robot)
   double self_filter_radius = 0.25;   // m, x-y distance from the base origin; 0 disables
+  DepthMedianConfig median;           // step 0; median.window = 1 disables it
 };
 
 /// Point counts of one Filter() call; the paper's "average size reduction" is Reduction().
@@ -59,7 +63,7 @@ struct FilteredCloud {
 class CloudFilter {
  public:
   /// Validates: 0 <= min_range < max_range, ground_min_z < max_obstacle_height, self_filter_radius >= 0,
-  /// voxel_leaf_size == 0 or >= 0.005.
+  /// voxel_leaf_size == 0 or >= 0.005, and the median's config (DepthMedianFilter::Create).
   static Result<CloudFilter> Create(const CloudFilterConfig& config);
   ~CloudFilter();
   CloudFilter(CloudFilter&&) noexcept;
@@ -69,7 +73,7 @@ class CloudFilter {
   FilteredCloud Filter(const std::vector<const DepthCloud*>& clouds, const Eigen::Isometry3d& base_in_odom);
   FilteredCloud Filter(const std::vector<DepthCloud>& clouds, const Eigen::Isometry3d& base_in_odom);
 
-  /// Steps 1-3 for one cloud, appending the surviving odometry-frame points to `out`.
+  /// Steps 1-3 (no median) for one cloud, appending the surviving odometry-frame points to `out`.
   /// Returns the sensor origin in the odometry frame.
   Eigen::Vector3f CropAndTransform(const DepthCloud& cloud, const Eigen::Isometry3d& base_in_odom,
                                    PointList* out) const;
@@ -81,8 +85,12 @@ class CloudFilter {
 
  private:
   struct Scratch;  // PCL clouds reused between calls (keeps PCL out of this header)
-  explicit CloudFilter(const CloudFilterConfig& config);
+  CloudFilter(const CloudFilterConfig& config, DepthMedianFilter median);
+  Eigen::Vector3f CropAndTransformPoints(const std::vector<Eigen::Vector3f>& points,
+                                         const Eigen::Isometry3d& sensor_to_base,
+                                         const Eigen::Isometry3d& base_in_odom, PointList* out) const;
   CloudFilterConfig config_;
+  DepthMedianFilter median_;
   std::unique_ptr<Scratch> scratch_;
   PointList fused_;
 };

@@ -1,5 +1,6 @@
 #include "nav/perception/ransac_ground_segmenter.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -49,6 +50,37 @@ PlaneScore ScorePlane(const PointList& points, const Plane& plane, double thresh
   return s;
 }
 
+std::optional<Plane> RefitPlane(const PointList& points, const Plane& plane, double threshold) {
+  const float th = static_cast<float>(threshold);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (const Eigen::Vector3f& p : points) {
+    if (std::fabs(plane.Distance(p)) < th) {
+      sum += p.cast<double>();
+      ++count;
+    }
+  }
+  if (count < 3) return std::nullopt;
+  const Eigen::Vector3d centroid = sum / static_cast<double>(count);
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3f& p : points) {
+    if (std::fabs(plane.Distance(p)) < th) {
+      const Eigen::Vector3d q = p.cast<double>() - centroid;
+      scatter.noalias() += q * q.transpose();
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);  // eigenvalues ascending
+  if (eig.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Vector3d ev = eig.eigenvalues();
+  if (!(ev(1) > 1e-9 * std::max(1.0, ev(2)))) return std::nullopt;  // collinear: no unique plane
+  Eigen::Vector3d n = eig.eigenvectors().col(0).normalized();
+  if (n.z() < 0.0) n = -n;
+  Plane refined;
+  refined.normal = n.cast<float>();
+  refined.d = static_cast<float>(-n.dot(centroid));
+  return refined;
+}
+
 bool IsBetterPlane(const PlaneScore& a, const PlaneScore& b) {
   if (a.inliers != b.inliers) return a.inliers > b.inliers;
   return a.inlier_stddev < b.inlier_stddev;
@@ -79,6 +111,7 @@ Result<RansacGroundSegmenter> RansacGroundSegmenter::Create(const GroundSegmente
   if (!(c.max_ground_offset > 0.0)) return MakeError("GroundSegmenterConfig: max_ground_offset must be > 0");
   if (c.max_iterations < 1) return MakeError("GroundSegmenterConfig: max_iterations must be >= 1");
   if (c.min_ground_inliers < 3) return MakeError("GroundSegmenterConfig: min_ground_inliers must be >= 3");
+  if (c.refine_iterations < 0) return MakeError("GroundSegmenterConfig: refine_iterations must be >= 0");
   return RansacGroundSegmenter(c);
 }
 
@@ -136,6 +169,14 @@ GroundSegmentation RansacGroundSegmenter::Segment(const PointList& points) {
         out.plane = *plane;
         best_score = s;
       }
+    }
+    for (int k = 0; out.plane_found && k < config_.refine_iterations; ++k) {
+      const std::optional<Plane> refined = RefitPlane(points, out.plane, config_.distance_threshold);
+      if (!refined || refined->normal.z() < min_normal_z_) break;
+      const PlaneScore s = ScorePlane(points, *refined, config_.distance_threshold);
+      if (s.inliers < static_cast<std::size_t>(config_.min_ground_inliers)) break;
+      out.plane = *refined;
+      best_score = s;
     }
     out.score = best_score;
   }

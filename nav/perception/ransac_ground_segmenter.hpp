@@ -16,6 +16,11 @@
 //   * if no hypothesis survives with at least min_ground_inliers inliers (empty, tiny or
 //     walls-only clouds), the fallback rule labels as ground exactly the points with
 //     |z − ground_z| < distance_threshold and everything else as obstacle;
+//   * the chosen plane is refined (LO-RANSAC): refine_iterations times, the least-squares plane
+//     through its inliers (centroid + smallest principal axis) replaces it, provided it still
+//     passes the tilt rule. A 3-point plane is only as good as its 3 noisy samples: with an
+//     8 cm band and far-range depth noise the raw winner can be tilted by 3-4° and offset by
+//     up to 10 cm, which labels far floor points obstacles; the refit removes that. 0 disables;
 //   * points more than distance_threshold *below* the ground (plane, or ground_z in the fallback)
 //     are reflections/noise, the same class the pass-through filter removes: they are labelled
 //     kBelowGround and left out of both outputs, unless below_ground_is_obstacle (the paper's
@@ -45,6 +50,7 @@ struct GroundSegmenterConfig {
   double ground_z = 0.0;             // m, expected ground height in the odometry frame
   double max_ground_offset = 0.25;   // m, see the hypothesis rule above
   int min_ground_inliers = 10;       // fewer inliers: no ground plane, fallback rule
+  int refine_iterations = 3;         // least-squares refits of the chosen plane; 0: paper's plane
   bool below_ground_is_obstacle = false;  // true: the paper's literal outlier rule
   std::uint64_t seed = 1;            // RNG seed
 };
@@ -73,6 +79,11 @@ PlaneScore ScorePlane(const PointList& points, const Plane& plane, double thresh
 /// The paper's choice rule: more inliers wins; equal counts → the smaller std-dev wins.
 bool IsBetterPlane(const PlaneScore& a, const PlaneScore& b);
 
+/// Least-squares plane (total least squares: through the centroid, normal along the smallest
+/// principal axis, pointing up) through the points with |D_i| < threshold of `plane`;
+/// nullopt when fewer than 3 such points or they are (nearly) collinear.
+std::optional<Plane> RefitPlane(const PointList& points, const Plane& plane, double threshold);
+
 /// Index of the best hypothesis by IsBetterPlane (first one on a full tie); nullopt if empty.
 std::optional<std::size_t> SelectBestPlane(const PointList& points, const std::vector<Plane>& hypotheses,
                                            double threshold, PlaneScore* best_score = nullptr);
@@ -93,7 +104,8 @@ struct GroundSegmentation {
 
 class RansacGroundSegmenter {
  public:
-  /// Validates α in (0,1), ε in [0,1), thresholds > 0, 0 <= tilt < π/2, max_iterations >= 1.
+  /// Validates α in (0,1), ε in [0,1), thresholds > 0, 0 <= tilt < π/2, max_iterations >= 1,
+  /// refine_iterations >= 0.
   static Result<RansacGroundSegmenter> Create(const GroundSegmenterConfig& config);
 
   /// Splits an odometry-frame cloud into ground and obstacles.

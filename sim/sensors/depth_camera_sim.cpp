@@ -57,6 +57,7 @@ DepthCloud DepthCameraSim::Capture(double now, const Eigen::Isometry3d& sensor_i
   cloud.width = config_.width;
   cloud.height = config_.height;
   cloud.points.reserve(pixel_dirs_.size());
+  cloud.pixels.reserve(pixel_dirs_.size());
   std::normal_distribution<double> unit(0.0, 1.0);
   for (std::size_t i = 0; i < pixel_dirs_.size(); ++i) {
     if (ranges_[i] == kNoHit) continue;
@@ -65,6 +66,7 @@ DepthCloud DepthCameraSim::Capture(double now, const Eigen::Isometry3d& sensor_i
     if (config_.depth_noise_coeff > 0.0) depth += config_.depth_noise_coeff * depth * depth * unit(rng_);
     if (depth < config_.min_range || depth > config_.max_range) continue;
     cloud.points.push_back((d * (depth / d.x())).cast<float>());
+    cloud.pixels.push_back(static_cast<std::int32_t>(i));
   }
   return cloud;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <string>
 
 #include "nav/mapping/map_builder.hpp"
 #include "nav/navigator/navigator_config.hpp"
@@ -89,10 +90,16 @@ namespace {
 
 // Ground-truth raster: the cells where noise-free depth rays of the same walk hit something
 // above the floor (z > 5 cm), within the pipeline's range crop — the obstacles within sensor
-// coverage. The global map built from the noisy frames must match it (IoU over occupied cells).
-TEST(MappingInSim, GlobalMapMatchesTheGroundTruthRasterInThePaperWorld) {
+// coverage. The global map built from the noisy frames must match it (IoU over occupied cells),
+// in each paper scenario (issue #3: IoU >= 0.9). Measured (refit RANSAC plane + range median):
+// sim_static 0.950, sim_dynamic 0.915 (moving obstacles), hw_static and hw_dynamic 0.975. With
+// the refit alone: 0.915 / 0.879 / 0.868; with neither (the paper's 3-point plane, raw ranges),
+// sim_static 0.77: a tilted plane labels far floor obstacle, and noise thickens far surfaces.
+class GlobalMapRaster : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GlobalMapRaster, MatchesTheGroundTruthRaster) {
   sim::InstallMujocoMessageHandlers();
-  auto scenario = sim::LoadScenario("scenarios/paper_sim_static.yaml");
+  auto scenario = sim::LoadScenario(std::string("scenarios/") + GetParam() + ".yaml");
   ASSERT_TRUE(scenario.ok()) << scenario.error();
   auto make = [&](bool noise) {
     auto walker = sim::StandInWalker::Create(sim::StandInWalkerConfig{}, scenario->robot.start, 0.0);
@@ -138,12 +145,13 @@ TEST(MappingInSim, GlobalMapMatchesTheGroundTruthRasterInThePaperWorld) {
   std::printf("truth cells %zu, mapped %zu, both %zu, IoU %.3f\n", truth.size(), mapped.size(), both, iou);
 
   EXPECT_GT(truth.size(), 20u);
-  // Recall is ~99 % (151 of 153 truth cells mapped). Issue #3 asks for IoU >= 0.9; we measure
-  // 0.77: the misses are false marks from far-range depth noise near the 2.9 m crop and one-cell
-  // thickening of surfaces. This bound guards the current level until that is fixed.
-  EXPECT_GE(static_cast<double>(both) / static_cast<double>(truth.size()), 0.95);
-  EXPECT_GE(iou, 0.7);
+  EXPECT_GE(static_cast<double>(both) / static_cast<double>(truth.size()), 0.95) << "recall";
+  EXPECT_GE(iou, 0.9);
 }
+
+INSTANTIATE_TEST_SUITE_P(PaperScenarios, GlobalMapRaster,
+                         ::testing::Values("paper_sim_static", "paper_sim_dynamic", "paper_hw_static",
+                                           "paper_hw_dynamic"));
 
 }  // namespace
 }  // namespace bipednav

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "nav/common/sensor_data.hpp"
@@ -136,10 +137,23 @@ inline DepthCloud RenderDepth(const Scene& scene, const CameraModel& cam, const 
       const double t = CastRay(scene, sensor_in_odom.translation(), sensor_in_odom.linear() * dir, &label);
       if (!(t >= cam.min_depth && t <= cam.max_depth)) continue;
       cloud.points.push_back((t * dir).cast<float>());
+      cloud.pixels.push_back(v * cam.width + u);
       if (labels != nullptr) labels->push_back(label);
     }
   }
   return cloud;
+}
+
+/// Stereo depth noise as the simulator's D430 model: each point moves along its ray by a
+/// Gaussian depth error of stddev coeff · depth² (depth = sensor-frame x).
+template <class Rng>
+void AddStereoNoise(DepthCloud* cloud, double coeff, Rng& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (Eigen::Vector3f& p : cloud->points) {
+    const double depth = p.x();
+    const double noisy = depth + coeff * depth * depth * unit(rng);
+    p *= static_cast<float>(noisy / depth);
+  }
 }
 
 }  // namespace bipednav::synthetic

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "nav/perception/cloud_filter.hpp"
 #include "tests/perception/synthetic_scene.hpp"
@@ -83,7 +84,11 @@ TEST(CloudFilter, FusesBothCamerasOfARenderedScene) {
   const Eigen::Isometry3d base = synthetic::BaseInOdom(2.0, -1.0, 0.3);
   const DepthCloud front = synthetic::RenderDepth(scene, cam, synthetic::FrontCameraToBase(), base);
   const DepthCloud rear = synthetic::RenderDepth(scene, cam, synthetic::RearCameraToBase(), base);
-  auto filter = CloudFilter::Create({}).value();
+  // Exact geometry check: no median (on the curved range field of a floor it moves points by
+  // up to ~1 mm; tests/perception/test_depth_median_filter.cpp covers it).
+  CloudFilterConfig config;
+  config.median.window = 1;
+  auto filter = CloudFilter::Create(config).value();
   const FilteredCloud both = filter.Filter({front, rear}, base);
   const FilteredCloud f = filter.Filter({front}, base);
   const FilteredCloud r = filter.Filter({rear}, base);
@@ -100,6 +105,36 @@ TEST(CloudFilter, FusesBothCamerasOfARenderedScene) {
   }
   // Front and rear origins: the base at (2, -1), yaw 0.3, cameras 0.062 m apart along x.
   EXPECT_NEAR((both.sensor_origins[0] - both.sensor_origins[1]).norm(), 0.062f, 1e-5);
+}
+
+TEST(CloudFilter, MedianStepCutsFarRangeNoiseOfARenderedFrame) {
+  // A wall-and-floor view with the D430 noise model: the fused cloud's far points (range
+  // 2-2.9 m) lie closer to the true surfaces with the median step than without it.
+  synthetic::Scene scene;
+  scene.boxes = {{2.2, -3.0, 3.0, 3.0, 1.5}};  // a wall 2.2 m ahead
+  synthetic::CameraModel cam;
+  const Eigen::Isometry3d base = synthetic::BaseInOdom(0.0, 0.0, 0.0);
+  DepthCloud front = synthetic::RenderDepth(scene, cam, synthetic::FrontCameraToBase(), base);
+  std::mt19937 rng(3);
+  synthetic::AddStereoNoise(&front, 0.0036, rng);
+  auto rms_error = [&](int window) {
+    CloudFilterConfig c;
+    c.voxel_leaf_size = 0.0;
+    c.median.window = window;
+    const FilteredCloud f = CloudFilter::Create(c).value().Filter({front}, base);
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const Eigen::Vector3f& p : f.points) {
+      if ((p - f.origin).norm() < 2.0f) continue;
+      const double e = std::min(std::fabs(p.z()), std::fabs(p.x() - 2.2f));  // floor or wall face
+      sum += e * e;
+      ++n;
+    }
+    EXPECT_GT(n, 200u);
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  const double raw = rms_error(1), filtered = rms_error(3);
+  EXPECT_LT(filtered, 0.6 * raw) << "raw " << raw << " m, median " << filtered << " m";
 }
 
 TEST(CloudFilter, SelfFilterDropsPointsAroundTheBase) {
@@ -126,6 +161,11 @@ TEST(CloudFilter, RejectsBadConfig) {
   c = CloudFilterConfig{};
   c.max_obstacle_height = -1.0;
   EXPECT_FALSE(CloudFilter::Create(c).ok());
+  c = CloudFilterConfig{};
+  c.median.window = 4;
+  const auto bad_median = CloudFilter::Create(c);
+  ASSERT_FALSE(bad_median.ok());
+  EXPECT_NE(bad_median.error().find("median"), std::string::npos) << bad_median.error();
   EXPECT_EQ(CloudFilter::Create({}).value().Filter(std::vector<DepthCloud>{}, Eigen::Isometry3d::Identity()).points.size(), 0u);
 }
 

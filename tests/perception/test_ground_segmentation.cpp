@@ -2,6 +2,7 @@
 // floors, a wall only, empty and tiny clouds, and a rendered depth frame of a floor with cylinders.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "nav/perception/cloud_filter.hpp"
@@ -231,6 +232,52 @@ TEST(GroundSegmentation, RenderedDepthFrameOfFloorAndCylinders) {
   ASSERT_GT(o, 50u);
   EXPECT_GE(double(gg) / double(g), 0.99);
   EXPECT_GE(double(oo) / double(o), 0.99);
+}
+
+// The failure the least-squares refit fixes (found in the simulator): a depth frame with the
+// D430's range² noise, 8 cm band, two cameras' worth of far floor. A 3-point winner can be tilted
+// by several degrees and offset by up to 10 cm, which labels the floor at 2.5-2.9 m obstacle
+// and marks phantom cells in the map; the refit plane is the floor.
+TEST(GroundSegmentation, RefitPlaneIsTheFloorUnderFarRangeStereoNoise) {
+  synthetic::Scene scene;
+  scene.cylinders = {{1.5, 0.2, 0.15, 1.2}, {2.2, 0.8, 0.25, 1.7}};
+  synthetic::CameraModel cam;
+  cam.width = 106;
+  cam.height = 60;
+  CloudFilterConfig fc;
+  fc.median.window = 1;  // the raw noise: the segmenter alone must cope with it
+  auto filter = CloudFilter::Create(fc).value();
+  GroundSegmenterConfig gc;
+  gc.distance_threshold = 0.08;
+  std::mt19937 rng(11);
+  int frames = 0;
+  for (double yaw = 0.0; yaw < 2.0 * M_PI; yaw += 0.4, ++frames) {
+    const Eigen::Isometry3d base = synthetic::BaseInOdom(0.0, 0.0, yaw);
+    DepthCloud front = synthetic::RenderDepth(scene, cam, synthetic::FrontCameraToBase(), base);
+    synthetic::AddStereoNoise(&front, 0.0036, rng);
+    const FilteredCloud f = filter.Filter({front}, base);
+    gc.seed = 100 + static_cast<std::uint64_t>(frames);
+    auto seg = Segmenter(gc);
+    const GroundSegmentation s = seg.Segment(f.points);
+    ASSERT_TRUE(s.plane_found);
+    EXPECT_GT(s.plane.normal.z(), std::cos(0.5 * M_PI / 180.0)) << "yaw " << yaw;  // within 0.5°
+    EXPECT_NEAR(s.plane.d, 0.0f, 0.01f) << "yaw " << yaw;                         // within 1 cm
+    // Far floor (no cylinder within 0.3 m): every point is ground.
+    std::size_t far_floor = 0, far_floor_ground = 0;
+    for (std::size_t k = 0; k < f.points.size(); ++k) {
+      const Eigen::Vector3f& p = f.points[k];
+      if (std::hypot(p.x(), p.y()) < 2.0f || std::fabs(p.z()) > 0.05f) continue;
+      bool near_cylinder = false;
+      for (const synthetic::Cylinder& c : scene.cylinders) {
+        near_cylinder |= std::hypot(p.x() - c.x, p.y() - c.y) < c.radius + 0.3;
+      }
+      if (near_cylinder) continue;
+      ++far_floor;
+      far_floor_ground += s.labels[k] == kGround;
+    }
+    ASSERT_GT(far_floor, 50u);
+    EXPECT_EQ(far_floor_ground, far_floor) << "yaw " << yaw;
+  }
 }
 
 }  // namespace

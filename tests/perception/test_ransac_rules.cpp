@@ -110,3 +110,41 @@ TEST(TieBreak, MoreInliersWinOverSmallerStdDev) {
 
 }  // namespace
 }  // namespace bipednav::perception
+
+namespace bipednav::perception {
+namespace {
+
+TEST(RefitPlane, RecoversTheAnalyticPlaneFromItsBandAndIgnoresPointsOutside) {
+  // Points exactly on z = 0.1 + 0.05 x - 0.02 y, plus far-off points that must not pull the fit.
+  const Eigen::Vector3f n_true = Eigen::Vector3f(-0.05f, 0.02f, 1.0f).normalized();
+  PointList pts;
+  for (float x = 0.0f; x <= 3.0f; x += 0.1f) {
+    for (float y = -1.0f; y <= 1.0f; y += 0.1f) pts.emplace_back(x, y, 0.1f + 0.05f * x - 0.02f * y);
+  }
+  for (int k = 0; k < 50; ++k) pts.emplace_back(0.05f * k, 0.3f, 0.8f);  // a box top, 0.7 m up
+  Plane start;  // z = 0.1: every floor point lies within 0.2 m of it, the box top does not
+  start.d = -0.1f;
+  const std::optional<Plane> p = RefitPlane(pts, start, 0.2);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_GT(p->normal.dot(n_true), 1.0f - 1e-6f);
+  EXPECT_GT(p->normal.z(), 0.0f);
+  EXPECT_NEAR(p->Distance({1.0f, 0.5f, 0.1f + 0.05f - 0.01f}), 0.0f, 1e-5);
+}
+
+TEST(RefitPlane, TooFewOrCollinearInliersGiveNoPlane) {
+  Plane z0;
+  EXPECT_FALSE(RefitPlane({{0, 0, 0}, {1, 0, 0}}, z0, 0.1).has_value());
+  EXPECT_FALSE(RefitPlane({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, z0, 0.1).has_value());
+  EXPECT_FALSE(RefitPlane({{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}, z0, 0.1).has_value()) << "none in the band";
+}
+
+TEST(RansacConfig, RejectsNegativeRefineIterations) {
+  GroundSegmenterConfig c;
+  c.refine_iterations = -1;
+  const auto s = RansacGroundSegmenter::Create(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("refine_iterations"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bipednav::perception
