@@ -27,12 +27,14 @@ Result<MapBuilder> MapBuilder::Create(const MapBuilderConfig& c) {
   if (!segmenter) return MakeError(segmenter.error());
   auto lidar = perception::LidarObstacleExtractor::Create(c.lidar);
   if (!lidar) return MakeError(lidar.error());
+  auto tracker = perception::MovingObstacleTracker::Create(c.tracking);
+  if (!tracker) return MakeError(tracker.error());
   auto global = GlobalMap::Create(c.global_map);
   if (!global) return MakeError(global.error());
   auto local = LocalMap::Create(c.local_map);
   if (!local) return MakeError(local.error());
   return MapBuilder(c, std::move(filter.value()), std::move(segmenter.value()), std::move(lidar.value()),
-                    std::move(global.value()), std::move(local.value()));
+                    std::move(tracker.value()), std::move(global.value()), std::move(local.value()));
 }
 
 void MapBuilder::AddObservation(const Observation& observation) {
@@ -59,17 +61,27 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
       reduction_sum_ += cloud.stats.Reduction();
       ++frames_;
     }
+    if (config_.tracking_source == TrackingSource::kDepth) {
+      for (const DepthCloud* d : depth) {
+        if (d == nullptr) continue;
+        tracker_.Update(seg.obstacles, d->stamp);
+        break;
+      }
+    }
     Observation obs;
     obs.origin = cloud.origin;
     obs.obstacles = std::move(seg.obstacles);
     obs.free_points = std::move(seg.ground);
     AddObservation(obs);
   }
-  if (config_.use_lidar && lidar != nullptr) {
+  const bool track_lidar = config_.tracking_source == TrackingSource::kLidar;
+  if ((config_.use_lidar || track_lidar) && lidar != nullptr) {
     const Clock::time_point t0 = Clock::now();
     perception::LidarObstacles lo = lidar_.Extract(*lidar, base_in_odom);
     report.lidar_ms = MsSince(t0);
     report.lidar_obstacle_points = lo.obstacles.size();
+    if (track_lidar) tracker_.Update(lo.obstacles, lidar->stamp + 0.5 * lidar->period);
+    if (!config_.use_lidar) return report;
     Observation obs;
     obs.origin = lo.origin;
     obs.obstacles = std::move(lo.obstacles);

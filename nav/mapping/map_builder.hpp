@@ -2,7 +2,9 @@
 // sensor frames into the two costmaps. It chains
 //   depth clouds → CloudFilter (crop, transform, pass-through, fuse, voxel grid)
 //               → RansacGroundSegmenter (ground = free-space rays, obstacles = marks)
-//   LiDAR sweep → LidarObstacleExtractor (optional extra source, off by default as in the paper)
+//   LiDAR sweep → LidarObstacleExtractor (optional extra map source, off by default as in the paper)
+//   obstacle points of one source (LiDAR by default: it sees all around, where the cameras have
+//   side blind spots) → MovingObstacleTracker (tracks with velocities, for TEB)
 // and buffers one Observation per source for both maps; the caller then runs
 // UpdateGlobalMap() at global_map.update_frequency (2 Hz) and UpdateLocalMap() at
 // local_map.update_frequency (10 Hz). Everything is in the odometry frame; `base_in_odom` is
@@ -26,9 +28,14 @@
 #include "nav/mapping/local_map.hpp"
 #include "nav/perception/cloud_filter.hpp"
 #include "nav/perception/lidar_obstacle_extractor.hpp"
+#include "nav/perception/moving_obstacle_tracker.hpp"
 #include "nav/perception/ransac_ground_segmenter.hpp"
 
 namespace bipednav::mapping {
+
+/// Which sensor's obstacle points feed the moving-obstacle tracker (one source, so that a
+/// track's positions come from one viewpoint and one sampling rate).
+enum class TrackingSource { kNone, kDepth, kLidar };
 
 struct MapBuilderConfig {
   perception::CloudFilterConfig depth_filter;
@@ -36,6 +43,10 @@ struct MapBuilderConfig {
   perception::LidarObstacleConfig lidar;
   bool use_depth_cameras = true;  // paper: the depth cameras feed the maps
   bool use_lidar = false;         // extra source (covers the cameras' side blind spots)
+  // Not in the paper. kLidar: LiDAR obstacles are extracted for the tracker even when
+  // use_lidar is off (they then do not reach the maps); without LiDAR sweeps nothing is tracked.
+  TrackingSource tracking_source = TrackingSource::kLidar;
+  perception::MovingObstacleTrackerConfig tracking;
   GlobalMapConfig global_map;
   LocalMapConfig local_map;
 };
@@ -53,7 +64,7 @@ struct SensorFrameReport {
   std::size_t obstacle_points = 0;     // depth points labelled obstacle
   std::size_t below_ground_points = 0; // depth points dropped as below the ground plane
   bool ground_plane_found = false;     // false: the segmenter's fallback rule was used
-  std::size_t lidar_obstacle_points = 0;
+  std::size_t lidar_obstacle_points = 0;  // extracted for the maps (use_lidar) and/or the tracker
   double filter_ms = 0.0;              // CloudFilter
   double segmentation_ms = 0.0;        // RANSAC
   double lidar_ms = 0.0;               // LiDAR extraction
@@ -81,6 +92,9 @@ class MapBuilder {
 
   const GlobalMap& global_map() const { return global_; }
   const LocalMap& local_map() const { return local_; }
+  /// Tracked obstacles that move (moving_obstacle_tracker.hpp), odometry frame; empty when
+  /// tracking is off. Positions are at each track's newest frame stamp.
+  std::vector<perception::TrackedObstacle> moving_obstacles() const { return tracker_.Moving(); }
   const MapBuilderConfig& config() const { return config_; }
 
   /// Mean of FilterStats::Reduction() over all frames with depth points so far (paper: 91.07 %).
@@ -89,14 +103,16 @@ class MapBuilder {
  private:
   MapBuilder(const MapBuilderConfig& config, perception::CloudFilter filter,
              perception::RansacGroundSegmenter segmenter, perception::LidarObstacleExtractor lidar,
-             GlobalMap global, LocalMap local)
+             perception::MovingObstacleTracker tracker, GlobalMap global, LocalMap local)
       : config_(config), filter_(std::move(filter)), segmenter_(std::move(segmenter)),
-        lidar_(std::move(lidar)), global_(std::move(global)), local_(std::move(local)) {}
+        lidar_(std::move(lidar)), tracker_(std::move(tracker)), global_(std::move(global)),
+        local_(std::move(local)) {}
 
   MapBuilderConfig config_;
   perception::CloudFilter filter_;
   perception::RansacGroundSegmenter segmenter_;
   perception::LidarObstacleExtractor lidar_;
+  perception::MovingObstacleTracker tracker_;
   GlobalMap global_;
   LocalMap local_;
   double reduction_sum_ = 0.0;

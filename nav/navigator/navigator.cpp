@@ -81,7 +81,7 @@ void Navigator::AddLidarSweep(const LidarSweep& sweep) {
     tracker_.SetFix(fix, est.stamp);
     tracker_.Predict(std::max(est.stamp, tracker_.stamp()), last_velocity_);
   }
-  if (config_.mapping.use_lidar) {
+  if (config_.mapping.use_lidar || config_.mapping.tracking_source == mapping::TrackingSource::kLidar) {
     const mapping::SensorFrameReport r = maps_.AddSensorFrames(std::vector<const DepthCloud*>{}, &sweep, tracker_.base_in_odom());
     Time("lidar_obstacles", r.lidar_ms);
   }
@@ -117,6 +117,15 @@ ExecutiveOutput Navigator::Tick(double now, const Twist2D& velocity) {
     Time("local_costmap", MsSince(t0));
   }
   local_->SetLocalCostmap(&maps_.local_map().grid());
+  planning::ObstacleList moving;
+  for (const perception::TrackedObstacle& t : maps_.moving_obstacles()) {
+    planning::Obstacle o;
+    o.position = t.position + t.velocity * std::max(0.0, now - t.stamp);
+    o.velocity = t.velocity;
+    o.radius = t.radius;
+    moving.push_back(o);
+  }
+  local_->SetMovingObstacles(std::move(moving));
   free_space_->SetCostmap(&maps_.local_map().grid());
   const long local_calls = local_->calls();
   ExecutiveOutput out = executive_.Tick(now, pose, velocity);

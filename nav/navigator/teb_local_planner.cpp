@@ -24,6 +24,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   in.global_path.reserve(global_path.size());
   for (const Pose2D& p : global_path) in.global_path.emplace_back(p.x, p.y);
   if (costmap_) in.obstacles = extractor_.Extract(*costmap_, pose);
+  in.obstacles.insert(in.obstacles.end(), moving_.begin(), moving_.end());
   in.local_costmap = costmap_;
   last_ = teb_.Plan(in);
   last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -1,5 +1,6 @@
 // LocalPlanner (executive interface) on the Timed-Elastic-Band planner over the local costmap:
-// obstacles are the local map's lethal cells near the robot (CostGridObstacleExtractor), the
+// obstacles are the local map's lethal cells near the robot (CostGridObstacleExtractor) plus the
+// tracked moving obstacles with their velocities (SetMovingObstacles), the
 // local costmap itself serves the feasibility check, and the band follows the global path.
 // Frame: odometry; command: body frame.
 #pragma once
@@ -19,6 +20,10 @@ class TebLocalPlanner final : public LocalPlanner {
 
   /// The local costmap the next Compute() plans on (must outlive the call).
   void SetLocalCostmap(const CostGrid* grid) { costmap_ = grid; }
+  /// Tracked moving obstacles for the next Compute() (positions at the Compute() time, velocity
+  /// set): TEB predicts them along the band (term_dynamic_obstacle.hpp) in addition to the
+  /// costmap's cells, which still hold where they are now.
+  void SetMovingObstacles(planning::ObstacleList moving) { moving_ = std::move(moving); }
 
   LocalPlan Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
                     const Pose2D& goal) override;
@@ -35,6 +40,7 @@ class TebLocalPlanner final : public LocalPlanner {
   planning::TebPlanner teb_;
   planning::CostGridObstacleExtractor extractor_;
   const CostGrid* costmap_ = nullptr;
+  planning::ObstacleList moving_;
   planning::TebPlan last_;
   long calls_ = 0;
   double last_ms_ = 0.0;

@@ -131,10 +131,17 @@ TEST(MapBuilder, LidarSourceIsOptional) {
   sweep.points.push_back(p);
   const Eigen::Isometry3d base = synthetic::BaseInOdom(0.0, 0.0, 0.0);
   {
+    // Default: the sweep's obstacles are extracted for the moving-obstacle tracker only.
     auto mb = MapBuilder::Create(c).value();
-    EXPECT_EQ(mb.AddSensorFrames(std::vector<DepthCloud>{}, &sweep, base).lidar_obstacle_points, 0u);
+    EXPECT_EQ(mb.AddSensorFrames(std::vector<DepthCloud>{}, &sweep, base).lidar_obstacle_points, 1u);
     mb.UpdateGlobalMap(Pose2D{});
     EXPECT_EQ(mb.global_map().grid().At(*mb.global_map().geometry().WorldToCell(0.025, 1.5)), cost::kFree);
+  }
+  {
+    MapBuilderConfig untracked = c;
+    untracked.tracking_source = TrackingSource::kNone;
+    auto mb = MapBuilder::Create(untracked).value();
+    EXPECT_EQ(mb.AddSensorFrames(std::vector<DepthCloud>{}, &sweep, base).lidar_obstacle_points, 0u);
   }
   c.use_lidar = true;
   auto mb = MapBuilder::Create(c).value();

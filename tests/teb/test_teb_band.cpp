@@ -123,6 +123,13 @@ TEST(Feasibility, ClearanceMatchesAnalyticGeometry) {
   const ObstacleList mov = {{{1.0, 1.0}, 0.1, {0.0, -0.5}}};
   EXPECT_NEAR(BandClearance(b, mov, 0.01), -0.1, 1e-9);
   EXPECT_FALSE(BandCollisionFree(b, mov, 0.3));
+  // Checked only over the first 1.5 s of band time, the meeting at t = 2 s is not seen: the
+  // closest approach before then is at t = 1.5 (band at (0.75, 0), obstacle at (1, 0.25)).
+  EXPECT_NEAR(BandClearance(b, mov, 0.01, 1.5), std::hypot(0.25, 0.25) - 0.1, 1e-9);
+  EXPECT_TRUE(BandCollisionFree(b, mov, 0.2, 1.5));
+  EXPECT_FALSE(BandCollisionFree(b, mov, 0.3, 2.0));
+  // A static obstacle is checked over the whole band whatever the horizon.
+  EXPECT_FALSE(BandCollisionFree(b, obs, 0.45, 0.0));
 }
 
 TEST(Feasibility, CostmapFootprint) {

@@ -8,15 +8,16 @@
 
 namespace bipednav::planning {
 
-double PointClearance(const Eigen::Vector2d& p, double t, const ObstacleList& obstacles) {
+double PointClearance(const Eigen::Vector2d& p, double t, const ObstacleList& obstacles, double dynamic_horizon) {
   double best = std::numeric_limits<double>::infinity();
   for (const Obstacle& o : obstacles) {
+    if (t > dynamic_horizon && o.IsDynamic()) continue;
     best = std::min(best, (p - o.PositionAt(t)).norm() - o.radius);
   }
   return best;
 }
 
-double BandClearance(const Band& band, const ObstacleList& obstacles, double step) {
+double BandClearance(const Band& band, const ObstacleList& obstacles, double step, double dynamic_horizon) {
   double best = std::numeric_limits<double>::infinity();
   double t = 0.0;
   for (int k = 0; k < band.NumSegments(); ++k) {
@@ -24,18 +25,19 @@ double BandClearance(const Band& band, const ObstacleList& obstacles, double ste
     const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
     for (int i = 1; i <= pieces; ++i) {
       const double u = static_cast<double>(i) / pieces;
-      best = std::min(best, PointClearance(a + u * (b - a), t + u * band.Dt(k), obstacles));
+      best = std::min(best, PointClearance(a + u * (b - a), t + u * band.Dt(k), obstacles, dynamic_horizon));
     }
     t += band.Dt(k);
   }
   return best;
 }
 
-bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double footprint_radius) {
+bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double footprint_radius,
+                       double dynamic_horizon) {
   if (obstacles.empty()) return true;
   const double start = PointClearance(band.Position(0), 0.0, obstacles);
   const double need = std::min(footprint_radius, start);
-  return BandClearance(band, obstacles, 0.05) >= need - 1e-9;
+  return BandClearance(band, obstacles, 0.05, dynamic_horizon) >= need - 1e-9;
 }
 
 bool FootprintFree(const CostGrid& grid, double x, double y, double r) {

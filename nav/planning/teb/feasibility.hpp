@@ -3,11 +3,19 @@
 //    surface, moving obstacles at their predicted position at that band time) sampled along
 //    every segment; the band is collision-free when it never gets closer than
 //    min(footprint_radius, clearance at the start) — so a robot already too close may back off.
+//    Moving obstacles count only up to dynamic_horizon seconds of band time: a constant-velocity
+//    prediction of a pedestrian is a guess (it turns, stops, reverses), and a band that must
+//    dodge every guess is declared infeasible, which stops the robot, often in the pedestrian's
+//    way. TebConfig's default horizon is 0 (teb_local_planner's rule: feasibility is judged on
+//    where things are now, the optimiser alone weighs the prediction). Measured on
+//    scenarios/crossing_pedestrians.yaml, seeds 11-13: horizon 0 succeeds with 0.22-0.27 m
+//    clearance, horizons 1-3 s collide each time (the robot stops in the walking lane).
 //  - Against the local costmap (teb_local_planner's feasibility_check_no_poses): the footprint
 //    circle of the first poses (and points between them) must not touch a lethal cell, and the
 //    centre must not be in an inscribed/lethal cell. Cells outside the map count as free.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "nav/common/cost_grid.hpp"
@@ -17,14 +25,19 @@
 
 namespace bipednav::planning {
 
-/// Clearance (m) of point p at band time t to all obstacles; +inf without obstacles.
-double PointClearance(const Eigen::Vector2d& p, double t, const ObstacleList& obstacles);
+/// Clearance (m) of point p at band time t to all obstacles (moving ones only while
+/// t <= dynamic_horizon); +inf without obstacles.
+double PointClearance(const Eigen::Vector2d& p, double t, const ObstacleList& obstacles,
+                      double dynamic_horizon = std::numeric_limits<double>::infinity());
 
 /// Minimum clearance over points sampled every `step` metres along the band, skipping the start.
-double BandClearance(const Band& band, const ObstacleList& obstacles, double step);
+double BandClearance(const Band& band, const ObstacleList& obstacles, double step,
+                     double dynamic_horizon = std::numeric_limits<double>::infinity());
 
-/// Whether the band keeps min(footprint_radius, start clearance) everywhere.
-bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double footprint_radius);
+/// Whether the band keeps min(footprint_radius, start clearance) everywhere (moving obstacles
+/// up to dynamic_horizon seconds of band time).
+bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double footprint_radius,
+                       double dynamic_horizon = std::numeric_limits<double>::infinity());
 
 /// Whether a footprint circle centred at (x, y) is free in the grid.
 bool FootprintFree(const CostGrid& grid, double x, double y, double footprint_radius);

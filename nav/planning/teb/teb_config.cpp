@@ -23,6 +23,7 @@ const char* ValidateTebConfig(const TebConfig& c) {
   if (!(c.max_global_plan_lookahead_dist > 0.0)) return "max_global_plan_lookahead_dist must be > 0";
   if (!(c.force_reinit_new_goal_dist > 0.0)) return "force_reinit_new_goal_dist must be > 0";
   if (c.feasibility_check_no_poses < 0) return "feasibility_check_no_poses must be >= 0";
+  if (!(c.dynamic_feasibility_horizon >= 0.0)) return "dynamic_feasibility_horizon must be >= 0";
   if (!(c.min_obstacle_dist >= 0.0)) return "min_obstacle_dist must be >= 0";
   if (!(c.inflation_dist >= 0.0)) return "inflation_dist must be >= 0";
   if (!(c.obstacle_association_margin >= 0.0)) return "obstacle_association_margin must be >= 0";

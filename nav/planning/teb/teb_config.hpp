@@ -46,6 +46,7 @@ struct TebConfig {
   double global_plan_viapoint_sep = -1.0;       // m between via-points on the path; <= 0: none
   double force_reinit_new_goal_dist = 0.5;      // m, local-goal jump that discards the warm start
   int feasibility_check_no_poses = 5;           // first poses checked against the local costmap
+  double dynamic_feasibility_horizon = 0.0;     // s of band time moving obstacles are checked for
 
   // --- Obstacles (distances from the robot centre to the obstacle surface) ---
   double min_obstacle_dist = 0.35;   // m, ρ_min of the paper

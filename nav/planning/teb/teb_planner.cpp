@@ -212,7 +212,7 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
     plan.evaluations += st.evaluations;
     t.cost = st.cost;
     t.signature = WindingSignature(Positions(t.band), clusters);
-    t.feasible = BandCollisionFree(t.band, in.obstacles, c.footprint_radius) &&
+    t.feasible = BandCollisionFree(t.band, in.obstacles, c.footprint_radius, c.dynamic_feasibility_horizon) &&
                  (in.local_costmap == nullptr ||
                   FirstCostmapCollision(*in.local_costmap, t.band, c.feasibility_check_no_poses,
                                         c.footprint_radius) < 0);

@@ -1,0 +1,203 @@
+#include "nav/perception/moving_obstacle_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+
+namespace bipednav::perception {
+
+namespace {
+
+std::int64_t Key(std::int32_t i, std::int32_t j) {
+  return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(j));
+}
+
+}  // namespace
+
+Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacleTrackerConfig& c) {
+  auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!positive(c.cell_size)) return MakeError("MovingObstacleTrackerConfig: cell_size must be > 0");
+  if (!positive(c.max_cluster_radius)) return MakeError("MovingObstacleTrackerConfig: max_cluster_radius must be > 0");
+  if (!positive(c.gate)) return MakeError("MovingObstacleTrackerConfig: gate must be > 0");
+  if (!positive(c.max_speed)) return MakeError("MovingObstacleTrackerConfig: max_speed must be > 0");
+  if (!positive(c.max_coast)) return MakeError("MovingObstacleTrackerConfig: max_coast must be > 0");
+  if (!positive(c.history)) return MakeError("MovingObstacleTrackerConfig: history must be > 0");
+  if (!positive(c.min_history) || c.min_history > c.history) {
+    return MakeError("MovingObstacleTrackerConfig: min_history must be in (0, history]");
+  }
+  if (c.min_hits < 2) return MakeError("MovingObstacleTrackerConfig: min_hits must be >= 2");
+  if (!(c.min_speed >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_speed must be >= 0");
+  if (!(c.min_travel >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_travel must be >= 0");
+  return MovingObstacleTracker(c);
+}
+
+std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints(const PointList& points) const {
+  struct Bin {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    int label = -1;
+    std::int32_t i = 0, j = 0;
+  };
+  const double inv = 1.0 / config_.cell_size;
+  std::unordered_map<std::int64_t, Bin> bins;
+  bins.reserve(points.size());
+  for (const Eigen::Vector3f& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+    const auto i = static_cast<std::int32_t>(std::floor(p.x() * inv));
+    const auto j = static_cast<std::int32_t>(std::floor(p.y() * inv));
+    Bin& b = bins[Key(i, j)];
+    b.sum += Eigen::Vector2d(p.x(), p.y());
+    ++b.count;
+    b.i = i;
+    b.j = j;
+  }
+  // Visit cells in (i, j) order so labels, and the output order, do not depend on hashing.
+  std::vector<Bin*> order;
+  order.reserve(bins.size());
+  for (auto& kv : bins) order.push_back(&kv.second);
+  std::sort(order.begin(), order.end(), [](const Bin* a, const Bin* b) { return a->i != b->i ? a->i < b->i : a->j < b->j; });
+  std::vector<Cluster> clusters;
+  std::vector<Bin*> stack, members;
+  for (Bin* seed : order) {
+    if (seed->label >= 0) continue;
+    const int label = static_cast<int>(clusters.size());
+    seed->label = label;
+    stack.assign(1, seed);
+    members.clear();
+    while (!stack.empty()) {
+      Bin* b = stack.back();
+      stack.pop_back();
+      members.push_back(b);
+      for (int di = -1; di <= 1; ++di) {
+        for (int dj = -1; dj <= 1; ++dj) {
+          auto it = bins.find(Key(b->i + di, b->j + dj));
+          if (it == bins.end() || it->second.label >= 0) continue;
+          it->second.label = label;
+          stack.push_back(&it->second);
+        }
+      }
+    }
+    Cluster c;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (const Bin* b : members) {
+      sum += b->sum;
+      c.points += b->count;
+    }
+    c.position = sum / static_cast<double>(c.points);
+    for (const Bin* b : members) {
+      const Eigen::Vector2d centre((b->i + 0.5) * config_.cell_size, (b->j + 0.5) * config_.cell_size);
+      c.radius = std::max(c.radius, (centre - c.position).norm());
+    }
+    c.radius += 0.5 * config_.cell_size;
+    clusters.push_back(c);
+  }
+  return clusters;
+}
+
+void MovingObstacleTracker::Fit(Track* t) const {
+  const auto& s = t->samples;
+  const double t0 = s.back().first;
+  if (s.size() < 2) {
+    t->state.position = s.back().second;
+    t->state.velocity.setZero();
+    return;
+  }
+  double st = 0.0, stt = 0.0;
+  Eigen::Vector2d sp = Eigen::Vector2d::Zero(), stp = Eigen::Vector2d::Zero();
+  for (const auto& [stamp, p] : s) {
+    const double dt = stamp - t0;
+    st += dt;
+    stt += dt * dt;
+    sp += p;
+    stp += dt * p;
+  }
+  const double n = static_cast<double>(s.size());
+  const double det = n * stt - st * st;
+  if (!(det > 1e-12)) {
+    t->state.position = s.back().second;
+    t->state.velocity.setZero();
+    return;
+  }
+  t->state.velocity = (n * stp - st * sp) / det;
+  t->state.position = (sp - t->state.velocity * st) / n;  // the line's value at t0 (dt = 0)
+}
+
+void MovingObstacleTracker::Update(const PointList& obstacle_points, double stamp) {
+  if (!std::isfinite(stamp) || stamp <= last_stamp_) return;
+  last_stamp_ = stamp;
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const Track& t) { return stamp - t.state.stamp > config_.max_coast; }),
+                tracks_.end());
+  std::vector<Cluster> clusters = ClusterPoints(obstacle_points);
+  clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                [&](const Cluster& c) { return c.radius > config_.max_cluster_radius; }),
+                 clusters.end());
+  // Greedy association, nearest (track, cluster) pairs first; ties by track then cluster index.
+  struct Pair {
+    double distance;
+    std::size_t track, cluster;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    const TrackedObstacle& s = tracks_[k].state;
+    const double dt = stamp - s.stamp;
+    const Eigen::Vector2d predicted = s.position + s.velocity * dt;
+    const double gate = config_.gate + config_.max_speed * dt;
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      const double d = (clusters[c].position - predicted).norm();
+      if (d <= gate) pairs.push_back({d, k, c});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.track != b.track ? a.track < b.track : a.cluster < b.cluster;
+  });
+  std::vector<char> track_taken(tracks_.size(), 0), cluster_taken(clusters.size(), 0);
+  for (const Pair& p : pairs) {
+    if (track_taken[p.track] || cluster_taken[p.cluster]) continue;
+    track_taken[p.track] = cluster_taken[p.cluster] = 1;
+    Track& t = tracks_[p.track];
+    t.samples.emplace_back(stamp, clusters[p.cluster].position);
+    while (t.samples.size() > 2 && stamp - t.samples.front().first > config_.history) t.samples.pop_front();
+    t.state.stamp = stamp;
+    t.state.radius = clusters[p.cluster].radius;
+    ++t.state.hits;
+    Fit(&t);
+  }
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    if (cluster_taken[c]) continue;
+    Track t;
+    t.state.id = next_id_++;
+    t.state.position = t.first_position = clusters[c].position;
+    t.state.radius = clusters[c].radius;
+    t.state.stamp = stamp;
+    t.state.hits = 1;
+    t.samples.emplace_back(stamp, clusters[c].position);
+    tracks_.push_back(std::move(t));
+  }
+}
+
+bool MovingObstacleTracker::IsMoving(const Track& t) const {
+  if (t.state.hits < config_.min_hits || t.samples.size() < 2) return false;
+  if (t.samples.back().first - t.samples.front().first + 1e-9 < config_.min_history) return false;
+  if (t.state.velocity.norm() < config_.min_speed) return false;
+  return (t.state.position - t.first_position).norm() >= config_.min_travel;
+}
+
+std::vector<TrackedObstacle> MovingObstacleTracker::Moving() const {
+  std::vector<TrackedObstacle> out;
+  for (const Track& t : tracks_) {
+    if (IsMoving(t)) out.push_back(t.state);
+  }
+  return out;
+}
+
+std::vector<TrackedObstacle> MovingObstacleTracker::Tracks() const {
+  std::vector<TrackedObstacle> out;
+  for (const Track& t : tracks_) out.push_back(t.state);
+  return out;
+}
+
+}  // namespace bipednav::perception

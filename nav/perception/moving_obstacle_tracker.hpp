@@ -1,0 +1,100 @@
+// Moving-obstacle tracker: turns the obstacle points of successive depth frames into a few
+// tracked objects with a constant-velocity estimate, so that the TEB planner can predict where
+// a pedestrian will be (teb_local_planner gets the same from costmap_converter's tracking).
+// The paper's maps hold only where obstacles are; without velocities the robot steps in front
+// of a pedestrian that then walks into it.
+//
+// Per Update() (one fused frame of obstacle points, odometry frame, at `stamp`):
+//   1. clustering: points are binned into cell_size squares on the x-y plane; 8-connected
+//      occupied cells form a cluster; its position is the mean of its points and its radius the
+//      largest distance from that mean to a member cell's centre plus half a cell. Clusters
+//      wider than max_cluster_radius are structure (walls, large furniture) and are not tracked;
+//   2. association: each track's position, predicted to `stamp` with its velocity, takes the
+//      nearest unclaimed cluster within `gate` + max_speed · dt (greedy, nearest pairs first);
+//      unclaimed clusters start new tracks; tracks unseen for longer than max_coast seconds are
+//      dropped;
+//   3. estimation: the velocity is the least-squares slope of the track's positions over its
+//      last `history` seconds (x and y separately); the position is that line's value at the
+//      newest stamp.
+// A track is reported as moving once it has at least min_hits observations spanning at least
+// min_history seconds, its speed is at least min_speed and its net displacement since it
+// started is at least min_travel: a static object whose visible part shifts as the robot
+// moves (the centroid of a cylinder's visible arc, a box edge entering the view) drifts a few
+// centimetres, not tens. Deterministic: no randomness, ties broken by track id.
+// Units: metres, seconds; frame: odometry (x-y plane).
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <vector>
+
+#include "nav/common/result.hpp"
+#include "nav/perception/point_types.hpp"
+
+namespace bipednav::perception {
+
+struct MovingObstacleTrackerConfig {
+  double cell_size = 0.1;           // m, clustering raster
+  double max_cluster_radius = 0.6;  // m; wider clusters are structure, never tracked
+  double gate = 0.3;                // m around the predicted position
+  double max_speed = 2.5;           // m/s; also widens the gate by max_speed · dt
+  double max_coast = 0.5;           // s unseen before a track is dropped
+  double history = 1.0;             // s of positions in the velocity fit
+  double min_history = 0.4;         // s spanned before a track may be reported
+  int min_hits = 4;                 // observations before a track may be reported
+  double min_speed = 0.15;          // m/s; slower tracks are static
+  double min_travel = 0.25;         // m net displacement since the track started
+};
+
+/// One tracked object, odometry frame.
+struct TrackedObstacle {
+  int id = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, at `stamp`
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
+  double radius = 0.0;                                 // m, of the newest cluster
+  double stamp = 0.0;                                  // s, of the newest observation
+  int hits = 0;
+};
+
+class MovingObstacleTracker {
+ public:
+  /// Validates: every length and duration > 0, min_history <= history, min_hits >= 2,
+  /// min_speed >= 0, min_travel >= 0.
+  static Result<MovingObstacleTracker> Create(const MovingObstacleTrackerConfig& config);
+
+  /// Consumes one frame's obstacle points (odometry frame) taken at `stamp` (s, increasing;
+  /// a frame not newer than the previous one is ignored).
+  void Update(const PointList& obstacle_points, double stamp);
+
+  /// The tracks that pass the moving rules above, by id.
+  std::vector<TrackedObstacle> Moving() const;
+  /// Every live track (moving or not), by id; for tests and visualisation.
+  std::vector<TrackedObstacle> Tracks() const;
+
+  const MovingObstacleTrackerConfig& config() const { return config_; }
+
+  struct Cluster {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    double radius = 0.0;
+    int points = 0;
+  };
+  /// Step 1 alone (every cluster, wide ones included), ordered by their lowest cell.
+  std::vector<Cluster> ClusterPoints(const PointList& points) const;
+
+ private:
+  struct Track {
+    TrackedObstacle state;
+    Eigen::Vector2d first_position = Eigen::Vector2d::Zero();
+    std::deque<std::pair<double, Eigen::Vector2d>> samples;  // (stamp, cluster position)
+  };
+  explicit MovingObstacleTracker(const MovingObstacleTrackerConfig& config) : config_(config) {}
+  bool IsMoving(const Track& t) const;
+  void Fit(Track* t) const;
+
+  MovingObstacleTrackerConfig config_;
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+  double last_stamp_ = -1e300;
+};
+
+}  // namespace bipednav::perception

@@ -1,0 +1,151 @@
+// MovingObstacleTracker against analytic truth: clusters of hand-placed points (centroid,
+// radius, 8-connectivity), a half-visible cylinder moving at a known velocity (the estimate
+// converges to it), static and wall-like objects (never reported), two movers passing each
+// other (no identity swap), coasting and track loss, and config validation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "nav/perception/moving_obstacle_tracker.hpp"
+
+namespace bipednav::perception {
+namespace {
+
+MovingObstacleTracker Tracker(MovingObstacleTrackerConfig c = {}) { return MovingObstacleTracker::Create(c).value(); }
+
+// The half of a vertical cylinder's surface that faces `viewer`, sampled every 3 cm of arc at
+// heights 0.2 ... 1.4 m, with Gaussian range-like noise of `noise` metres.
+void AddVisibleArc(PointList* out, const Eigen::Vector2d& centre, double radius, const Eigen::Vector2d& viewer,
+                   double noise, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, noise);
+  const Eigen::Vector2d to_viewer = (viewer - centre).normalized();
+  const double facing = std::atan2(to_viewer.y(), to_viewer.x());
+  const double step = 0.03 / radius;
+  for (double a = facing - M_PI / 2; a <= facing + M_PI / 2; a += step) {
+    for (double z = 0.2; z <= 1.4; z += 0.1) {
+      const Eigen::Vector2d p = centre + (radius + n(rng)) * Eigen::Vector2d(std::cos(a), std::sin(a));
+      out->emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z));
+    }
+  }
+}
+
+TEST(MovingObstacleTracker, RejectsInvalidConfig) {
+  auto bad = [](auto edit) {
+    MovingObstacleTrackerConfig c;
+    edit(c);
+    return !MovingObstacleTracker::Create(c).ok();
+  };
+  EXPECT_TRUE(bad([](auto& c) { c.cell_size = 0.0; }));
+  EXPECT_TRUE(bad([](auto& c) { c.gate = -1.0; }));
+  EXPECT_TRUE(bad([](auto& c) { c.max_coast = std::nan(""); }));
+  EXPECT_TRUE(bad([](auto& c) { c.min_history = 2.0; }));  // > history
+  EXPECT_TRUE(bad([](auto& c) { c.min_hits = 1; }));
+  EXPECT_TRUE(bad([](auto& c) { c.min_speed = -0.1; }));
+  EXPECT_FALSE(bad([](auto&) {}));
+}
+
+TEST(MovingObstacleTracker, ClustersAreEightConnectedCellsWithCentroidAndCoveringRadius) {
+  auto t = Tracker();
+  // Cell size 0.1: points in cells (0,0), (1,1) (diagonal: same cluster) and (5,0) (apart).
+  const PointList pts = {{0.05f, 0.05f, 0.5f}, {0.15f, 0.15f, 0.5f}, {0.55f, 0.05f, 0.5f}, {0.55f, 0.05f, 1.0f}};
+  const auto clusters = t.ClusterPoints(pts);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_NEAR(clusters[0].position.x(), 0.10, 1e-6);
+  EXPECT_NEAR(clusters[0].position.y(), 0.10, 1e-6);
+  EXPECT_EQ(clusters[0].points, 2);
+  // Cell centres (0.05, 0.05) and (0.15, 0.15) are 0.0707 from the mean, plus half a cell.
+  EXPECT_NEAR(clusters[0].radius, std::sqrt(0.005) + 0.05, 1e-6);
+  EXPECT_NEAR(clusters[1].position.x(), 0.55, 1e-6);
+  EXPECT_EQ(clusters[1].points, 2);
+  EXPECT_NEAR(clusters[1].radius, 0.05, 1e-6);
+  EXPECT_TRUE(t.ClusterPoints({}).empty());
+}
+
+TEST(MovingObstacleTracker, EstimatesTheVelocityOfAWalkingCylinder) {
+  auto t = Tracker();
+  std::mt19937 rng(3);
+  const Eigen::Vector2d start(3.0, -1.0), velocity(0.3, 0.5), viewer(0.0, 0.0);
+  for (int k = 0; k <= 20; ++k) {  // 2 s at 10 Hz
+    const double stamp = 0.1 * k;
+    PointList pts;
+    AddVisibleArc(&pts, start + velocity * stamp, 0.25, viewer, 0.01, rng);
+    t.Update(pts, stamp);
+    if (k < 3) {
+      EXPECT_TRUE(t.Moving().empty()) << "reported before min_hits / min_history at k=" << k;
+    }
+  }
+  const auto moving = t.Moving();
+  ASSERT_EQ(moving.size(), 1u);
+  EXPECT_NEAR(moving[0].velocity.x(), velocity.x(), 0.05);
+  EXPECT_NEAR(moving[0].velocity.y(), velocity.y(), 0.05);
+  EXPECT_EQ(moving[0].hits, 21);
+  EXPECT_DOUBLE_EQ(moving[0].stamp, 2.0);
+  // The visible arc's centroid lies 2r/π in front of the centre, towards the viewer.
+  const Eigen::Vector2d centre = start + velocity * 2.0;
+  const Eigen::Vector2d arc_centroid = centre + (viewer - centre).normalized() * (2.0 * 0.25 / M_PI);
+  EXPECT_NEAR((moving[0].position - arc_centroid).norm(), 0.0, 0.04);
+  EXPECT_GT(moving[0].radius, 0.2);
+  EXPECT_LT(moving[0].radius, 0.45);
+}
+
+TEST(MovingObstacleTracker, StaticObjectsAndWallsAreNeverReported) {
+  auto t = Tracker();
+  std::mt19937 rng(5);
+  for (int k = 0; k <= 30; ++k) {
+    PointList pts;
+    // A static cylinder seen from a viewer walking past (its visible arc turns with the view).
+    const Eigen::Vector2d viewer(0.5 * 0.1 * k, 0.0);
+    AddVisibleArc(&pts, {1.5, 1.0}, 0.15, viewer, 0.01, rng);
+    // A 3 m wall at x = 4.
+    for (double y = -1.5; y <= 1.5; y += 0.03) pts.emplace_back(4.0f, static_cast<float>(y), 0.5f);
+    t.Update(pts, 0.1 * k);
+  }
+  EXPECT_TRUE(t.Moving().empty());
+  const auto tracks = t.Tracks();
+  ASSERT_EQ(tracks.size(), 1u) << "the wall is wider than max_cluster_radius and never tracked";
+  EXPECT_NEAR(tracks[0].velocity.norm(), 0.0, 0.1);
+}
+
+TEST(MovingObstacleTracker, TwoMoversPassingEachOtherKeepTheirIdentities) {
+  auto t = Tracker();
+  std::mt19937 rng(9);
+  // Two pedestrians on parallel lanes 1.0 m apart walking in opposite directions.
+  for (int k = 0; k <= 30; ++k) {
+    const double s = 0.1 * k;
+    PointList pts;
+    AddVisibleArc(&pts, {2.0 + 0.5 * s, 0.5}, 0.2, {0.0, 0.0}, 0.01, rng);
+    AddVisibleArc(&pts, {3.5 - 0.5 * s, -0.5}, 0.2, {0.0, 0.0}, 0.01, rng);
+    t.Update(pts, s);
+  }
+  const auto moving = t.Moving();
+  ASSERT_EQ(moving.size(), 2u);
+  for (const TrackedObstacle& m : moving) {
+    const double expect_vx = m.position.y() > 0.0 ? 0.5 : -0.5;
+    EXPECT_NEAR(m.velocity.x(), expect_vx, 0.06) << "track " << m.id;
+    EXPECT_NEAR(m.velocity.y(), 0.0, 0.06) << "track " << m.id;
+    EXPECT_EQ(m.hits, 31) << "track " << m.id << " lost its object on the way";
+  }
+}
+
+TEST(MovingObstacleTracker, TracksCoastThenDropAndStaleFramesAreIgnored) {
+  MovingObstacleTrackerConfig c;
+  c.max_coast = 0.5;
+  auto t = Tracker(c);
+  const PointList blob = {{1.0f, 1.0f, 0.5f}};
+  t.Update(blob, 1.0);
+  ASSERT_EQ(t.Tracks().size(), 1u);
+  const int first_id = t.Tracks()[0].id;
+  t.Update(blob, 0.5);  // older than the last frame: ignored
+  EXPECT_EQ(t.Tracks()[0].hits, 1);
+  t.Update({}, 1.4);    // unseen for 0.4 s: coasting
+  EXPECT_EQ(t.Tracks().size(), 1u);
+  t.Update({}, 1.6);    // 0.6 s: dropped
+  EXPECT_TRUE(t.Tracks().empty());
+  t.Update(blob, 1.7);  // seen again: a new track
+  ASSERT_EQ(t.Tracks().size(), 1u);
+  EXPECT_NE(t.Tracks()[0].id, first_id);
+}
+
+}  // namespace
+}  // namespace bipednav::perception
