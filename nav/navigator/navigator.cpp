@@ -55,6 +55,7 @@ Navigator::Navigator(const NavigatorConfig& c, mapping::MapBuilder maps, odometr
     : config_(c), maps_(std::move(maps)), loam_(std::move(loam)), global_(std::move(global)), local_(std::move(local)),
       free_space_(std::move(free_space)), executive_(std::move(exec)),
       tracker_(start, t, c.localization == odometry::LocalizationSource::kLoam ? c.localization_fusion_gain : 1.0),
+      loam_gate_(c.loam_jump_gate_xy, c.loam_jump_gate_yaw),
       start_time_(t) {}
 
 bool Navigator::SetGoal(const Pose2D& goal, double xy_tolerance, double yaw_tolerance) {
@@ -76,9 +77,10 @@ void Navigator::AddLidarSweep(const LidarSweep& sweep) {
     // A walking robot's base height is known (it stands at base_height) and barely observable
     // for LOAM where floor and ceiling are out of view (it then drifts): pin it, keep x, y, yaw,
     // roll and pitch from the scan matching.
-    Eigen::Isometry3d fix = est.base_in_odom;
-    fix.translation().z() = config_.base_height;
-    tracker_.SetFix(fix, est.stamp);
+    if (std::optional<Eigen::Isometry3d> fix = loam_gate_.Check(est.base_in_odom, tracker_.base_in_odom())) {
+      fix->translation().z() = config_.base_height;
+      tracker_.SetFix(*fix, est.stamp);
+    }
     tracker_.Predict(std::max(est.stamp, tracker_.stamp()), last_velocity_);
   }
   if (config_.mapping.use_lidar || config_.mapping.tracking_source == mapping::TrackingSource::kLidar) {

@@ -15,6 +15,7 @@
 #include "nav/executive/executive.hpp"
 #include "nav/navigator/costmap_free_space.hpp"
 #include "nav/navigator/dstar_global_planner.hpp"
+#include "nav/navigator/loam_fix_gate.hpp"
 #include "nav/navigator/navigator_config.hpp"
 #include "nav/navigator/pose_tracker.hpp"
 #include "nav/navigator/teb_local_planner.hpp"
@@ -52,6 +53,8 @@ class Navigator {
   const planning::TebPlan& local_plan() const { return local_->last_plan(); }
   const planning::PlanResult& global_plan() const { return global_->last_result(); }
   int degenerate_sweeps() const { return degenerate_sweeps_; }
+  /// LOAM fixes rejected as jumps (loam_fix_gate.hpp).
+  int rejected_loam_fixes() const { return loam_gate_.rejected(); }
   const std::string& last_degeneracy_reason() const { return degeneracy_reason_; }
   const NavigatorConfig& config() const { return config_; }
 
@@ -69,6 +72,7 @@ class Navigator {
   std::shared_ptr<CostmapFreeSpace> free_space_;
   Executive executive_;
   PoseTracker tracker_;
+  LoamFixGate loam_gate_;
   Twist2D last_velocity_;
   long global_updates_ = 0, local_updates_ = 0;
   bool force_global_update_ = false;

@@ -35,6 +35,10 @@ struct NavigatorConfig {
   double goal_tolerance_fraction = 0.5;
   // Complementary-filter gain of LOAM fixes against dead reckoning (pose_tracker.hpp); 1 = raw.
   double localization_fusion_gain = 0.3;
+  // A LOAM fix this far (m, rad) from the dead-reckoned prediction is a scan-matching jump: it is
+  // rejected and LOAM re-anchored (loam_fix_gate.hpp); <= 0 disables the test.
+  double loam_jump_gate_xy = 0.3;
+  double loam_jump_gate_yaw = 0.25;
   mapping::MapBuilderConfig mapping = DefaultMapping();
   odometry::LidarOdometryConfig odometry;
   planning::DStarLiteConfig global_planner;

@@ -119,6 +119,8 @@ const std::vector<Parameter>& Registry() {
       Number("nav.recovery_backoff_speed", "m/s, backing-off speed", F(nav.executive.recovery_backoff_speed), 0.01, 1.0),
       Number("nav.recovery_backoff_max_distance", "m, backing-off distance at most", F(nav.executive.recovery_backoff_max_distance), 0.0, 5.0),
       Number("nav.goal_tolerance_fraction", "navigator aims within this share of the goal tolerances", F(nav.goal_tolerance_fraction), 0.05, 1.0),
+      Number("nav.loam_jump_gate_xy", "m, a LOAM fix this far from dead reckoning is a jump and is rejected (0 disables)", F(nav.loam_jump_gate_xy), 0.0, 10.0),
+      Number("nav.loam_jump_gate_yaw", "rad, the same test on heading (0 disables)", F(nav.loam_jump_gate_yaw), 0.0, 3.2),
       Number("nav.localization_fusion_gain", "LOAM fix blending against dead reckoning (1 = raw)", F(nav.localization_fusion_gain), 0.01, 1.0),
       Flag("sensors.lidar.enabled", "simulate the VLP-16", F(simulation.sensors.lidar.enabled)),
       Number("sensors.lidar.azimuth_resolution_deg", "deg between columns (0.2: 1800 per sweep)", F(simulation.sensors.lidar.azimuth_resolution_deg), 0.05, 30.0),
