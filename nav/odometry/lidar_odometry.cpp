@@ -1,9 +1,19 @@
 #include "nav/odometry/lidar_odometry.hpp"
 
 #include "nav/odometry/deskew.hpp"
+#include "nav/odometry/so3.hpp"
 #include "nav/odometry/voxel_filter.hpp"
 
 namespace bipednav::odometry {
+namespace {
+
+// True when `a` and `b` differ by more than the given translation (m) or rotation (rad).
+bool FarApart(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double translation, double rotation) {
+  const Eigen::Isometry3d d = a.inverse() * b;
+  return d.translation().norm() > translation || LogSO3(d.linear()).norm() > rotation;
+}
+
+}  // namespace
 
 Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
   auto fe = FeatureExtractor::Create(c.features);
@@ -21,6 +31,9 @@ Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
       return MakeError("LidarOdometryConfig: bad correspondence parameters (need knn >= 3)");
   }
   if (c.mapping_interval < 1) return MakeError("LidarOdometryConfig: mapping_interval must be >= 1");
+  if (!(c.max_motion_deviation > 0.0) || !(c.max_motion_deviation_rotation > 0.0) ||
+      !(c.max_mapping_correction > 0.0) || !(c.max_mapping_correction_rotation > 0.0))
+    return MakeError("LidarOdometryConfig: plausibility gates must be > 0");
   if (!(c.mapping_edge_voxel >= 0.0) || !(c.mapping_plane_voxel >= 0.0))
     return MakeError("LidarOdometryConfig: mapping voxels must be >= 0");
   return LidarOdometry(c, std::move(fe.value()), std::move(map.value()));
@@ -75,6 +88,12 @@ void LidarOdometry::Odometry(SweepFeatures* s) {
     Deskew(ScaleMotion(s->motion, s->period / dt), s);
     s->motion = RegisterToPrevious(*s, s->motion, &s->odometry_degeneracy);
   }
+  // (From the third sweep on: the second one's prediction is the unknown identity.)
+  if (sweep_count_ >= 2 && FarApart(predicted, s->motion, config_.max_motion_deviation,
+                                    config_.max_motion_deviation_rotation)) {
+    s->motion = predicted;
+    s->rejected_motion = true;
+  }
   Deskew(ScaleMotion(s->motion, s->period / dt), s);
 }
 
@@ -94,11 +113,20 @@ OdometryEstimate LidarOdometry::Mapping(SweepFeatures* s) {
       FindScanToMap(edges, planes, map_.edges(), map_.planes(), T, config_.scan_to_map_matching, p);
     };
     const RegistrationResult r = Register(find, pose, config_.scan_to_map);
-    pose = r.transform;
-    out.degeneracy = r.degeneracy;
-    out.mapped = true;
+    // (Never twice in a row, so a genuine drift larger than the gate cannot lock mapping out.)
+    if (last_mapping_accepted_ &&
+        FarApart(pose, r.transform, config_.max_mapping_correction, config_.max_mapping_correction_rotation)) {
+      out.rejected_mapping = true;
+      last_mapping_accepted_ = false;
+    } else {
+      last_mapping_accepted_ = true;
+      pose = r.transform;
+      out.degeneracy = r.degeneracy;
+      out.mapped = true;
+    }
   }
-  if (map_now) {
+  out.rejected_motion = s->rejected_motion;
+  if (map_now && !out.rejected_mapping) {
     FeatureCloud e = edges, p = planes;
     TransformCloud(pose, &e);
     TransformCloud(pose, &p);
@@ -107,7 +135,10 @@ OdometryEstimate LidarOdometry::Mapping(SweepFeatures* s) {
   if (!initialized_) sensor_to_base_ = s->sensor_to_base;
   out.sweep_motion = initialized_ ? pose_.inverse() * pose : Eigen::Isometry3d::Identity();
   if (initialized_) {
-    last_motion_ = out.sweep_motion;
+    // The motion model is the scan-to-scan motion alone: a scan-to-map correction removes drift
+    // accumulated over several sweeps and is no velocity; replayed in the next prediction and
+    // de-skew it fed back into the registration (in an open forest the estimate ran away).
+    last_motion_ = s->motion;
     last_dt_ = dt;
   }
   pose_ = pose;

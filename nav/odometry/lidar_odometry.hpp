@@ -50,6 +50,14 @@ struct LidarOdometryConfig {
   double mapping_plane_voxel = 0.3;    // m, of its planar points
   bool deskew = true;                  // motion-compensate sweeps
   bool redeskew = false;               // re-de-skew with the scan-to-scan estimate and re-register
+  // Plausibility gates (a walking robot cannot change its velocity by metres per second within
+  // one sweep): a scan-to-scan motion farther than this from the constant-velocity prediction
+  // is replaced by the prediction, and a scan-to-map correction larger than this is rejected
+  // (the pose keeps the scan-to-scan estimate and the sweep is not inserted into the map).
+  double max_motion_deviation = 0.15;             // m per sweep interval
+  double max_motion_deviation_rotation = 0.15;    // rad per sweep interval
+  double max_mapping_correction = 0.5;            // m (never two rejections in a row)
+  double max_mapping_correction_rotation = 0.3;   // rad
   Eigen::Isometry3d initial_base_in_odom = Eigen::Isometry3d::Identity();
 };
 
@@ -63,6 +71,7 @@ struct SweepFeatures {
   FeatureSet deskewed;  // sweep-end frame (filled by the odometry stage)
   Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();  // previous-end -> this-end, LiDAR
   Degeneracy odometry_degeneracy;
+  bool rejected_motion = false;  // see OdometryEstimate
 };
 
 struct OdometryEstimate {
@@ -72,6 +81,8 @@ struct OdometryEstimate {
   Pose2D pose2d;       // base x, y (m), yaw (rad) in odom, for the costmaps and planners
   Eigen::Isometry3d sweep_motion = Eigen::Isometry3d::Identity();  // LiDAR, previous-end -> end
   bool mapped = false;        // scan-to-map refined this estimate
+  bool rejected_motion = false;   // the scan-to-scan motion failed its gate (prediction used)
+  bool rejected_mapping = false;  // the scan-to-map correction failed its gate (not applied)
   Degeneracy degeneracy;      // of the stage that produced the pose (mapping if mapped)
   Degeneracy odometry_degeneracy;
   int sharp = 0, flat = 0, less_sharp = 0, less_flat = 0;  // feature counts
@@ -105,11 +116,12 @@ class LidarOdometry {
   FeatureExtractor extractor_;
   LocalMap map_;
   bool initialized_ = false;
+  bool last_mapping_accepted_ = true;
   long sweep_count_ = 0;
   double last_stamp_ = 0.0;
   double last_dt_ = 0.1;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();         // lidar_in_origin
-  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  // over last_dt_
+  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  // scan-to-scan, over last_dt_
   Eigen::Isometry3d sensor_to_base_ = Eigen::Isometry3d::Identity();
   RingIndexedCloud prev_edges_;
   RingIndexedCloud prev_planes_;

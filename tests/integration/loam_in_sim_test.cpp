@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
 
 #include "nav/navigator/pose_tracker.hpp"
 #include "nav/odometry/lidar_odometry.hpp"
@@ -23,12 +25,18 @@ struct Drift {
   double distance = 0.0;
 };
 
-// Walks `seconds` of a scripted command profile (forward with gentle turns) and runs LOAM on
-// every sweep, comparing the base pose with ground truth at each sweep's end.
-Drift WalkAndLocalize(const std::string& scenario_path, double seconds) {
+using CommandProfile = std::function<Twist2D(double t)>;
+
+// 0.4 m/s with a slow left-right weave (yaw rate +-0.25 rad/s, period 8 s)
+Twist2D RoomWeave(double t) { return Twist2D{0.4, 0.0, 0.25 * std::sin(2.0 * M_PI * t / 8.0)}; }
+
+// Walks `seconds` of a scripted command profile and runs LOAM on every sweep, comparing the
+// base pose with ground truth at each sweep's end.
+Drift WalkAndLocalize(const Result<sim::Scenario>& scenario, const std::string& name, double seconds,
+                      const CommandProfile& command = RoomWeave) {
   sim::InstallMujocoMessageHandlers();
-  auto scenario = sim::LoadScenario(scenario_path);
   EXPECT_TRUE(scenario.ok()) << (scenario.ok() ? "" : scenario.error());
+  if (!scenario.ok()) return Drift{};
   auto walker = sim::StandInWalker::Create(sim::StandInWalkerConfig{}, scenario->robot.start, 0.0);
   sim::SimulationConfig c;
   c.sensors.depth_front.enabled = c.sensors.depth_rear.enabled = false;
@@ -44,9 +52,7 @@ Drift WalkAndLocalize(const std::string& scenario_path, double seconds) {
   Pose2D last_truth = ToPose2D((*sim)->GroundTruth().base_in_world);
   while ((*sim)->time() < seconds) {
     const double t = (*sim)->time();
-    // 0.4 m/s with a slow left-right weave (yaw rate +-0.25 rad/s, period 8 s)
-    const Twist2D cmd{0.4, 0.0, 0.25 * std::sin(2.0 * M_PI * t / 8.0)};
-    sim::SensorOutput out = (*sim)->Step(cmd);
+    sim::SensorOutput out = (*sim)->Step(command(t));
     if (!out.lidar) continue;
     const odometry::OdometryEstimate est = loam->Process(*out.lidar);
     const Pose2D truth = ToPose2D((*sim)->GroundTruth().base_in_world);  // sweep end = now
@@ -59,14 +65,14 @@ Drift WalkAndLocalize(const std::string& scenario_path, double seconds) {
   d.ate_rmse = std::sqrt(sum_sq / std::max(n, 1));
   d.final_drift_pct = 100.0 * last_err / std::max(d.distance, 1e-9);
   EXPECT_TRUE((*sim)->warnings().empty());
-  std::printf("%s: %.2f m walked, ATE RMSE %.4f m, final drift %.3f %%\n", scenario_path.c_str(), d.distance, d.ate_rmse,
+  std::printf("%s: %.2f m walked, ATE RMSE %.4f m, final drift %.3f %%\n", name.c_str(), d.distance, d.ate_rmse,
               d.final_drift_pct);
   return d;
 }
 
 TEST(LoamInSim, PaperRoomDriftsUnderOnePercent) {
   // paper_hw_static: 10 m x 8 m room with two boxes; start (1, 4.3) heading +x.
-  const Drift d = WalkAndLocalize("scenarios/paper_hw_static.yaml", 12.0);
+  const Drift d = WalkAndLocalize(sim::LoadScenario("scenarios/paper_hw_static.yaml"), "paper_hw_static", 12.0);
   EXPECT_GT(d.distance, 4.0);
   EXPECT_LT(d.ate_rmse, 0.06) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
   EXPECT_LT(d.final_drift_pct, 1.0) << "final drift " << d.final_drift_pct << " %";
@@ -74,10 +80,73 @@ TEST(LoamInSim, PaperRoomDriftsUnderOnePercent) {
 
 TEST(LoamInSim, DynamicObstacleCrossingTheViewDoesNotPullTheEstimate) {
   // paper_hw_dynamic: box B sets off at t = 6 s and crosses the robot's view.
-  const Drift d = WalkAndLocalize("scenarios/paper_hw_dynamic.yaml", 12.0);
+  const Drift d = WalkAndLocalize(sim::LoadScenario("scenarios/paper_hw_dynamic.yaml"), "paper_hw_dynamic", 12.0);
   EXPECT_GT(d.distance, 4.0);
   EXPECT_LT(d.ate_rmse, 0.06) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
   EXPECT_LT(d.final_drift_pct, 1.0) << "final drift " << d.final_drift_pct << " %";
+}
+
+// An open field (no walls) of thin vertical trees, some 0.8-1.5 m beside the walked lane:
+// LOAM's features are the trees' silhouettes and the floor only.
+constexpr const char* kForest = R"(
+name: forest
+seed: 3
+duration: 90
+world:
+  obstacles:
+    - {shape: cylinder, xy: [2.0, 0.9], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [3.2, -0.9], radius: 0.15, height: 2.0}
+    - {shape: cylinder, xy: [4.1, 1.1], radius: 0.1, height: 2.0}
+    - {shape: cylinder, xy: [5.0, -1.0], radius: 0.15, height: 2.0}
+    - {shape: cylinder, xy: [6.3, 0.9], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [7.0, -1.2], radius: 0.15, height: 2.0}
+    - {shape: cylinder, xy: [2.8, 1.8], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [5.6, 1.9], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [8.0, 1.0], radius: 0.1, height: 2.0}
+    - {shape: cylinder, xy: [1.0, -1.5], radius: 0.12, height: 2.0}
+robot: {start: [0.0, 0.0, 0.0]}
+goals: [{time: 0, pose: [8.5, 0.0, 0.0]}]
+)";
+
+// 0.4 m/s along y = 0 with a zero-mean weave (heading +-0.25 rad, lateral +-0.13 m).
+Twist2D ForestLane(double t) { return Twist2D{0.4, 0.0, 0.2 * std::cos(2.0 * M_PI * t / 8.0)}; }
+
+TEST(LoamInSim, OpenForestOfThinTreesDriftsUnderThreePercent) {
+  // Before the motion model used the scan-to-scan motion only (it replayed each scan-to-map
+  // correction as velocity): ATE 0.142 m, drift 2.31 %; now ATE ~0.10 m, drift ~2.2 %.
+  const Drift d = WalkAndLocalize(sim::ParseScenario(kForest, "forest.yaml"), "forest", 20.0, ForestLane);
+  EXPECT_GT(d.distance, 6.0);
+  EXPECT_LT(d.ate_rmse, 0.15) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
+  EXPECT_LT(d.final_drift_pct, 3.0) << "final drift " << d.final_drift_pct << " %";
+}
+
+// The issue's forest (two trees only 0.3 m beside the lane y = -0.5), walked at TEB's top speed.
+constexpr const char* kCloseForest = R"(
+name: close_forest
+seed: 3
+duration: 90
+world:
+  obstacles:
+    - {shape: cylinder, xy: [2.0, 0.4], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [3.2, -0.8], radius: 0.15, height: 2.0}
+    - {shape: cylinder, xy: [4.1, 0.9], radius: 0.1, height: 2.0}
+    - {shape: cylinder, xy: [5.0, -0.2], radius: 0.15, height: 2.0}
+    - {shape: cylinder, xy: [6.3, 0.6], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [7.0, -1.0], radius: 0.15, height: 2.0}
+    - {shape: cylinder, xy: [2.8, 1.6], radius: 0.12, height: 2.0}
+    - {shape: cylinder, xy: [5.6, 1.7], radius: 0.12, height: 2.0}
+robot: {start: [0.0, -0.5, 0.0]}
+goals: [{time: 0, pose: [8.5, 0.0, 0.0]}]
+)";
+
+TEST(LoamInSim, CloseForestAtTopSpeedDoesNotRunAway) {
+  // Before the scan-to-scan motion model: one scan-to-map fix jumped ~1 m, the jump was replayed
+  // as velocity and the estimate ran away (ATE 25 m, drift 457 %); now ATE ~0.23 m, ~3.6 %.
+  const auto fast = [](double t) { return Twist2D{0.5, 0.0, 0.2 * std::cos(2.0 * M_PI * t / 8.0)}; };
+  const Drift d = WalkAndLocalize(sim::ParseScenario(kCloseForest, "close_forest.yaml"), "close_forest", 20.0, fast);
+  EXPECT_GT(d.distance, 8.0);
+  EXPECT_LT(d.ate_rmse, 0.35) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
+  EXPECT_LT(d.final_drift_pct, 5.0) << "final drift " << d.final_drift_pct << " %";
 }
 
 }  // namespace

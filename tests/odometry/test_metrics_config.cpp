@@ -42,6 +42,12 @@ TEST(LidarOdometryConfig, CreateValidates) {
   c = {};
   c.scan_to_map_matching.knn = 2;
   EXPECT_FALSE(LidarOdometry::Create(c).ok());
+  c = {};
+  c.max_motion_deviation = 0.0;
+  EXPECT_FALSE(LidarOdometry::Create(c).ok());
+  c = {};
+  c.max_mapping_correction_rotation = -1.0;
+  EXPECT_FALSE(LidarOdometry::Create(c).ok());
 }
 
 TEST(LocalizationSource, Parses) {
