@@ -3,6 +3,7 @@ bipednav_library(NAME bipednav_nav_odometry
   SOURCES
     so3.cpp
     voxel_filter.cpp
+    ground_label.cpp
     feature_extractor.cpp
     deskew.cpp
     kd_index.cpp

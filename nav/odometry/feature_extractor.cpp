@@ -20,6 +20,8 @@ Result<FeatureExtractor> FeatureExtractor::Create(const FeatureExtractorConfig& 
   if (!(c.occlusion_depth_ratio > 0.0) || !(c.parallel_cos > 0.0 && c.parallel_cos <= 1.0) ||
       !(c.time_gap_factor > 1.0))
     return MakeError("FeatureExtractorConfig: bad occlusion/parallel/time-gap parameters");
+  if (!(c.ground.max_slope >= 0.0 && c.ground.max_slope < 1.5) || !(c.ground.azimuth_bin > 0.0))
+    return MakeError("FeatureExtractorConfig: need 0 <= ground.max_slope < 1.5 rad, ground.azimuth_bin > 0");
   if (!(c.less_flat_voxel >= 0.0)) return MakeError("FeatureExtractorConfig: less_flat_voxel < 0");
   return FeatureExtractor(c);
 }
@@ -34,13 +36,17 @@ FeatureSet FeatureExtractor::Extract(const LidarSweep& sweep) const {
     if (p.ring >= rings || !(r2 >= rmin2 && r2 <= rmax2)) continue;
     by_ring[p.ring].push_back(&p);
   }
+  // Gravity up in the sensor frame, the base frame being upright.
+  const Eigen::Vector3f up = (sweep.sensor_to_base.linear().transpose() * Eigen::Vector3d::UnitZ()).cast<float>();
+  const std::vector<std::vector<char>> ground = LabelGround(by_ring, up, config_.ground);
   FeatureSet out;
-  for (const auto& ring : by_ring) ExtractRing(ring, &out);
+  for (std::size_t r = 0; r < by_ring.size(); ++r) ExtractRing(by_ring[r], ground[r], &out);
   out.less_flat = VoxelDownsample(out.less_flat, static_cast<float>(config_.less_flat_voxel));
   return out;
 }
 
-void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, FeatureSet* out) const {
+void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, const std::vector<char>& ground,
+                                   FeatureSet* out) const {
   const int n = static_cast<int>(ring.size());
   const int K = config_.half_window;
   if (n < 2 * K + 1) return;
@@ -117,7 +123,7 @@ void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, F
     // Edge candidates, strongest first.
     order.clear();
     for (int i = b; i < e; ++i)
-      if (!picked[i] && curv[i] > edge_t) order.push_back(i);
+      if (!picked[i] && !ground[static_cast<std::size_t>(i)] && curv[i] > edge_t) order.push_back(i);
     std::sort(order.begin(), order.end(), [&](int a, int c) { return less(c, a); });
     int count = 0;
     for (const int i : order) {

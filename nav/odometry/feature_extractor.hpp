@@ -8,12 +8,14 @@
 // points whose beam is nearly parallel to the local surface are rejected. Each ring is split into
 // `sectors_per_ring` equal index ranges and at most max_* features are chosen per sector, and
 // choosing a feature suppresses its K neighbours, which spreads features over the sweep.
+// Ground returns (ground_label.hpp) are never edge candidates.
 // Frame: the input sweep's sensor frame; the features keep their ring and firing time.
 #pragma once
 
 #include "nav/common/result.hpp"
 #include "nav/common/sensor_data.hpp"
 #include "nav/odometry/feature_set.hpp"
+#include "nav/odometry/ground_label.hpp"
 
 namespace bipednav::odometry {
 
@@ -31,6 +33,7 @@ struct FeatureExtractorConfig {
   double parallel_cos = 0.985;          // |cos(beam, local surface)| above this: rejected (~80 deg)
   double time_gap_factor = 2.5;         // dt > factor * median dt within a ring: missing returns
   double less_flat_voxel = 0.15;        // m, voxel leaf for the less-flat set (LOAM: 0.2)
+  GroundLabelConfig ground;             // ground returns: planar candidates only
 };
 
 class FeatureExtractor {
@@ -44,7 +47,7 @@ class FeatureExtractor {
 
  private:
   explicit FeatureExtractor(const FeatureExtractorConfig& c) : config_(c) {}
-  void ExtractRing(const std::vector<const LidarPoint*>& ring, FeatureSet* out) const;
+  void ExtractRing(const std::vector<const LidarPoint*>& ring, const std::vector<char>& ground, FeatureSet* out) const;
 
   FeatureExtractorConfig config_;
 };

@@ -112,12 +112,12 @@ goals: [{time: 0, pose: [8.5, 0.0, 0.0]}]
 Twist2D ForestLane(double t) { return Twist2D{0.4, 0.0, 0.2 * std::cos(2.0 * M_PI * t / 8.0)}; }
 
 TEST(LoamInSim, OpenForestOfThinTreesDriftsUnderThreePercent) {
-  // Before the motion model used the scan-to-scan motion only (it replayed each scan-to-map
-  // correction as velocity): ATE 0.142 m, drift 2.31 %; now ATE ~0.10 m, drift ~2.2 %.
+  // Measured: ATE 0.142 m, drift 2.31 % at first; 0.10 m, 2.2 % with the scan-to-scan motion
+  // model; 0.074 m, 1.49 % with ground returns kept out of the edges (ground_label.hpp).
   const Drift d = WalkAndLocalize(sim::ParseScenario(kForest, "forest.yaml"), "forest", 20.0, ForestLane);
   EXPECT_GT(d.distance, 6.0);
-  EXPECT_LT(d.ate_rmse, 0.15) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
-  EXPECT_LT(d.final_drift_pct, 3.0) << "final drift " << d.final_drift_pct << " %";
+  EXPECT_LT(d.ate_rmse, 0.12) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
+  EXPECT_LT(d.final_drift_pct, 2.5) << "final drift " << d.final_drift_pct << " %";
 }
 
 // The issue's forest (two trees only 0.3 m beside the lane y = -0.5), walked at TEB's top speed.
@@ -140,13 +140,14 @@ goals: [{time: 0, pose: [8.5, 0.0, 0.0]}]
 )";
 
 TEST(LoamInSim, CloseForestAtTopSpeedDoesNotRunAway) {
-  // Before the scan-to-scan motion model: one scan-to-map fix jumped ~1 m, the jump was replayed
-  // as velocity and the estimate ran away (ATE 25 m, drift 457 %); now ATE ~0.23 m, ~3.6 %.
+  // Measured: at first one scan-to-map fix jumped ~1.4 m, the jump was replayed as velocity and
+  // the estimate ran away (ATE 25 m, drift 457 %); with the scan-to-scan motion model ATE 0.23 m,
+  // drift 3.6 %; with ground returns kept out of the edges ATE 0.122 m, drift 1.79 %.
   const auto fast = [](double t) { return Twist2D{0.5, 0.0, 0.2 * std::cos(2.0 * M_PI * t / 8.0)}; };
   const Drift d = WalkAndLocalize(sim::ParseScenario(kCloseForest, "close_forest.yaml"), "close_forest", 20.0, fast);
   EXPECT_GT(d.distance, 8.0);
-  EXPECT_LT(d.ate_rmse, 0.35) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
-  EXPECT_LT(d.final_drift_pct, 5.0) << "final drift " << d.final_drift_pct << " %";
+  EXPECT_LT(d.ate_rmse, 0.2) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
+  EXPECT_LT(d.final_drift_pct, 3.0) << "final drift " << d.final_drift_pct << " %";
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "nav/odometry/feature_extractor.hpp"
@@ -108,12 +109,44 @@ TEST(Features, SharpPointsAreAtCornersOrSilhouettes) {
   EXPECT_GT(good, static_cast<int>(0.9 * fs.sharp.size())) << fs.sharp.size();
 }
 
+TEST(Features, GroundReturnsAreNeverEdges) {
+  // With 1.5 cm range noise Eq. (1) passes many floor returns as "edges"; the ground label
+  // (ground_label.hpp) keeps them planar. Truth: the ray caster's hit kind (the hall's ground is
+  // its only plane; walls are boxes).
+  const Eigen::Isometry3d pose = Pose(0.3, 0.2, 1.5, 0.3);
+  SweepOptions o;
+  o.range_noise_sigma = 0.015;
+  o.seed = 5;
+  std::vector<Hit> hits;
+  const LidarSweep sweep = CastSweep(Scene::Hall(), Static(pose), 0.0, o, &hits);
+  std::map<std::pair<int, float>, std::size_t> index;
+  for (std::size_t i = 0; i < sweep.points.size(); ++i) index[{sweep.points[i].ring, sweep.points[i].time_in_sweep}] = i;
+  const auto on_ground = [&](const FeatureCloud& c) {
+    int n = 0;
+    for (const FeaturePoint& f : c) n += hits[index.at({f.ring, f.time_in_sweep})].kind == HitKind::kPlane ? 1 : 0;
+    return n;
+  };
+  FeatureExtractorConfig off;
+  off.ground.enabled = false;
+  const FeatureSet before = FeatureExtractor::Create(off)->Extract(sweep);
+  const FeatureSet after = FeatureExtractor::Create({})->Extract(sweep);
+  std::printf("floor edges %d -> %d of %zu, floor flat %d -> %d\n", on_ground(before.less_sharp), on_ground(after.less_sharp), after.less_sharp.size(), on_ground(before.flat), on_ground(after.flat));
+  EXPECT_GT(on_ground(before.less_sharp), 100) << "the noise no longer makes floor edges: test is moot";
+  // (A few remain where the ring above meets an obstacle at the same azimuth: measured 193 -> 11.)
+  EXPECT_LT(10 * on_ground(after.less_sharp), on_ground(before.less_sharp));
+  EXPECT_GT(10 * on_ground(after.flat), 9 * on_ground(before.flat));  // the planar constraint stays
+  EXPECT_GT(after.sharp.size(), 50u);    // corners and silhouettes stay
+}
+
 TEST(Features, CreateRejectsBadConfig) {
   FeatureExtractorConfig c;
   c.flat_threshold = 2.0 * c.edge_threshold;
   EXPECT_FALSE(FeatureExtractor::Create(c).ok());
   c = {};
   c.half_window = 0;
+  EXPECT_FALSE(FeatureExtractor::Create(c).ok());
+  c = {};
+  c.ground.azimuth_bin = 0.0;
   EXPECT_FALSE(FeatureExtractor::Create(c).ok());
   EXPECT_TRUE(FeatureExtractor::Create({}).ok());
 }

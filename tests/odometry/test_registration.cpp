@@ -52,7 +52,10 @@ TEST(Registration, OpenFieldIsFlaggedDegenerate) {
     const OdometryEstimate e = odo->Process(CastSweep(field, Static(Pose(0.02 * k, 0, 1.5, 0)), 0.1 * k, o));
     if (k == 0) continue;  // the origin sweep has nothing to register to
     EXPECT_TRUE(e.degeneracy.degenerate) << k << " " << e.degeneracy.eigenvalues.transpose();
-    EXPECT_NE(e.degeneracy.reason.find("planar"), std::string::npos) << e.degeneracy.reason;
+    // (Ground returns are no edge candidates, so scan-to-scan may also find too few features.)
+    EXPECT_TRUE(e.degeneracy.reason.find("planar") != std::string::npos ||
+                e.degeneracy.reason.find("few features") != std::string::npos)
+        << e.degeneracy.reason;
     if (e.mapped) {
       ++mapped;
       EXPECT_GE(e.degeneracy.weak_directions, 3) << e.degeneracy.eigenvalues.transpose();
