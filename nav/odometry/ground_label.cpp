@@ -1,8 +1,25 @@
 #include "nav/odometry/ground_label.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bipednav::odometry {
+namespace {
+
+// atan2 by a degree-11 odd minimax polynomial of atan on [0, 1] (|error| < 1e-5 rad).
+float FastAtan2(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float mx = std::max(ax, ay);
+  if (mx == 0.0f) return 0.0f;
+  const float z = std::min(ax, ay) / mx;
+  const float z2 = z * z;
+  float a = z * (0.99997726f + z2 * (-0.33262347f + z2 * (0.19354346f + z2 * (-0.11643287f + z2 * (0.05265332f + z2 * -0.01172120f)))));
+  if (ay > ax) a = 1.57079637f - a;
+  if (x < 0.0f) a = 3.14159274f - a;
+  return y < 0.0f ? -a : a;
+}
+
+}  // namespace
 
 std::vector<std::vector<char>> LabelGround(const std::vector<std::vector<const LidarPoint*>>& by_ring,
                                            const Eigen::Vector3f& up, const GroundLabelConfig& config) {
@@ -10,10 +27,17 @@ std::vector<std::vector<char>> LabelGround(const std::vector<std::vector<const L
   for (std::size_t r = 0; r < by_ring.size(); ++r) ground[r].assign(by_ring[r].size(), 0);
   if (!config.enabled || by_ring.size() < 2 || !(config.azimuth_bin > 0.0)) return ground;
   const int bins = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI / config.azimuth_bin)));
-  const auto bin_of = [&](const Eigen::Vector3f& p) {
-    const double a = std::atan2(static_cast<double>(p.y()), static_cast<double>(p.x())) + M_PI;  // [0, 2 pi]
-    return std::min(bins - 1, static_cast<int>(a / (2.0 * M_PI) * bins));
-  };
+  const float scale = static_cast<float>(bins / (2.0 * M_PI));
+  // Azimuth bin of every return, computed once (FastAtan2: error < 1e-4 rad << one bin).
+  std::vector<std::vector<int>> bin(by_ring.size());
+  for (std::size_t r = 0; r < by_ring.size(); ++r) {
+    bin[r].resize(by_ring[r].size());
+    for (std::size_t k = 0; k < by_ring[r].size(); ++k) {
+      const Eigen::Vector3f& p = by_ring[r][k]->position;
+      const float a = FastAtan2(p.y(), p.x()) + static_cast<float>(M_PI);  // [0, 2 pi]
+      bin[r][k] = std::min(bins - 1, std::max(0, static_cast<int>(a * scale)));
+    }
+  }
   const float sin_slope = static_cast<float>(std::sin(config.max_slope));
   std::vector<int> upper(static_cast<std::size_t>(bins));
   for (std::size_t r = 0; r + 1 < by_ring.size(); ++r) {
@@ -23,14 +47,14 @@ std::vector<std::vector<char>> LabelGround(const std::vector<std::vector<const L
     bool any_below = false;
     for (std::size_t k = 0; k < hi.size(); ++k) {
       if (hi[k]->position.dot(up) >= 0.0f) continue;
-      upper[static_cast<std::size_t>(bin_of(hi[k]->position))] = static_cast<int>(k);
+      upper[static_cast<std::size_t>(bin[r + 1][k])] = static_cast<int>(k);
       any_below = true;
     }
     if (!any_below) break;  // rings above: none reaches below the sensor
     for (std::size_t k = 0; k < lo.size(); ++k) {
       const Eigen::Vector3f& p = lo[k]->position;
       if (p.dot(up) >= 0.0f) continue;
-      const int j = upper[static_cast<std::size_t>(bin_of(p))];
+      const int j = upper[static_cast<std::size_t>(bin[r][k])];
       if (j < 0) continue;
       const Eigen::Vector3f d = hi[static_cast<std::size_t>(j)]->position - p;
       const float n = d.norm();
