@@ -1,6 +1,8 @@
 // Registration of synthetic sweeps: a known rigid motion, degeneracy, moving obstacles.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "tests/odometry/test_util.hpp"
 
 namespace bipednav::odometry {
@@ -67,6 +69,48 @@ TEST(Registration, OpenFieldIsFlaggedDegenerate) {
   cfg.deskew = false;
   const PairResult room = RunPair(Scene::FurnishedRoom(), Pose(0, 0, 1.5, 0), Pose(0.05, 0, 1.5, 0.02), cfg);
   EXPECT_FALSE(room.second.degeneracy.degenerate) << room.second.degeneracy.reason;
+}
+
+TEST(Registration, ImplausibleJumpIsRejectedOnceWithoutLockingMappingOut) {
+  // At rest for four sweeps, then the sensor "teleports" 0.9 m (as a bad fix would look): the
+  // first scan-to-map correction that large is rejected, the next one accepted (no lock-out).
+  const Scene scene = Scene::Hall();
+  LidarOdometryConfig cfg;
+  cfg.mapping_interval = 1;
+  cfg.deskew = false;
+  auto odo = LidarOdometry::Create(cfg);
+  ASSERT_TRUE(odo.ok());
+  for (int k = 0; k < 4; ++k) {
+    const OdometryEstimate e = odo->Process(CastSweep(scene, Static(Pose(0, 0, 1.5, 0)), 0.1 * k, {}));
+    EXPECT_FALSE(e.rejected_motion || e.rejected_mapping) << k;
+  }
+  const OdometryEstimate jump = odo->Process(CastSweep(scene, Static(Pose(0.9, 0, 1.5, 0)), 0.4, {}));
+  std::printf("jump: x %.3f rejected motion %d mapping %d\n", jump.lidar_in_origin.translation().x(), jump.rejected_motion,
+              jump.rejected_mapping);
+  EXPECT_TRUE(jump.rejected_mapping);
+  EXPECT_LT(jump.lidar_in_origin.translation().norm(), 0.5);
+  const OdometryEstimate again = odo->Process(CastSweep(scene, Static(Pose(0.9, 0, 1.5, 0)), 0.5, {}));
+  std::printf("again: x %.3f rejected motion %d mapping %d\n", again.lidar_in_origin.translation().x(), again.rejected_motion,
+              again.rejected_mapping);
+  EXPECT_FALSE(again.rejected_mapping);
+  EXPECT_NEAR(again.lidar_in_origin.translation().x(), 0.9, 0.05);
+}
+
+TEST(Registration, ScanToScanJumpFallsBackToThePrediction) {
+  // 0.3 m/s, then a sweep 0.3 m ahead of the constant-velocity prediction: the scan-to-scan
+  // motion is replaced by the prediction (flagged), and scan-to-map still finds the pose.
+  const Scene scene = Scene::Hall();
+  LidarOdometryConfig cfg;
+  cfg.deskew = false;
+  auto odo = LidarOdometry::Create(cfg);
+  ASSERT_TRUE(odo.ok());
+  for (int k = 0; k < 4; ++k) {
+    const OdometryEstimate e = odo->Process(CastSweep(scene, Static(Pose(0.03 * k, 0, 1.5, 0)), 0.1 * k, {}));
+    EXPECT_FALSE(e.rejected_motion) << k;
+  }
+  const OdometryEstimate e = odo->Process(CastSweep(scene, Static(Pose(0.42, 0, 1.5, 0)), 0.4, {}));
+  EXPECT_TRUE(e.rejected_motion);
+  EXPECT_NEAR(e.sweep_motion.translation().x(), e.mapped ? 0.33 : 0.03, 0.03);
 }
 
 TEST(Registration, EmptySweepReportsFewFeatures) {
