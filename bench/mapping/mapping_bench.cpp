@@ -90,6 +90,20 @@ void BM_FilterOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterOnly)->Arg(212)->Arg(848)->Unit(benchmark::kMillisecond);
 
+// Baseline for the median step's cost: the same filter without it (the paper's pipeline).
+void BM_FilterOnlyNoMedian(benchmark::State& state) {
+  const auto& frames = CachedFrames(static_cast<int>(state.range(0)));
+  perception::CloudFilterConfig config;
+  config.median.window = 1;
+  auto filter = perception::CloudFilter::Create(config).value();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Frame& f = frames[k++ % frames.size()];
+    benchmark::DoNotOptimize(filter.Filter({&f.clouds[0]}, f.base).points.data());
+  }
+}
+BENCHMARK(BM_FilterOnlyNoMedian)->Arg(212)->Arg(848)->Unit(benchmark::kMillisecond);
+
 std::vector<perception::PointList> FilteredFrames(int width) {
   auto filter = perception::CloudFilter::Create({}).value();
   std::vector<perception::PointList> out;

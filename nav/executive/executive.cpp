@@ -217,6 +217,21 @@ void Executive::StartRecoveryOrStop(double now, const Pose2D& pose, const std::s
   SetPhase(RecoveryPhase::kStopping, now, why);
 }
 
+bool Executive::FinalApproach(const Pose2D& pose, Twist2D& command) {
+  const double distance = Distance(pose, goal_.pose);
+  if (!(config_.approach_distance > 0.0) || distance > config_.approach_distance || distance <= 1e-6) return false;
+  // The straight line robot -> goal, as "behind" a pose just beyond the goal facing away.
+  const double bearing = std::atan2(goal_.pose.y - pose.y, goal_.pose.x - pose.x);
+  const double beyond = 0.05;
+  const Pose2D past_goal{goal_.pose.x + beyond * std::cos(bearing), goal_.pose.y + beyond * std::sin(bearing), bearing};
+  if (!oracle_->IsFreeBehind(past_goal, distance + beyond)) return false;
+  const double error = AngleDiff(bearing, pose.yaw);
+  const double wz = std::clamp(config_.rotate_gain * error, -config_.max_rotate_vel, config_.max_rotate_vel);
+  const double vx = std::abs(error) < config_.approach_max_bearing ? std::min(config_.approach_speed, distance) : 0.0;
+  command = Twist2D{vx, 0.0, wz};
+  return true;
+}
+
 bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twist2D& command,
                                ExecutiveOutput& out, std::string& failure) {
   out.controller_ran = true;
@@ -228,6 +243,7 @@ bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twis
     command = Twist2D{0.0, 0.0, wz};
     return true;
   }
+  if (FinalApproach(pose, command)) return true;
   ++counters_.controller_calls;
   const LocalPlan plan = local_->Compute(pose, velocity, path_, goal_.pose);
   const bool valid = (plan.status == LocalPlanStatus::kOk ||

@@ -91,6 +91,9 @@ class Executive {
   void RunFollowing(double now, const Pose2D& pose, const Twist2D& velocity, ExecutiveOutput& out);
   void RunRecovery(double now, const Pose2D& pose, const Twist2D& velocity, ExecutiveOutput& out);
   // Calls the local planner (or rotates in place); true when it produced a valid command.
+  /// The executive's own straight approach near the goal (approach_distance); false when it
+  /// does not apply (too far, or the straight line is not free).
+  bool FinalApproach(const Pose2D& pose, Twist2D& command);
   bool ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twist2D& command,
                       ExecutiveOutput& out, std::string& failure);
   void SetPhase(RecoveryPhase phase, double now, const std::string& reason);

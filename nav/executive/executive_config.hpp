@@ -29,6 +29,15 @@ struct ExecutiveConfig {
   double rotate_gain = 1.0;       // 1/s
   double max_rotate_vel = 0.5;    // rad/s (teb max_vel_theta default)
   double min_rotate_vel = 0.1;    // rad/s, so the last few degrees do not stall
+  // Closer to the goal than this (m) but outside the xy tolerance, and with the straight line to
+  // the goal free for the footprint (FreeSpaceOracle), the executive drives there itself: turn
+  // towards the goal (wz = rotate_gain · bearing error, as above) and walk at approach_speed
+  // once the bearing error is under approach_max_bearing. An elastic band whose end is pinned
+  // at a goal in a tight spot (a corner 0.5 m from two walls) is pushed back by the obstacle
+  // terms and stalls there. 0 disables.
+  double approach_distance = 0.4;      // m
+  double approach_speed = 0.15;        // m/s
+  double approach_max_bearing = 0.3;   // rad
 
   // --- Recovery (the paper's robot: stop, back away slowly through known-free space, replan) ---
   bool recovery_enabled = true;

@@ -9,6 +9,13 @@ using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
+// Stamp of the first frame (the frames of one call share their pose and time).
+double FirstStamp(const std::vector<const DepthCloud*>& depth) {
+  for (const DepthCloud* d : depth) {
+    if (d != nullptr) return d->stamp;
+  }
+  return 0.0;
+}
 }  // namespace
 
 MapBuilderConfig WithGroundHeight(MapBuilderConfig c, double ground_z) {
@@ -62,17 +69,35 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
       ++frames_;
     }
     if (config_.tracking_source == TrackingSource::kDepth) {
-      for (const DepthCloud* d : depth) {
-        if (d == nullptr) continue;
-        tracker_.Update(seg.obstacles, d->stamp);
-        break;
-      }
+      tracker_.Update(seg.obstacles, FirstStamp(depth), Eigen::Vector2d(cloud.origin.x(), cloud.origin.y()));
     }
     Observation obs;
     obs.origin = cloud.origin;
     obs.obstacles = std::move(seg.obstacles);
     obs.free_points = std::move(seg.ground);
-    AddObservation(obs);
+    const std::vector<perception::TrackedObstacle> movers =
+        config_.global_map_mover_margin >= 0.0 ? tracker_.Moving() : std::vector<perception::TrackedObstacle>{};
+    if (movers.empty()) {
+      AddObservation(obs);
+    } else {
+      const double stamp = FirstStamp(depth);
+      Observation static_part;
+      static_part.origin = obs.origin;
+      static_part.free_points = obs.free_points;
+      static_part.obstacles.reserve(obs.obstacles.size());
+      for (const Eigen::Vector3f& p : obs.obstacles) {
+        bool on_mover = false;
+        for (const perception::TrackedObstacle& m : movers) {
+          const Eigen::Vector2d at = m.position + m.velocity * (stamp - m.stamp);
+          const double r = m.radius + config_.global_map_mover_margin;
+          on_mover |= (Eigen::Vector2d(p.x(), p.y()) - at).squaredNorm() <= r * r;
+        }
+        if (!on_mover) static_part.obstacles.push_back(p);
+      }
+      report.points_on_movers = obs.obstacles.size() - static_part.obstacles.size();
+      global_.AddObservation(static_part);
+      local_.AddObservation(obs);
+    }
   }
   const bool track_lidar = config_.tracking_source == TrackingSource::kLidar;
   if ((config_.use_lidar || track_lidar) && lidar != nullptr) {
@@ -80,7 +105,9 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
     perception::LidarObstacles lo = lidar_.Extract(*lidar, base_in_odom);
     report.lidar_ms = MsSince(t0);
     report.lidar_obstacle_points = lo.obstacles.size();
-    if (track_lidar) tracker_.Update(lo.obstacles, lidar->stamp + 0.5 * lidar->period);
+    if (track_lidar) {
+      tracker_.Update(lo.obstacles, lidar->stamp + 0.5 * lidar->period, Eigen::Vector2d(lo.origin.x(), lo.origin.y()));
+    }
     if (!config_.use_lidar) return report;
     Observation obs;
     obs.origin = lo.origin;

@@ -46,6 +46,10 @@ struct MapBuilderConfig {
   // Not in the paper. kLidar: LiDAR obstacles are extracted for the tracker even when
   // use_lidar is off (they then do not reach the maps); without LiDAR sweeps nothing is tracked.
   TrackingSource tracking_source = TrackingSource::kLidar;
+  // The global map leaves out depth obstacle points within (track radius + this margin, m) of a
+  // tracked moving obstacle: D* Lite plans on the static world, TEB alone handles the movers
+  // (else the global path flips sides around a walking pedestrian at every replan). < 0: off.
+  double global_map_mover_margin = 0.15;
   perception::MovingObstacleTrackerConfig tracking;
   GlobalMapConfig global_map;
   LocalMapConfig local_map;
@@ -65,6 +69,7 @@ struct SensorFrameReport {
   std::size_t below_ground_points = 0; // depth points dropped as below the ground plane
   bool ground_plane_found = false;     // false: the segmenter's fallback rule was used
   std::size_t lidar_obstacle_points = 0;  // extracted for the maps (use_lidar) and/or the tracker
+  std::size_t points_on_movers = 0;       // depth obstacle points kept out of the global map
   double filter_ms = 0.0;              // CloudFilter
   double segmentation_ms = 0.0;        // RANSAC
   double lidar_ms = 0.0;               // LiDAR extraction

@@ -5,6 +5,28 @@
 
 namespace bipednav::perception {
 
+namespace {
+
+// Median of 9 by the classic 19 compare-exchange network (Paeth / Devillard's opt_med9):
+// branch-free min/max, about 5x faster than nth_element on 9 floats.
+inline void Sort2(float& a, float& b) {
+  const float lo = std::min(a, b);
+  b = std::max(a, b);
+  a = lo;
+}
+float Median9(float* p) {
+  Sort2(p[1], p[2]); Sort2(p[4], p[5]); Sort2(p[7], p[8]);
+  Sort2(p[0], p[1]); Sort2(p[3], p[4]); Sort2(p[6], p[7]);
+  Sort2(p[1], p[2]); Sort2(p[4], p[5]); Sort2(p[7], p[8]);
+  Sort2(p[0], p[3]); Sort2(p[5], p[8]); Sort2(p[4], p[7]);
+  Sort2(p[3], p[6]); Sort2(p[1], p[4]); Sort2(p[2], p[5]);
+  Sort2(p[4], p[7]); Sort2(p[4], p[2]); Sort2(p[6], p[4]);
+  Sort2(p[4], p[2]);
+  return p[4];
+}
+
+}  // namespace
+
 Result<DepthMedianFilter> DepthMedianFilter::Create(const DepthMedianConfig& c) {
   if (c.window < 1 || c.window > 9 || c.window % 2 == 0) {
     return MakeError("DepthMedianConfig: window must be odd and in [1, 9] (got " + std::to_string(c.window) + ")");
@@ -49,10 +71,16 @@ const std::vector<Eigen::Vector3f>& DepthMedianFilter::Apply(const DepthCloud& c
         if (q > 0.0f) votes[count++] = q;
       }
     }
-    const std::size_t mid = (count - 1) / 2;  // count >= 1: the point itself votes
-    std::nth_element(votes.begin(), votes.begin() + static_cast<std::ptrdiff_t>(mid),
-                     votes.begin() + static_cast<std::ptrdiff_t>(count));
-    filtered_[k] = p * (votes[mid] / r);
+    float median;
+    if (count == 9) {
+      median = Median9(votes.data());
+    } else {
+      const std::size_t mid = (count - 1) / 2;  // count >= 1: the point itself votes
+      std::nth_element(votes.begin(), votes.begin() + static_cast<std::ptrdiff_t>(mid),
+                       votes.begin() + static_cast<std::ptrdiff_t>(count));
+      median = votes[mid];
+    }
+    filtered_[k] = p * (median / r);
   }
   return filtered_;
 }

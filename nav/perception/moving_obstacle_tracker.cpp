@@ -28,7 +28,13 @@ Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacle
     return MakeError("MovingObstacleTrackerConfig: min_history must be in (0, history]");
   }
   if (c.min_hits < 2) return MakeError("MovingObstacleTrackerConfig: min_hits must be >= 2");
-  if (!(c.min_speed >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_speed must be >= 0");
+  if (!(c.min_speed >= 0.0) || !(c.min_speed < c.max_speed)) {
+    return MakeError("MovingObstacleTrackerConfig: need 0 <= min_speed < max_speed");
+  }
+  if (c.min_cluster_points < 1) return MakeError("MovingObstacleTrackerConfig: min_cluster_points must be >= 1");
+  if (!std::isfinite(c.max_range)) return MakeError("MovingObstacleTrackerConfig: max_range must be finite");
+  if (!positive(c.max_fit_residual)) return MakeError("MovingObstacleTrackerConfig: max_fit_residual must be > 0");
+  if (!(c.min_thickness >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_thickness must be >= 0");
   if (!(c.min_travel >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_travel must be >= 0");
   return MovingObstacleTracker(c);
 }
@@ -36,6 +42,7 @@ Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacle
 std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints(const PointList& points) const {
   struct Bin {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d sum_sq = Eigen::Matrix2d::Zero();
     int count = 0;
     int label = -1;
     std::int32_t i = 0, j = 0;
@@ -48,7 +55,9 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
     const auto i = static_cast<std::int32_t>(std::floor(p.x() * inv));
     const auto j = static_cast<std::int32_t>(std::floor(p.y() * inv));
     Bin& b = bins[Key(i, j)];
-    b.sum += Eigen::Vector2d(p.x(), p.y());
+    const Eigen::Vector2d q(p.x(), p.y());
+    b.sum += q;
+    b.sum_sq += q * q.transpose();
     ++b.count;
     b.i = i;
     b.j = j;
@@ -81,11 +90,19 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
     }
     Cluster c;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d sum_sq = Eigen::Matrix2d::Zero();
     for (const Bin* b : members) {
       sum += b->sum;
+      sum_sq += b->sum_sq;
       c.points += b->count;
     }
     c.position = sum / static_cast<double>(c.points);
+    const Eigen::Matrix2d cov = sum_sq / static_cast<double>(c.points) - c.position * c.position.transpose();
+    // Smaller eigenvalue of the symmetric 2x2 covariance, in closed form.
+    const double half_trace = 0.5 * (cov(0, 0) + cov(1, 1));
+    const double det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
+    const double minor = half_trace - std::sqrt(std::max(0.0, half_trace * half_trace - det));
+    c.thickness = std::sqrt(std::max(0.0, minor));
     for (const Bin* b : members) {
       const Eigen::Vector2d centre((b->i + 0.5) * config_.cell_size, (b->j + 0.5) * config_.cell_size);
       c.radius = std::max(c.radius, (centre - c.position).norm());
@@ -122,9 +139,21 @@ void MovingObstacleTracker::Fit(Track* t) const {
   }
   t->state.velocity = (n * stp - st * sp) / det;
   t->state.position = (sp - t->state.velocity * st) / n;  // the line's value at t0 (dt = 0)
+  double sum_sq = 0.0;
+  for (const auto& [stamp, p] : s) sum_sq += (p - (t->state.position + t->state.velocity * (stamp - t0))).squaredNorm();
+  t->fit_rms = std::sqrt(sum_sq / n);
 }
 
 void MovingObstacleTracker::Update(const PointList& obstacle_points, double stamp) {
+  UpdateImpl(obstacle_points, stamp, nullptr);
+}
+
+void MovingObstacleTracker::Update(const PointList& obstacle_points, double stamp, const Eigen::Vector2d& sensor_origin) {
+  UpdateImpl(obstacle_points, stamp, &sensor_origin);
+}
+
+void MovingObstacleTracker::UpdateImpl(const PointList& obstacle_points, double stamp,
+                                       const Eigen::Vector2d* sensor_origin) {
   if (!std::isfinite(stamp) || stamp <= last_stamp_) return;
   last_stamp_ = stamp;
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
@@ -132,7 +161,12 @@ void MovingObstacleTracker::Update(const PointList& obstacle_points, double stam
                 tracks_.end());
   std::vector<Cluster> clusters = ClusterPoints(obstacle_points);
   clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
-                                [&](const Cluster& c) { return c.radius > config_.max_cluster_radius; }),
+                                [&](const Cluster& c) {
+                                  if (c.radius > config_.max_cluster_radius || c.points < config_.min_cluster_points) return true;
+                                  if (c.thickness < config_.min_thickness) return true;
+                                  return sensor_origin != nullptr && config_.max_range > 0.0 &&
+                                         (c.position - *sensor_origin).norm() > config_.max_range;
+                                }),
                  clusters.end());
   // Greedy association, nearest (track, cluster) pairs first; ties by track then cluster index.
   struct Pair {
@@ -182,7 +216,9 @@ void MovingObstacleTracker::Update(const PointList& obstacle_points, double stam
 bool MovingObstacleTracker::IsMoving(const Track& t) const {
   if (t.state.hits < config_.min_hits || t.samples.size() < 2) return false;
   if (t.samples.back().first - t.samples.front().first + 1e-9 < config_.min_history) return false;
-  if (t.state.velocity.norm() < config_.min_speed) return false;
+  const double speed = t.state.velocity.norm();
+  if (speed < config_.min_speed || speed > config_.max_speed) return false;
+  if (t.fit_rms > config_.max_fit_residual) return false;
   return (t.state.position - t.first_position).norm() >= config_.min_travel;
 }
 

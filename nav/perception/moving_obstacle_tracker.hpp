@@ -8,7 +8,14 @@
 //   1. clustering: points are binned into cell_size squares on the x-y plane; 8-connected
 //      occupied cells form a cluster; its position is the mean of its points and its radius the
 //      largest distance from that mean to a member cell's centre plus half a cell. Clusters
-//      wider than max_cluster_radius are structure (walls, large furniture) and are not tracked;
+//      wider than max_cluster_radius are structure (walls, large furniture) and are not tracked,
+//      nor are straight, thin clusters (the standard deviation across their principal axis under
+//      min_thickness: a piece of wall between the shadows of nearer objects slides along the
+//      wall as the robot moves; the visible arc of a person or a pole is curved, a box shows a
+//      corner), nor clusters of fewer than min_cluster_points points (stray returns) or, when a sensor
+//      origin is given, clusters farther than max_range from it (a wall cut by the sensor's
+//      range limit, or seen between the shadows of nearer objects, leaves fragments that slide
+//      as the robot moves);
 //   2. association: each track's position, predicted to `stamp` with its velocity, takes the
 //      nearest unclaimed cluster within `gate` + max_speed · dt (greedy, nearest pairs first);
 //      unclaimed clusters start new tracks; tracks unseen for longer than max_coast seconds are
@@ -17,8 +24,10 @@
 //      last `history` seconds (x and y separately); the position is that line's value at the
 //      newest stamp.
 // A track is reported as moving once it has at least min_hits observations spanning at least
-// min_history seconds, its speed is at least min_speed and its net displacement since it
-// started is at least min_travel: a static object whose visible part shifts as the robot
+// min_history seconds, its speed is at least min_speed (and at most max_speed), the RMS
+// distance of its positions from the fitted line is at most max_fit_residual (it moves like
+// one rigid object; a fragment that grows and shrinks does not) and its net displacement since
+// it started is at least min_travel: a static object whose visible part shifts as the robot
 // moves (the centroid of a cylinder's visible arc, a box edge entering the view) drifts a few
 // centimetres, not tens. Deterministic: no randomness, ties broken by track id.
 // Units: metres, seconds; frame: odometry (x-y plane).
@@ -37,7 +46,11 @@ struct MovingObstacleTrackerConfig {
   double cell_size = 0.1;           // m, clustering raster
   double max_cluster_radius = 0.6;  // m; wider clusters are structure, never tracked
   double gate = 0.3;                // m around the predicted position
-  double max_speed = 2.5;           // m/s; also widens the gate by max_speed · dt
+  double max_speed = 2.0;           // m/s; also widens the gate by max_speed · dt
+  int min_cluster_points = 8;       // fewer points: not tracked
+  double min_thickness = 0.025;     // m, std-dev across the principal axis; thinner: a wall piece
+  double max_range = 6.0;           // m from the sensor origin (Update with an origin); <= 0: any
+  double max_fit_residual = 0.06;   // m, RMS of the positions about the fitted line
   double max_coast = 0.5;           // s unseen before a track is dropped
   double history = 1.0;             // s of positions in the velocity fit
   double min_history = 0.4;         // s spanned before a track may be reported
@@ -59,12 +72,15 @@ struct TrackedObstacle {
 class MovingObstacleTracker {
  public:
   /// Validates: every length and duration > 0, min_history <= history, min_hits >= 2,
-  /// min_speed >= 0, min_travel >= 0.
+  /// min_cluster_points >= 1, 0 <= min_speed < max_speed, min_travel >= 0, max_fit_residual > 0,
+  /// min_thickness >= 0.
   static Result<MovingObstacleTracker> Create(const MovingObstacleTrackerConfig& config);
 
   /// Consumes one frame's obstacle points (odometry frame) taken at `stamp` (s, increasing;
-  /// a frame not newer than the previous one is ignored).
+  /// a frame not newer than the previous one is ignored), optionally with the sensor's origin
+  /// (odometry frame x-y) for the max_range rule.
   void Update(const PointList& obstacle_points, double stamp);
+  void Update(const PointList& obstacle_points, double stamp, const Eigen::Vector2d& sensor_origin);
 
   /// The tracks that pass the moving rules above, by id.
   std::vector<TrackedObstacle> Moving() const;
@@ -77,6 +93,7 @@ class MovingObstacleTracker {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
     double radius = 0.0;
     int points = 0;
+    double thickness = 0.0;  // m, std-dev of the points across the principal axis (x-y)
   };
   /// Step 1 alone (every cluster, wide ones included), ordered by their lowest cell.
   std::vector<Cluster> ClusterPoints(const PointList& points) const;
@@ -86,10 +103,12 @@ class MovingObstacleTracker {
     TrackedObstacle state;
     Eigen::Vector2d first_position = Eigen::Vector2d::Zero();
     std::deque<std::pair<double, Eigen::Vector2d>> samples;  // (stamp, cluster position)
+    double fit_rms = 0.0;  // m, RMS of the samples about the fitted line
   };
   explicit MovingObstacleTracker(const MovingObstacleTrackerConfig& config) : config_(config) {}
   bool IsMoving(const Track& t) const;
   void Fit(Track* t) const;
+  void UpdateImpl(const PointList& obstacle_points, double stamp, const Eigen::Vector2d* sensor_origin);
 
   MovingObstacleTrackerConfig config_;
   std::vector<Track> tracks_;

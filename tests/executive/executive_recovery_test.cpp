@@ -2,6 +2,8 @@
 // back off into unknown/occupied space; controller and planner patience give the right outcome.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "tests/executive/fake_planners.hpp"
@@ -70,7 +72,8 @@ TEST(ExecutiveRecovery, StopsBacksOffReplansAndGoesOn) {
   EXPECT_TRUE(replanned_in_replanning_phase);  // forced plan right after the back-off
   EXPECT_EQ(h.executive.counters().recoveries, 1);
   EXPECT_GT(h.oracle->calls, 0);
-  EXPECT_DOUBLE_EQ(h.oracle->last_distance, 0.3);  // recovery_backoff_check_distance
+  // The back-off asked for recovery_backoff_check_distance (the straight final approach asks too).
+  EXPECT_NE(std::find(h.oracle->asked.begin(), h.oracle->asked.end(), 0.3), h.oracle->asked.end());
 }
 
 TEST(ExecutiveRecovery, ShortBlockageEndsDuringBackOff) {

@@ -101,6 +101,38 @@ TEST(ExecutiveFollow, FinalApproachDelegatedToLocalPlannerWhenConfigured) {
   EXPECT_GE(h.local->calls, calls + 9);  // still asked at 10 Hz at the goal
 }
 
+// A local planner that stalls within 0.35 m of the goal (valid zero commands forever): the
+// executive's straight approach takes over where the line to the goal is free, and reaches
+// the goal; where the oracle says the line is blocked it leaves the local planner in charge.
+TEST(ExecutiveFollow, StraightApproachTakesOverFromAStalledLocalPlanner) {
+  const Pose2D goal{3.0, 1.0, 0.3};
+  for (const bool free : {true, false}) {
+    Harness h;
+    h.local->stall = [&](const Pose2D& p) { return Distance(p, goal) < 0.35; };
+    h.oracle->free_behind = [&](const Pose2D& p) {
+      // Asked for the line robot -> goal as "behind" a pose just past the goal facing away.
+      EXPECT_NEAR(Distance(p, goal), 0.05, 1e-9);
+      return free;
+    };
+    ASSERT_TRUE(h.executive.SetGoal(goal, 0.2, 0.2));
+    const ExecutiveOutput last = h.RunUntil(40.0);
+    if (free) {
+      ASSERT_EQ(last.state, ExecutiveState::kSucceeded) << h.executive.last_reason();
+      EXPECT_LE(Distance(h.robot.pose, goal), 0.2 + 1e-9);
+    } else {
+      EXPECT_NE(last.state, ExecutiveState::kSucceeded) << "drove through a blocked line";
+      EXPECT_GT(Distance(h.robot.pose, goal), 0.2);
+    }
+  }
+  ExecutiveConfig off;
+  off.approach_distance = 0.0;
+  Harness h(off);
+  h.local->stall = [&](const Pose2D& p) { return Distance(p, goal) < 0.35; };
+  ASSERT_TRUE(h.executive.SetGoal(goal, 0.2, 0.2));
+  EXPECT_NE(h.RunUntil(40.0).state, ExecutiveState::kSucceeded);
+  EXPECT_EQ(h.oracle->calls, 0);
+}
+
 TEST(ExecutivePreemption, NewGoalIsPlannedAtOnce) {
   Harness h;
   h.executive.SetGoal(Pose2D{5.0, 0.0, 0.0});

@@ -72,6 +72,10 @@ class FakeLocalPlanner : public LocalPlanner {
       plan.status = LocalPlanStatus::kNoFeasibleTrajectory;
       return plan;
     }
+    if (stall && stall(pose)) {  // a valid but useless command (an elastic band stuck in a corner)
+      plan.status = LocalPlanStatus::kOk;
+      return plan;
+    }
     plan.status = LocalPlanStatus::kOk;
     Pose2D target = path.empty() ? goal : path.back();
     // The first path pose at least 0.4 m away that lies ahead of the robot.
@@ -96,6 +100,7 @@ class FakeLocalPlanner : public LocalPlanner {
   int last_path_size = 0;
   Pose2D last_goal;
   std::function<bool(const Pose2D&)> infeasible;
+  std::function<bool(const Pose2D&)> stall;
 };
 
 class FakeOracle : public FreeSpaceOracle {
@@ -103,10 +108,12 @@ class FakeOracle : public FreeSpaceOracle {
   bool IsFreeBehind(const Pose2D& pose, double distance) override {
     ++calls;
     last_distance = distance;
+    asked.push_back(distance);
     return free_behind ? free_behind(pose) : true;
   }
   int calls = 0;
   double last_distance = 0.0;
+  std::vector<double> asked;  // every distance asked, in order
   std::function<bool(const Pose2D&)> free_behind;
 };
 

@@ -152,5 +152,57 @@ TEST(MapBuilder, LidarSourceIsOptional) {
   EXPECT_FALSE(MapBuilder::Create(c).ok());
 }
 
+// A cylinder walking at 0.5 m/s seen by the LiDAR becomes a tracked mover; the depth points on
+// it then reach the local map (TEB avoids where it is) but not the global map (D* Lite plans on
+// the static world), while a static cylinder in the same frame is in both.
+TEST(MapBuilder, TrackedMoversStayOutOfTheGlobalMap) {
+  MapBuilderConfig c;
+  auto mb = MapBuilder::Create(c).value();
+  const Eigen::Isometry3d base = synthetic::BaseInOdom(0.0, 0.0, 0.0);
+  LidarSweep sweep;
+  sweep.sensor_to_base.translation() = Eigen::Vector3d(0.0, 0.0, 0.475);
+  const Eigen::Vector2d start(1.6, -0.6), velocity(0.0, 0.5);
+  double t = 0.0;
+  for (int k = 0; k < 12; ++k, t += 0.1) {
+    const Eigen::Vector2d centre = start + velocity * t;
+    sweep.stamp = t - 0.05;  // mid-sweep at t
+    sweep.points.clear();
+    for (double a = 2.3; a <= 4.0; a += 0.05) {       // the side facing the robot
+      for (double z = -1.0; z <= 0.3; z += 0.1) {     // sensor frame: 0.45 ... 1.75 m above the floor
+        LidarPoint p;
+        p.position = Eigen::Vector3f(static_cast<float>(centre.x() + 0.25 * std::cos(a)),
+                                     static_cast<float>(centre.y() + 0.25 * std::sin(a)), static_cast<float>(z));
+        sweep.points.push_back(p);
+      }
+    }
+    mb.AddSensorFrames(std::vector<DepthCloud>{}, &sweep, base);
+  }
+  const auto movers = mb.moving_obstacles();
+  ASSERT_EQ(movers.size(), 1u);
+  EXPECT_NEAR(movers[0].velocity.y(), 0.5, 0.05);
+  // The depth frame at t: the mover (now at y = -0.6 + 0.5 t) and a static cylinder.
+  const Eigen::Vector2d now = start + velocity * (t - 0.1);
+  synthetic::Scene scene;
+  scene.cylinders = {{now.x(), now.y(), 0.25, 1.7}, {1.6, 0.8, 0.15, 1.2}};
+  DepthCloud front = synthetic::RenderDepth(scene, synthetic::CameraModel{}, synthetic::FrontCameraToBase(), base);
+  front.stamp = t - 0.1;
+  const SensorFrameReport r = mb.AddSensorFrames({front}, nullptr, base);
+  EXPECT_GT(r.points_on_movers, 20u);
+  mb.UpdateGlobalMap(Pose2D{});
+  mb.UpdateLocalMap(Pose2D{});
+  auto lethal_near = [](const CostGrid& g, const Eigen::Vector2d& p) {
+    int n = 0;
+    for (std::size_t k = 0; k < g.cells.size(); ++k) {
+      const Cell cell = g.geometry.CellOf(k);
+      const Eigen::Vector2d q(g.geometry.CellCenterX(cell.i), g.geometry.CellCenterY(cell.j));
+      n += g.cells[k] == cost::kLethal && (q - p).norm() < 0.35;
+    }
+    return n;
+  };
+  EXPECT_EQ(lethal_near(mb.global_map().grid(), now), 0) << "the mover is in the global map";
+  EXPECT_GT(lethal_near(mb.local_map().grid(), now), 0) << "the mover is missing from the local map";
+  EXPECT_GT(lethal_near(mb.global_map().grid(), {1.6, 0.8}), 0) << "the static cylinder is missing";
+}
+
 }  // namespace
 }  // namespace bipednav::mapping

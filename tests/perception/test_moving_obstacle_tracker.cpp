@@ -131,6 +131,8 @@ TEST(MovingObstacleTracker, TwoMoversPassingEachOtherKeepTheirIdentities) {
 TEST(MovingObstacleTracker, TracksCoastThenDropAndStaleFramesAreIgnored) {
   MovingObstacleTrackerConfig c;
   c.max_coast = 0.5;
+  c.min_cluster_points = 1;
+  c.min_thickness = 0.0;
   auto t = Tracker(c);
   const PointList blob = {{1.0f, 1.0f, 0.5f}};
   t.Update(blob, 1.0);
@@ -145,6 +147,47 @@ TEST(MovingObstacleTracker, TracksCoastThenDropAndStaleFramesAreIgnored) {
   t.Update(blob, 1.7);  // seen again: a new track
   ASSERT_EQ(t.Tracks().size(), 1u);
   EXPECT_NE(t.Tracks()[0].id, first_id);
+}
+
+TEST(MovingObstacleTracker, FarSmallAndJitteringClustersAreNotReported) {
+  std::mt19937 rng(13);
+  // The walking cylinder of the velocity test, 7 m from the sensor: beyond max_range (6 m).
+  auto far = Tracker();
+  auto near = Tracker();
+  // A curved cluster drifting at 0.5 m/s whose centroid jumps +-0.12 m across its path every
+  // frame: not one rigid object.
+  auto zigzag = Tracker();
+  // A straight 0.3 m piece of wall sliding along itself at 0.5 m/s (seen between the shadows of
+  // nearer objects): too thin to be tracked at all.
+  auto wall_piece = Tracker();
+  // Stray returns: 3 points moving at 0.5 m/s, under min_cluster_points.
+  auto stray = Tracker();
+  for (int k = 0; k <= 20; ++k) {
+    const double s = 0.1 * k;
+    PointList cyl;
+    AddVisibleArc(&cyl, {7.0, 0.5 * s}, 0.25, {0.0, 0.0}, 0.01, rng);
+    far.Update(cyl, s, Eigen::Vector2d(0.0, 0.0));
+    near.Update(cyl, s);  // no origin: no range rule
+    PointList frag;
+    const double side = (k % 2) ? 0.12 : -0.12;
+    AddVisibleArc(&frag, {2.0 + 0.5 * s, side}, 0.15, {2.0 + 0.5 * s, -3.0}, 0.005, rng);
+    zigzag.Update(frag, s);
+    PointList piece;
+    for (double d = -0.15; d <= 0.15; d += 0.01) piece.emplace_back(static_cast<float>(3.0 + 0.5 * s + d), 2.0f, 0.5f);
+    wall_piece.Update(piece, s);
+    const PointList few(3, Eigen::Vector3f(static_cast<float>(1.0 + 0.5 * s), 0.0f, 0.5f));
+    stray.Update(few, s);
+  }
+  EXPECT_TRUE(far.Tracks().empty());
+  ASSERT_EQ(near.Moving().size(), 1u);
+  EXPECT_NEAR(near.Moving()[0].velocity.y(), 0.5, 0.05);
+  ASSERT_EQ(zigzag.Tracks().size(), 1u) << "the fragment is tracked as one object";
+  EXPECT_TRUE(zigzag.Moving().empty()) << "but not reported: it does not move rigidly";
+  EXPECT_TRUE(stray.Tracks().empty());
+  EXPECT_TRUE(wall_piece.Tracks().empty());
+  const auto clusters = wall_piece.ClusterPoints({{0.0f, 0.0f, 0.5f}, {0.05f, 0.0f, 0.5f}, {0.1f, 0.0f, 0.5f}});
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_NEAR(clusters[0].thickness, 0.0, 1e-6);
 }
 
 }  // namespace

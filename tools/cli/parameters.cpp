@@ -87,6 +87,7 @@ const std::vector<Parameter>& Registry() {
       Number("nav.acc_lim_x", "m/s^2, TEB acceleration limit", F(nav.local_planner.acc_lim_x), 0.01, 5.0),
       Number("nav.acc_lim_theta", "rad/s^2, TEB angular acceleration limit", F(nav.local_planner.acc_lim_theta), 0.01, 10.0),
       Number("nav.dynamic_feasibility_horizon", "s of band time tracked moving obstacles must leave clear", F(nav.local_planner.dynamic_feasibility_horizon), 0.0, 30.0),
+      Number("nav.global_map_mover_margin", "m around tracked movers kept out of the global map (negative: off)", F(nav.mapping.global_map_mover_margin), -1.0, 2.0),
       Number("nav.weight_dynamic_obstacle", "TEB weight of the moving-obstacle separation", F(nav.local_planner.weight_dynamic_obstacle), 0.0, 10000.0),
       Number("nav.min_obstacle_dist", "m, TEB minimum separation from obstacles (rho_min)", F(nav.local_planner.min_obstacle_dist), 0.0, 2.0),
       Number("nav.inflation_dist", "m, TEB soft obstacle buffer", F(nav.local_planner.inflation_dist), 0.0, 3.0),

@@ -2,7 +2,9 @@
 //  - Against the obstacle list: the clearance (distance from the robot centre to the obstacle
 //    surface, moving obstacles at their predicted position at that band time) sampled along
 //    every segment; the band is collision-free when it never gets closer than
-//    min(footprint_radius, clearance at the start) — so a robot already too close may back off.
+//    min(footprint_radius, clearance at the start, static clearance at the end) — so a robot
+//    already too close may back off, and a goal in a tight spot (a corner 0.5 m from two walls,
+//    whose marks the map may have thickened by a cell) stays reachable as close as it allows.
 //    Moving obstacles count only up to dynamic_horizon seconds of band time: a constant-velocity
 //    prediction of a pedestrian is a guess (it turns, stops, reverses), and a band that must
 //    dodge every guess is declared infeasible, which stops the robot, often in the pedestrian's
@@ -34,8 +36,8 @@ double PointClearance(const Eigen::Vector2d& p, double t, const ObstacleList& ob
 double BandClearance(const Band& band, const ObstacleList& obstacles, double step,
                      double dynamic_horizon = std::numeric_limits<double>::infinity());
 
-/// Whether the band keeps min(footprint_radius, start clearance) everywhere (moving obstacles
-/// up to dynamic_horizon seconds of band time).
+/// Whether the band keeps min(footprint_radius, start clearance, end clearance) everywhere
+/// (moving obstacles up to dynamic_horizon seconds of band time).
 bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double footprint_radius,
                        double dynamic_horizon = std::numeric_limits<double>::infinity());
 
