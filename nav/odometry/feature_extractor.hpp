@@ -8,7 +8,7 @@
 // points whose beam is nearly parallel to the local surface are rejected. Each ring is split into
 // `sectors_per_ring` equal index ranges and at most max_* features are chosen per sector, and
 // choosing a feature suppresses its K neighbours, which spreads features over the sweep.
-// Ground returns (ground_label.hpp) are never edge candidates.
+// With `ground.enabled`, ground returns (ground_label.hpp) are never edge candidates.
 // Frame: the input sweep's sensor frame; the features keep their ring and firing time.
 #pragma once
 

@@ -13,6 +13,18 @@ bool FarApart(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tra
   return d.translation().norm() > translation || LogSO3(d.linear()).norm() > rotation;
 }
 
+// `m` with its translation and rotation vector shortened to at most the given norms.
+Eigen::Isometry3d ClampMotion(const Eigen::Isometry3d& m, double translation, double rotation) {
+  Eigen::Vector3d t = m.translation();
+  Eigen::Vector3d phi = LogSO3(m.linear());
+  if (t.norm() > translation) t *= translation / t.norm();
+  if (phi.norm() > rotation) phi *= rotation / phi.norm();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = ExpSO3(phi);
+  out.translation() = t;
+  return out;
+}
+
 }  // namespace
 
 Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
@@ -32,7 +44,8 @@ Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
   }
   if (c.mapping_interval < 1) return MakeError("LidarOdometryConfig: mapping_interval must be >= 1");
   if (!(c.max_motion_deviation > 0.0) || !(c.max_motion_deviation_rotation > 0.0) ||
-      !(c.max_mapping_correction > 0.0) || !(c.max_mapping_correction_rotation > 0.0))
+      !(c.max_mapping_correction > 0.0) || !(c.max_mapping_correction_rotation > 0.0) ||
+      !(c.motion_model_max_correction >= 0.0) || !(c.motion_model_max_correction_rotation >= 0.0))
     return MakeError("LidarOdometryConfig: plausibility gates must be > 0");
   if (!(c.mapping_edge_voxel >= 0.0) || !(c.mapping_plane_voxel >= 0.0))
     return MakeError("LidarOdometryConfig: mapping voxels must be >= 0");
@@ -135,10 +148,14 @@ OdometryEstimate LidarOdometry::Mapping(SweepFeatures* s) {
   if (!initialized_) sensor_to_base_ = s->sensor_to_base;
   out.sweep_motion = initialized_ ? pose_.inverse() * pose : Eigen::Isometry3d::Identity();
   if (initialized_) {
-    // The motion model is the scan-to-scan motion alone: a scan-to-map correction removes drift
-    // accumulated over several sweeps and is no velocity; replayed in the next prediction and
-    // de-skew it fed back into the registration (in an open forest the estimate ran away).
-    last_motion_ = s->motion;
+    // A scan-to-map correction mostly removes drift accumulated over several sweeps; only a
+    // bounded share of it enters the motion model (replayed whole, a bad fix fed back).
+    const Eigen::Isometry3d correction = s->motion.inverse() * out.sweep_motion;
+    last_motion_ = FarApart(Eigen::Isometry3d::Identity(), correction, config_.motion_model_max_correction,
+                            config_.motion_model_max_correction_rotation)
+                       ? s->motion * ClampMotion(correction, config_.motion_model_max_correction,
+                                                 config_.motion_model_max_correction_rotation)
+                       : out.sweep_motion;
     last_dt_ = dt;
   }
   pose_ = pose;

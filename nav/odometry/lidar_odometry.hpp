@@ -54,12 +54,35 @@ struct LidarOdometryConfig {
   // one sweep): a scan-to-scan motion farther than this from the constant-velocity prediction
   // is replaced by the prediction, and a scan-to-map correction larger than this is rejected
   // (the pose keeps the scan-to-scan estimate and the sweep is not inserted into the map).
-  double max_motion_deviation = 0.15;             // m per sweep interval
-  double max_motion_deviation_rotation = 0.15;    // rad per sweep interval
-  double max_mapping_correction = 0.5;            // m (never two rejections in a row)
-  double max_mapping_correction_rotation = 0.3;   // rad
+  // Off by default (closed-loop baselines were made without them); ForestOdometry() enables them.
+  double max_motion_deviation = 1e9;             // m per sweep interval (forest: 0.15)
+  double max_motion_deviation_rotation = 1e9;    // rad per sweep interval (forest: 0.15)
+  double max_mapping_correction = 1e9;           // m, never two rejections in a row (forest: 0.5)
+  double max_mapping_correction_rotation = 1e9;  // rad (forest: 0.3)
+  // Motion model (constant velocity, prediction and de-skew of the next sweep): the scan-to-scan
+  // motion times the sweep's scan-to-map correction clamped to this size. 0 = scan-to-scan only;
+  // unbounded = the whole sweep motion (before: a 1.4 m scan-to-map jump in a forest was replayed
+  // as velocity, fed back, and the estimate ran away).
+  double motion_model_max_correction = 1e9;           // m (forest: 0)
+  double motion_model_max_correction_rotation = 1e9;  // rad (forest: 0)
   Eigen::Isometry3d initial_base_in_odom = Eigen::Isometry3d::Identity();
 };
+
+/// The configuration measured in open forests (tests/integration/loam_in_sim_test.cpp): the
+/// plausibility gates on, the motion model from the scan-to-scan motion only, and ground returns
+/// kept out of the edge candidates. Not the default yet: with it, closed-loop runs change
+/// (paper_sim_dynamic, long_room, paper_hw_static missed their baselines in one run each).
+inline LidarOdometryConfig ForestOdometry() {
+  LidarOdometryConfig c;
+  c.max_motion_deviation = 0.15;
+  c.max_motion_deviation_rotation = 0.15;
+  c.max_mapping_correction = 0.5;
+  c.max_mapping_correction_rotation = 0.3;
+  c.motion_model_max_correction = 0.0;
+  c.motion_model_max_correction_rotation = 0.0;
+  c.features.ground.enabled = true;
+  return c;
+}
 
 /// Features of one sweep with the sweep's timing, between the pipeline stages.
 struct SweepFeatures {

@@ -30,10 +30,11 @@ using CommandProfile = std::function<Twist2D(double t)>;
 // 0.4 m/s with a slow left-right weave (yaw rate +-0.25 rad/s, period 8 s)
 Twist2D RoomWeave(double t) { return Twist2D{0.4, 0.0, 0.25 * std::sin(2.0 * M_PI * t / 8.0)}; }
 
-// Walks `seconds` of a scripted command profile and runs LOAM on every sweep, comparing the
-// base pose with ground truth at each sweep's end.
+// Walks `seconds` of a scripted command profile and runs LOAM (config `oc`) on every sweep,
+// comparing the base pose with ground truth at each sweep's end.
 Drift WalkAndLocalize(const Result<sim::Scenario>& scenario, const std::string& name, double seconds,
-                      const CommandProfile& command = RoomWeave) {
+                      const CommandProfile& command = RoomWeave,
+                      odometry::LidarOdometryConfig oc = odometry::LidarOdometryConfig{}) {
   sim::InstallMujocoMessageHandlers();
   EXPECT_TRUE(scenario.ok()) << (scenario.ok() ? "" : scenario.error());
   if (!scenario.ok()) return Drift{};
@@ -42,7 +43,6 @@ Drift WalkAndLocalize(const Result<sim::Scenario>& scenario, const std::string& 
   c.sensors.depth_front.enabled = c.sensors.depth_rear.enabled = false;
   auto sim = sim::Simulation::Create(*scenario, c, std::make_unique<sim::StandInWalker>(*walker));
   EXPECT_TRUE(sim.ok()) << (sim.ok() ? "" : sim.error());
-  odometry::LidarOdometryConfig oc;
   oc.initial_base_in_odom = (*sim)->GroundTruth().base_in_world;
   auto loam = odometry::LidarOdometry::Create(oc);
   EXPECT_TRUE(loam.ok());
@@ -87,7 +87,8 @@ TEST(LoamInSim, DynamicObstacleCrossingTheViewDoesNotPullTheEstimate) {
 }
 
 // An open field (no walls) of thin vertical trees, some 0.8-1.5 m beside the walked lane:
-// LOAM's features are the trees' silhouettes and the floor only.
+// LOAM's features are the trees' silhouettes and the floor only. The forest tests run
+// odometry::ForestOdometry() (not yet the default: it changes the closed-loop baselines).
 constexpr const char* kForest = R"(
 name: forest
 seed: 3
@@ -114,7 +115,8 @@ Twist2D ForestLane(double t) { return Twist2D{0.4, 0.0, 0.2 * std::cos(2.0 * M_P
 TEST(LoamInSim, OpenForestOfThinTreesDriftsUnderThreePercent) {
   // Measured: ATE 0.142 m, drift 2.31 % at first; 0.10 m, 2.2 % with the scan-to-scan motion
   // model; 0.074 m, 1.49 % with ground returns kept out of the edges (ground_label.hpp).
-  const Drift d = WalkAndLocalize(sim::ParseScenario(kForest, "forest.yaml"), "forest", 20.0, ForestLane);
+  const Drift d = WalkAndLocalize(sim::ParseScenario(kForest, "forest.yaml"), "forest", 20.0, ForestLane,
+                                  odometry::ForestOdometry());
   EXPECT_GT(d.distance, 6.0);
   EXPECT_LT(d.ate_rmse, 0.12) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
   EXPECT_LT(d.final_drift_pct, 2.5) << "final drift " << d.final_drift_pct << " %";
@@ -144,7 +146,8 @@ TEST(LoamInSim, CloseForestAtTopSpeedDoesNotRunAway) {
   // the estimate ran away (ATE 25 m, drift 457 %); with the scan-to-scan motion model ATE 0.23 m,
   // drift 3.6 %; with ground returns kept out of the edges ATE 0.122 m, drift 1.79 %.
   const auto fast = [](double t) { return Twist2D{0.5, 0.0, 0.2 * std::cos(2.0 * M_PI * t / 8.0)}; };
-  const Drift d = WalkAndLocalize(sim::ParseScenario(kCloseForest, "close_forest.yaml"), "close_forest", 20.0, fast);
+  const Drift d = WalkAndLocalize(sim::ParseScenario(kCloseForest, "close_forest.yaml"), "close_forest", 20.0, fast,
+                                  odometry::ForestOdometry());
   EXPECT_GT(d.distance, 8.0);
   EXPECT_LT(d.ate_rmse, 0.2) << "ATE RMSE " << d.ate_rmse << " m over " << d.distance << " m";
   EXPECT_LT(d.final_drift_pct, 3.0) << "final drift " << d.final_drift_pct << " %";

@@ -129,7 +129,9 @@ TEST(Features, GroundReturnsAreNeverEdges) {
   FeatureExtractorConfig off;
   off.ground.enabled = false;
   const FeatureSet before = FeatureExtractor::Create(off)->Extract(sweep);
-  const FeatureSet after = FeatureExtractor::Create({})->Extract(sweep);
+  FeatureExtractorConfig on;
+  on.ground.enabled = true;
+  const FeatureSet after = FeatureExtractor::Create(on)->Extract(sweep);
   std::printf("floor edges %d -> %d of %zu, floor flat %d -> %d\n", on_ground(before.less_sharp), on_ground(after.less_sharp), after.less_sharp.size(), on_ground(before.flat), on_ground(after.flat));
   EXPECT_GT(on_ground(before.less_sharp), 100) << "the noise no longer makes floor edges: test is moot";
   // (A few remain where the ring above meets an obstacle at the same azimuth: measured 193 -> 11.)

@@ -75,7 +75,7 @@ TEST(Registration, ImplausibleJumpIsRejectedOnceWithoutLockingMappingOut) {
   // At rest for four sweeps, then the sensor "teleports" 0.9 m (as a bad fix would look): the
   // first scan-to-map correction that large is rejected, the next one accepted (no lock-out).
   const Scene scene = Scene::Hall();
-  LidarOdometryConfig cfg;
+  LidarOdometryConfig cfg = ForestOdometry();  // the gates are off by default
   cfg.mapping_interval = 1;
   cfg.deskew = false;
   auto odo = LidarOdometry::Create(cfg);
@@ -100,7 +100,7 @@ TEST(Registration, ScanToScanJumpFallsBackToThePrediction) {
   // 0.3 m/s, then a sweep 0.3 m ahead of the constant-velocity prediction: the scan-to-scan
   // motion is replaced by the prediction (flagged), and scan-to-map still finds the pose.
   const Scene scene = Scene::Hall();
-  LidarOdometryConfig cfg;
+  LidarOdometryConfig cfg = ForestOdometry();  // the gates are off by default
   cfg.deskew = false;
   auto odo = LidarOdometry::Create(cfg);
   ASSERT_TRUE(odo.ok());
