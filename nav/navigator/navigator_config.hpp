@@ -10,7 +10,10 @@
 //     median (depth_median_filter.hpp); together they raise the global map's IoU against the
 //     ground truth from 0.77 to 0.95 in paper sim 1 (tests/integration/mapping_in_sim_test.cpp);
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
-//   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check.
+//   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check;
+//   - LOAM runs odometry::ForestOdometry(): plausibility gates, a motion model from the
+//     scan-to-scan motion only and ground-labelled rings (the measures that keep it accurate in
+//     open fields, tests/integration/loam_in_sim_test.cpp; rooms are unchanged within noise).
 #pragma once
 
 #include "nav/executive/executive_config.hpp"
@@ -40,7 +43,7 @@ struct NavigatorConfig {
   double loam_jump_gate_xy = 0.3;
   double loam_jump_gate_yaw = 0.25;
   mapping::MapBuilderConfig mapping = DefaultMapping();
-  odometry::LidarOdometryConfig odometry;
+  odometry::LidarOdometryConfig odometry = odometry::ForestOdometry();  // gates + scan-to-scan motion model + ground labels
   planning::DStarLiteConfig global_planner;
   planning::PathSmootherConfig path_smoother;
   planning::TebConfig local_planner = DefaultTeb();

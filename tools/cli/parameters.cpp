@@ -116,6 +116,8 @@ const std::vector<Parameter>& Registry() {
       Number("nav.controller_frequency", "Hz, TEB (paper 10)", F(nav.executive.controller_frequency), 0.1, 100.0),
       Number("nav.planner_patience", "s without a valid plan before giving up", F(nav.executive.planner_patience), 0.1, 1000.0),
       Number("nav.controller_patience", "s without a valid command before giving up", F(nav.executive.controller_patience), 0.1, 1000.0),
+      Number("nav.approach_distance", "m; nearer the goal the executive drives the free straight line itself (0: off)", F(nav.executive.approach_distance), 0.0, 5.0),
+      Number("nav.approach_speed", "m/s of that straight final approach", F(nav.executive.approach_speed), 0.01, 1.0),
       Flag("nav.recovery_enabled", "stop, back off and replan when blocked", F(nav.executive.recovery_enabled)),
       Number("nav.recovery_backoff_speed", "m/s, backing-off speed", F(nav.executive.recovery_backoff_speed), 0.01, 1.0),
       Number("nav.recovery_backoff_max_distance", "m, backing-off distance at most", F(nav.executive.recovery_backoff_max_distance), 0.0, 5.0),
