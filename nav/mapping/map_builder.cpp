@@ -16,6 +16,26 @@ double FirstStamp(const std::vector<const DepthCloud*>& depth) {
   }
   return 0.0;
 }
+
+// The observation without the obstacle points within (radius + margin) of a mover, each
+// predicted to `stamp` with its velocity.
+Observation WithoutMovers(const Observation& obs, const std::vector<perception::TrackedObstacle>& movers,
+                          double stamp, double margin) {
+  Observation out;
+  out.origin = obs.origin;
+  out.free_points = obs.free_points;
+  out.obstacles.reserve(obs.obstacles.size());
+  for (const Eigen::Vector3f& p : obs.obstacles) {
+    bool on_mover = false;
+    for (const perception::TrackedObstacle& m : movers) {
+      const Eigen::Vector2d at = m.position + m.velocity * (stamp - m.stamp);
+      const double r = m.radius + margin;
+      on_mover |= (Eigen::Vector2d(p.x(), p.y()) - at).squaredNorm() <= r * r;
+    }
+    if (!on_mover) out.obstacles.push_back(p);
+  }
+  return out;
+}
 }  // namespace
 
 MapBuilderConfig WithGroundHeight(MapBuilderConfig c, double ground_z) {
@@ -80,20 +100,7 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
     if (movers.empty()) {
       AddObservation(obs);
     } else {
-      const double stamp = FirstStamp(depth);
-      Observation static_part;
-      static_part.origin = obs.origin;
-      static_part.free_points = obs.free_points;
-      static_part.obstacles.reserve(obs.obstacles.size());
-      for (const Eigen::Vector3f& p : obs.obstacles) {
-        bool on_mover = false;
-        for (const perception::TrackedObstacle& m : movers) {
-          const Eigen::Vector2d at = m.position + m.velocity * (stamp - m.stamp);
-          const double r = m.radius + config_.global_map_mover_margin;
-          on_mover |= (Eigen::Vector2d(p.x(), p.y()) - at).squaredNorm() <= r * r;
-        }
-        if (!on_mover) static_part.obstacles.push_back(p);
-      }
+      Observation static_part = WithoutMovers(obs, movers, FirstStamp(depth), config_.global_map_mover_margin);
       report.points_on_movers = obs.obstacles.size() - static_part.obstacles.size();
       global_.AddObservation(static_part);
       local_.AddObservation(obs);
