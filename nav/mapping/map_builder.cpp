@@ -88,8 +88,9 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
       reduction_sum_ += cloud.stats.Reduction();
       ++frames_;
     }
+    const double stamp = FirstStamp(depth);
     if (config_.tracking_source == TrackingSource::kDepth) {
-      tracker_.Update(seg.obstacles, FirstStamp(depth), Eigen::Vector2d(cloud.origin.x(), cloud.origin.y()));
+      tracker_.Update(seg.obstacles, stamp, Eigen::Vector2d(cloud.origin.x(), cloud.origin.y()));
     }
     Observation obs;
     obs.origin = cloud.origin;
@@ -100,7 +101,7 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
     if (movers.empty()) {
       AddObservation(obs);
     } else {
-      Observation static_part = WithoutMovers(obs, movers, FirstStamp(depth), config_.global_map_mover_margin);
+      Observation static_part = WithoutMovers(obs, movers, stamp, config_.global_map_mover_margin);
       report.points_on_movers = obs.obstacles.size() - static_part.obstacles.size();
       global_.AddObservation(static_part);
       local_.AddObservation(obs);

@@ -54,7 +54,7 @@ struct LidarOdometryConfig {
   // one sweep): a scan-to-scan motion farther than this from the constant-velocity prediction
   // is replaced by the prediction, and a scan-to-map correction larger than this is rejected
   // (the pose keeps the scan-to-scan estimate and the sweep is not inserted into the map).
-  // Off by default (closed-loop baselines were made without them); ForestOdometry() enables them.
+  // Off in this struct's defaults; ForestOdometry() enables them (the navigator runs it).
   double max_motion_deviation = 1e9;             // m per sweep interval (forest: 0.15)
   double max_motion_deviation_rotation = 1e9;    // rad per sweep interval (forest: 0.15)
   double max_mapping_correction = 1e9;           // m, never two rejections in a row (forest: 0.5)
@@ -70,8 +70,9 @@ struct LidarOdometryConfig {
 
 /// The configuration measured in open forests (tests/integration/loam_in_sim_test.cpp): the
 /// plausibility gates on, the motion model from the scan-to-scan motion only, and ground returns
-/// kept out of the edge candidates. Not the default yet: with it, closed-loop runs change
-/// (paper_sim_dynamic, long_room, paper_hw_static missed their baselines in one run each).
+/// kept out of the edge candidates. The navigator runs it (nav/navigator/navigator_config.hpp,
+/// the closed-loop baselines were made with it); the struct's own defaults keep the original
+/// LOAM behaviour for the odometry unit tests.
 inline LidarOdometryConfig ForestOdometry() {
   LidarOdometryConfig c;
   c.max_motion_deviation = 0.15;

@@ -88,7 +88,7 @@ TEST(LoamInSim, DynamicObstacleCrossingTheViewDoesNotPullTheEstimate) {
 
 // An open field (no walls) of thin vertical trees, some 0.8-1.5 m beside the walked lane:
 // LOAM's features are the trees' silhouettes and the floor only. The forest tests run
-// odometry::ForestOdometry() (not yet the default: it changes the closed-loop baselines).
+// odometry::ForestOdometry(), the configuration the navigator runs.
 constexpr const char* kForest = R"(
 name: forest
 seed: 3

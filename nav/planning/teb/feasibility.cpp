@@ -36,7 +36,7 @@ bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double f
                        double dynamic_horizon) {
   if (obstacles.empty()) return true;
   const double start = PointClearance(band.Position(0), 0.0, obstacles);
-  const double end = PointClearance(band.Position(band.NumPoses() - 1), 0.0, obstacles, 0.0);
+  const double end = PointClearance(band.Position(band.NumPoses() - 1), 0.0, obstacles);
   const double need = std::min({footprint_radius, start, end});
   return BandClearance(band, obstacles, 0.05, dynamic_horizon) >= need - 1e-9;
 }

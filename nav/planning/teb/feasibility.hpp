@@ -2,9 +2,10 @@
 //  - Against the obstacle list: the clearance (distance from the robot centre to the obstacle
 //    surface, moving obstacles at their predicted position at that band time) sampled along
 //    every segment; the band is collision-free when it never gets closer than
-//    min(footprint_radius, clearance at the start, static clearance at the end) — so a robot
-//    already too close may back off, and a goal in a tight spot (a corner 0.5 m from two walls,
-//    whose marks the map may have thickened by a cell) stays reachable as close as it allows.
+//    min(footprint_radius, clearance at the start, clearance at the end), both with moving
+//    obstacles where they are now — so a robot already too close may back off, and a goal in a
+//    tight spot (a corner 0.5 m from two walls, whose marks the map may have thickened by a
+//    cell) stays reachable as close as it allows.
 //    Moving obstacles count only up to dynamic_horizon seconds of band time: a constant-velocity
 //    prediction of a pedestrian is a guess (it turns, stops, reverses), and a band that must
 //    dodge every guess is declared infeasible, which stops the robot, often in the pedestrian's
