@@ -49,4 +49,7 @@ Command AddCheckCommand(CLI::App& parent, const CommandIo& io);
 /// `bipednav info [--data-dir]` (info_command.cpp).
 Command AddInfoCommand(CLI::App& parent, const CommandIo& io);
 
+/// `bipednav generate KIND --count N --seed S --out DIR [--difficulty D]` (generate_command.cpp).
+Command AddGenerateCommand(CLI::App& parent, const CommandIo& io);
+
 }  // namespace bipednav::cli
