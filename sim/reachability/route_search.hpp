@@ -34,7 +34,8 @@ struct Route {
 
 /// The shortest route found from `from` to `to` (error text says which end is enclosed or too
 /// tight). Returns the 8-connected A* route after string pulling: close to the true shortest
-/// route (within a few centimetres per turn), never shorter than it.
+/// route (within about 2 %: the grid margin and string pulling cost a few centimetres per turn),
+/// never shorter than it.
 Result<Route> FindRoute(const ClearanceField& field, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                         const RouteSearchConfig& config = {});
 
