@@ -29,14 +29,7 @@ void ReadName(const Field& field, Diagnostics& diag, Scenario& s) {
 }
 
 void ReadSeed(const Field& field, Diagnostics& diag, Scenario& s) {
-  static const std::regex kDigits("[0-9]{1,19}");
-  if (!field.node.IsScalar() || field.node.Tag() == "!" ||
-      !std::regex_match(field.node.Scalar(), kDigits)) {
-    diag.Add(field.line, field.path,
-             "expected a non-negative integer, got " + yaml::Describe(field.node));
-    return;
-  }
-  s.seed = std::stoull(field.node.Scalar());
+  if (const auto seed = yaml::ReadUnsigned(field, diag)) s.seed = *seed;
 }
 
 void ReadRobot(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& lines) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
 #include <sstream>
 
 namespace bipednav::sim::yaml {
@@ -166,6 +167,15 @@ std::optional<std::vector<double>> ReadNumbers(const Field& field, std::size_t c
   }
   if (!ok) return std::nullopt;
   return out;
+}
+
+std::optional<std::uint64_t> ReadUnsigned(const Field& field, Diagnostics& diag) {
+  static const std::regex kDigits("[0-9]{1,19}");
+  if (!field.node.IsScalar() || field.node.Tag() == "!" || !std::regex_match(field.node.Scalar(), kDigits)) {
+    diag.Add(field.line, field.path, "expected a non-negative integer, got " + Describe(field.node));
+    return std::nullopt;
+  }
+  return std::stoull(field.node.Scalar());
 }
 
 std::optional<std::string> ReadString(const Field& field, Diagnostics& diag) {

@@ -1,11 +1,13 @@
-// Strict YAML reading helpers for the scenario loader: every problem is collected as one message
+// Strict YAML reading helpers for the scenario loader and the sweep manifest reader
+// (tools/sweep/manifest.hpp): every problem is collected as one message
 // `FILE:LINE: KEY.PATH: what is wrong` (LINE is 1-based and omitted when yaml-cpp has no mark).
-// Internal to sim/scenario; other parts of bipednav read scenarios through scenario_loader.hpp.
+// Other parts of bipednav read scenarios through scenario_loader.hpp.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,6 +96,10 @@ std::optional<double> ReadPositive(const Field& field, Diagnostics& diag);
 
 /// A finite number >= 0.
 std::optional<double> ReadNonNegative(const Field& field, Diagnostics& diag);
+
+/// A non-negative integer of at most 19 digits written plainly (no quotes, sign, point or
+/// exponent), e.g. a seed.
+std::optional<std::uint64_t> ReadUnsigned(const Field& field, Diagnostics& diag);
 
 /// A scalar read as text (numbers allowed, e.g. a name "42").
 std::optional<std::string> ReadString(const Field& field, Diagnostics& diag);

@@ -10,7 +10,7 @@ namespace bipednav::cli {
 
 const std::vector<CommandRegistrar>& BuiltinCommands() {
   static const std::vector<CommandRegistrar> kCommands = {&AddRunCommand, &AddCheckCommand, &AddConfigCommand,
-                                                             &AddInfoCommand, &AddGenerateCommand};
+                                                             &AddInfoCommand, &AddGenerateCommand, &AddSweepCommand};
   return kCommands;
 }
 

@@ -52,4 +52,7 @@ Command AddInfoCommand(CLI::App& parent, const CommandIo& io);
 /// `bipednav generate KIND --count N --seed S --out DIR [--difficulty D]` (generate_command.cpp).
 Command AddGenerateCommand(CLI::App& parent, const CommandIo& io);
 
+/// `bipednav sweep MANIFEST.yaml --out DIR [--jobs N] [--shard I/N] [--slurm ...]` (sweep_command.cpp).
+Command AddSweepCommand(CLI::App& parent, const CommandIo& io);
+
 }  // namespace bipednav::cli

@@ -171,6 +171,14 @@ const std::vector<Parameter>& Registry() {
 
 #undef F
 
+/// Sets one parameter; "" or what is wrong.
+std::string SetParameter(const std::string& key, const YAML::Node& value, sim::RunOptions& o) {
+  for (const Parameter& p : Registry()) {
+    if (key == p.key) return p.set(value, o);
+  }
+  return "unknown parameter (bipednav config lists them)";
+}
+
 // Walks a section map, applying every leaf; nested maps extend the key ("sensors.lidar.rate_hz").
 void ApplySection(const YAML::Node& node, const std::string& prefix, const std::string& source, sim::RunOptions& o,
                   std::vector<std::string>& errors) {
@@ -181,30 +189,33 @@ void ApplySection(const YAML::Node& node, const std::string& prefix, const std::
       ApplySection(kv.second, key, source, o, errors);
       continue;
     }
-    const Parameter* found = nullptr;
-    for (const Parameter& p : Registry()) {
-      if (key == p.key) found = &p;
-    }
-    if (!found) {
-      errors.push_back(where + "unknown parameter (bipednav config lists them)");
-      continue;
-    }
-    const std::string problem = found->set(kv.second, o);
+    const std::string problem = SetParameter(key, kv.second, o);
     if (!problem.empty()) errors.push_back(where + problem);
   }
 }
 
+// One depth setting serves both cameras.
+void SyncRearDepthCamera(sim::RunOptions& options) {
+  const bool enabled = options.simulation.sensors.depth_front.enabled;
+  options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
+  options.simulation.sensors.depth_rear.enabled = enabled;
+}
+
 }  // namespace
+
+Result<bool> ApplyParameter(const std::string& key, const YAML::Node& value, sim::RunOptions& options) {
+  const std::string problem = SetParameter(key, value, options);
+  if (!problem.empty()) return MakeError(problem);
+  SyncRearDepthCamera(options);
+  return true;
+}
 
 Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& sensors, const std::string& source,
                                      sim::RunOptions& options) {
   std::vector<std::string> errors;
   if (nav && nav.IsMap()) ApplySection(nav, "nav", source, options, errors);
   if (sensors && sensors.IsMap()) ApplySection(sensors, "sensors", source, options, errors);
-  // One depth setting serves both cameras.
-  const bool enabled = options.simulation.sensors.depth_front.enabled;
-  options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
-  options.simulation.sensors.depth_rear.enabled = enabled;
+  SyncRearDepthCamera(options);
   if (errors.empty()) return true;
   std::string all;
   for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;

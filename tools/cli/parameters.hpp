@@ -18,6 +18,11 @@ namespace bipednav::cli {
 Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& sensors, const std::string& source,
                                      sim::RunOptions& options);
 
+/// Applies one parameter by its full key ("nav.max_vel_x", "sensors.depth.width") with a YAML
+/// value (a scalar); the error says what is wrong without naming a file ("unknown parameter ...",
+/// "expected a number, got 'fast'"). How `run --set` and sweep manifests set parameters.
+Result<bool> ApplyParameter(const std::string& key, const YAML::Node& value, sim::RunOptions& options);
+
 /// The effective parameters as YAML (sections nav and sensors), with units as comments.
 std::string FormatParameters(const sim::RunOptions& options);
 

@@ -48,7 +48,39 @@ struct RunCliOptions {
   CLI::Option* foxglove_flag = nullptr;   // count() > 0: --foxglove was given
   std::string foxglove_bind = "127.0.0.1";
   CLI::Option* foxglove_bind_flag = nullptr;
+  std::vector<std::string> set;  // --set KEY=VALUE, in order
+  int threads = 0;                // --threads N; 0: all cores
 };
+
+/// Applies `--set KEY=VALUE` (after the scenario's own nav:/sensors: overrides, so the command
+/// line wins); false (with a message naming the option) on bad input.
+bool ApplySetOptions(const std::vector<std::string>& sets, sim::RunOptions& options, const CommandIo& io) {
+  for (const std::string& item : sets) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      io.err << "bipednav run: --set " << item << ": expected KEY=VALUE, e.g. --set nav.max_vel_x=0.4\n";
+      return false;
+    }
+    const std::string key = item.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(item.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      io.err << "bipednav run: --set " << item << ": the value is not YAML: " << e.msg << "\n";
+      return false;
+    }
+    if (!value.IsScalar()) {
+      io.err << "bipednav run: --set " << item << ": the value must be a single number, word or true/false\n";
+      return false;
+    }
+    auto applied = ApplyParameter(key, value, options);
+    if (!applied) {
+      io.err << "bipednav run: --set " << key << ": " << applied.error() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
 
 // --record and --foxglove [PORT]; false (with a message) on bad input.
 bool ParseRecording(const RunCliOptions& o, RecordingOptions& r, const CommandIo& io) {
@@ -149,6 +181,8 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
     io.err << overrides.error() << "\n";
     return kExitBadInput;
   }
+  if (!ApplySetOptions(o.set, options, io)) return kExitBadInput;
+  options.simulation.sensors.ray_threads = o.threads;
   std::string controller = o.controller.empty() ? sim::ToString(scenario->robot.controller) : o.controller;
   if (controller != "standin" && controller != "digit") {
     io.err << "bipednav run: --controller must be standin or digit, got '" << controller << "'\n";
@@ -276,6 +310,12 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
       ->expected(0, 1)->type_name("[PORT]");
   o->foxglove_bind_flag = app->add_option("--foxglove-bind", o->foxglove_bind, "Address the live server listens on (default 127.0.0.1; "
                                                        "0.0.0.0 for every interface)")->type_name("ADDR");
+  app->add_option("--set", o->set, "Override one parameter after the scenario's nav:/sensors: sections, e.g. "
+                                 "--set nav.max_vel_x=0.4 (repeatable; `bipednav config` lists every key)")
+      ->type_name("KEY=VALUE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app->add_option("--threads", o->threads, "Threads for the sensor ray casting (default 0: every core; the sweep "
+                                         "gives each of its runs a share of the cores)")
+      ->check(CLI::Range(0, 256))->type_name("N");
   app->add_flag("-v,--verbose", o->verbose, "Print the navigator's state transitions (with sim time and reason) on stderr");
   app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
   app->footer(DescribeDataDirLookup() + "\nExit status: 0 success; 1 collision, timeout or navigation failure (metrics still written); 2 bad input or usage.");
