@@ -25,8 +25,9 @@ bipednav_library(NAME bipednav_cli
     run_recording.cpp
     generate_command.cpp
     sweep_command.cpp
+    report_command.cpp
   DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot bipednav_sim_digit_link
-       bipednav_sim_run_record bipednav_sim_foxglove_ws bipednav_sim_worldgen bipednav_tools_files bipednav_tools_sweep bipednav_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
+       bipednav_sim_run_record bipednav_sim_foxglove_ws bipednav_sim_worldgen bipednav_tools_os bipednav_tools_sweep bipednav_tools_report bipednav_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where the data folder is (tools/cli/data_dir.hpp): names and relative paths only, no absolute
 # path of this machine.
 target_compile_definitions(bipednav_cli PRIVATE

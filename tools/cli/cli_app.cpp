@@ -10,7 +10,8 @@ namespace bipednav::cli {
 
 const std::vector<CommandRegistrar>& BuiltinCommands() {
   static const std::vector<CommandRegistrar> kCommands = {&AddRunCommand, &AddCheckCommand, &AddConfigCommand,
-                                                             &AddInfoCommand, &AddGenerateCommand, &AddSweepCommand};
+                                                             &AddInfoCommand, &AddGenerateCommand, &AddSweepCommand,
+                                                             &AddReportCommand};
   return kCommands;
 }
 

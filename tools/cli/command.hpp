@@ -55,4 +55,7 @@ Command AddGenerateCommand(CLI::App& parent, const CommandIo& io);
 /// `bipednav sweep MANIFEST.yaml --out DIR [--jobs N] [--shard I/N] [--slurm ...]` (sweep_command.cpp).
 Command AddSweepCommand(CLI::App& parent, const CommandIo& io);
 
+/// `bipednav report DIR [--against DIR2] --out REPORT` (report_command.cpp).
+Command AddReportCommand(CLI::App& parent, const CommandIo& io);
+
 }  // namespace bipednav::cli

@@ -9,7 +9,7 @@
 #include "sim/worldgen/generator.hpp"
 #include "sim/worldgen/scenario_writer.hpp"
 #include "tools/cli/command.hpp"
-#include "tools/files/atomic_file.hpp"
+#include "tools/os/atomic_file.hpp"
 
 namespace bipednav::cli {
 namespace {
@@ -40,7 +40,7 @@ int RunGenerate(const GenerateOptions& o, const CommandIo& io) {
       return kExitRunFailed;
     }
     const std::string path = o.out + "/" + world->name + ".yaml";
-    auto written = files::WriteFileAtomically(path, world->yaml);
+    auto written = os::WriteFileAtomically(path, world->yaml);
     if (!written) {
       io.err << "bipednav generate: --out: " << written.error() << "\n";
       return kExitBadInput;

@@ -14,7 +14,7 @@
 #include "tools/cli/build_info.hpp"
 #include "tools/cli/command.hpp"
 #include "tools/cli/parameters.hpp"
-#include "tools/files/atomic_file.hpp"
+#include "tools/os/atomic_file.hpp"
 #include "tools/sweep/manifest.hpp"
 #include "tools/sweep/results_file.hpp"
 #include "tools/sweep/slurm_job.hpp"
@@ -85,7 +85,7 @@ int SubmitToSlurm(const SweepOptions& o, const sweep::SweepManifest& m, const sw
   job.time_limit = o.time_limit;
   job.run_timeout_s = o.run_timeout;
   const std::string script = job.out_dir + "/slurm/sweep.sbatch";
-  if (auto written = files::WriteFileAtomically(script, sweep::SbatchScript(job)); !written) {
+  if (auto written = os::WriteFileAtomically(script, sweep::SbatchScript(job)); !written) {
     io.err << "bipednav sweep: --out: " << written.error() << "\n";
     return kExitBadInput;
   }

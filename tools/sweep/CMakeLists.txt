@@ -9,5 +9,5 @@ bipednav_library(NAME bipednav_tools_sweep
     run_plan.cpp
     slurm_job.cpp
     sweep_runner.cpp
-  DEPS bipednav_sim_scenario bipednav_sim_reachability bipednav_sim_worldgen bipednav_tools_files
+  DEPS bipednav_sim_scenario bipednav_sim_reachability bipednav_sim_worldgen bipednav_tools_os
        nlohmann_json::nlohmann_json yaml-cpp)

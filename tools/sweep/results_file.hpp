@@ -1,6 +1,6 @@
 // Where a sweep's results live and how they are read back (DESIGN.md §3.4).
 //
-// One JSON object per line, one line per finished run, appended atomically (files::AppendLine):
+// One JSON object per line, one line per finished run, appended atomically (os::AppendLine):
 //   OUT/results.jsonl                  a sweep without --shard
 //   OUT/shards/results-I-of-N.jsonl    shard I of N (Slurm array tasks, or by hand)
 // Keys of a line: scenario, scenario_file, family, difficulty (number or null), seed, parameters

@@ -7,7 +7,7 @@
 
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/worldgen/generator.hpp"
-#include "tools/files/atomic_file.hpp"
+#include "tools/os/atomic_file.hpp"
 
 namespace bipednav::sweep {
 namespace {
@@ -31,9 +31,9 @@ bool FromGeneratedName(const std::string& name, ScenarioEntry& e) {
 }
 
 Result<bool> WriteIfChanged(const std::string& path, const std::string& text) {
-  auto existing = files::ReadFile(path);
+  auto existing = os::ReadFile(path);
   if (existing && *existing == text) return true;
-  return files::WriteFileAtomically(path, text);
+  return os::WriteFileAtomically(path, text);
 }
 
 Result<bool> AddGenerated(const GenerateSource& g, const fs::path& out_dir, std::vector<ScenarioEntry>& out) {

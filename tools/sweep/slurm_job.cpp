@@ -1,14 +1,9 @@
 #include "tools/sweep/slurm_job.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstring>
 #include <sstream>
 #include <vector>
 
-extern char** environ;
+#include "tools/os/run_capture.hpp"
 
 namespace bipednav::sweep {
 namespace {
@@ -48,37 +43,15 @@ std::string SbatchScript(const SlurmJob& j) {
 }
 
 Result<Submission> SubmitSbatch(const std::string& script, bool wait) {
-  int pipe_fds[2];
-  if (::pipe(pipe_fds) != 0) return MakeError(std::string("cannot run sbatch: ") + std::strerror(errno));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
   std::vector<std::string> args{"sbatch", "--parsable"};
   if (wait) args.push_back("--wait");
   args.push_back(script);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, "sbatch", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(pipe_fds[1]);
-  if (rc != 0) {
-    ::close(pipe_fds[0]);
-    return MakeError(std::string("cannot run sbatch (is Slurm installed and on PATH?): ") + std::strerror(rc));
-  }
-  std::string output;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;) output.append(buffer, static_cast<std::size_t>(n));
-  ::close(pipe_fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  auto run = os::RunAndCapture(args);
+  if (!run) return MakeError(run.error() + " (is Slurm installed and sbatch on PATH?)");
+  const std::string& output = run->output;
   Submission s;
   s.output = output;
-  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  s.exit_code = run->exit_code;
   // --parsable prints "JOBID" or "JOBID;CLUSTER" on its first line.
   const std::string first = output.substr(0, output.find('\n'));
   s.job_id = first.substr(0, first.find(';'));

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "sim/reachability/scenario_route.hpp"
-#include "tools/files/atomic_file.hpp"
+#include "tools/os/atomic_file.hpp"
 #include "tools/sweep/process_pool.hpp"
 #include "tools/sweep/progress_display.hpp"
 #include "tools/sweep/results_file.hpp"
@@ -36,7 +36,7 @@ std::string LogTail(const std::string& path, std::size_t count) {
 
 /// The metrics a run wrote, or null.
 nlohmann::json ReadMetrics(const fs::path& path) {
-  auto text = files::ReadFile(path.string());
+  auto text = os::ReadFile(path.string());
   if (!text) return nullptr;
   nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
   return j.is_object() ? j : nlohmann::json(nullptr);
@@ -63,7 +63,7 @@ void WriteSweepDescription(const SweepManifest& m, const SweepPlan& plan, const 
   j["parameter_sets"] = plan.parameter_sets.size();
   j["revision"] = o.revision;
   const std::string path = (o.out_dir / "sweep.json").string();
-  auto existing = files::ReadFile(path);
+  auto existing = os::ReadFile(path);
   if (existing) {
     const nlohmann::json old = nlohmann::json::parse(*existing, nullptr, false);
     if (old.is_object() && old.value("manifest_text", "") != m.text) {
@@ -71,7 +71,7 @@ void WriteSweepDescription(const SweepManifest& m, const SweepPlan& plan, const 
           << "recorded so far stay and count in reports\n";
     }
   }
-  if (auto written = files::WriteFileAtomically(path, j.dump(2) + "\n"); !written) err << "bipednav sweep: " << written.error() << "\n";
+  if (auto written = os::WriteFileAtomically(path, j.dump(2) + "\n"); !written) err << "bipednav sweep: " << written.error() << "\n";
 }
 
 }  // namespace
@@ -168,7 +168,7 @@ Result<SweepRunSummary> RunSweep(const SweepManifest& manifest, const SweepPlan&
       what = "wrote no metrics (exit status " + std::to_string(r.exit_code) + ")";
     }
     if (!what.empty()) line["error"] = what + "; its log ends: " + LogTail(specs[r.index].log_path, 5);
-    auto appended = files::AppendLine(results.string(), line.dump());
+    auto appended = os::AppendLine(results.string(), line.dump());
     if (!appended) {
       ++summary.not_started;
       progress.Finished(true, run.id + ": " + appended.error());

@@ -12,7 +12,7 @@
 
 #include "nav/common/result.hpp"
 
-namespace bipednav::files {
+namespace bipednav::os {
 
 /// Writes `text` to `path` atomically; creates missing parent folders. The error names the path.
 Result<bool> WriteFileAtomically(const std::string& path, const std::string& text);
@@ -23,4 +23,4 @@ Result<bool> AppendLine(const std::string& path, const std::string& line);
 /// The whole file, or an error naming it.
 Result<std::string> ReadFile(const std::string& path);
 
-}  // namespace bipednav::files
+}  // namespace bipednav::os

@@ -1,4 +1,4 @@
-#include "tools/files/atomic_file.hpp"
+#include "tools/os/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace bipednav::files {
+namespace bipednav::os {
 namespace {
 
 std::string Why() { return std::strerror(errno); }
@@ -86,4 +86,4 @@ Result<std::string> ReadFile(const std::string& path) {
   return s.str();
 }
 
-}  // namespace bipednav::files
+}  // namespace bipednav::os
