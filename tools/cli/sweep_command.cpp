@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -43,7 +44,15 @@ struct SweepOptions {
   std::vector<CLI::Option*> slurm_only;
 };
 
+/// "1 run", "2 runs".
+std::string Count(std::size_t n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
+/// Cores this process may use: SLURM_CPUS_PER_TASK inside a Slurm job, else its CPU affinity.
 int UsableCores() {
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    const int n = std::atoi(slurm);
+    if (n > 0) return n;
+  }
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
@@ -152,10 +161,9 @@ int RunSweepCommand(const SweepOptions& o, const CommandIo& io) {
   run.revision = BuildRevision();
   run.live_progress = !o.no_progress && isatty(STDERR_FILENO);
   run.max_speed = MaxSpeed;
-  io.err << "bipednav sweep: " << manifest->name << ": " << plan->runs.size() << " runs (" << plan->scenarios.size()
-         << " scenarios x " << plan->parameter_sets.size() << " parameter sets x "
-         << (manifest->seeds.empty() ? std::string("their own seed")
-                                  : std::to_string(manifest->seeds.size()) + (manifest->seeds.size() == 1 ? " seed" : " seeds"))
+  io.err << "bipednav sweep: " << manifest->name << ": " << Count(plan->runs.size(), "run") << " ("
+         << Count(plan->scenarios.size(), "scenario") << " x " << Count(plan->parameter_sets.size(), "parameter set")
+         << " x " << (manifest->seeds.empty() ? std::string("their own seed") : Count(manifest->seeds.size(), "seed"))
          << ")" << (run.shards > 0 ? ", shard " + o.shard : std::string()) << ", " << run.jobs << " at once\n";
   auto summary = sweep::RunSweep(*manifest, *plan, run, io.err);
   if (!summary) {
@@ -163,8 +171,8 @@ int RunSweepCommand(const SweepOptions& o, const CommandIo& io) {
     return kExitBadInput;
   }
   const std::string results = sweep::ResultsPath(run.out_dir, run.shard, run.shards).string();
-  io.err << "bipednav sweep: " << summary->recorded << " runs recorded now (" << summary->succeeded << " succeeded), "
-         << summary->skipped << " recorded before, in " << results << "\n";
+  io.err << "bipednav sweep: " << Count(static_cast<std::size_t>(summary->recorded), "run") << " recorded now ("
+         << summary->succeeded << " succeeded), " << summary->skipped << " before, in " << results << "\n";
   if (summary->interrupted) {
     io.err << "bipednav sweep: interrupted; run the same command again to finish (recorded runs are kept)\n";
     return kExitRunFailed;
