@@ -24,6 +24,8 @@ PACKAGES=(
   ffmpeg                   # ffprobe, for video tests only
   libzstd-dev zlib1g-dev   # MCAP recordings: zstd chunks, CRC-32
   dpkg-dev file            # the Debian package: cpack's dpkg-shlibdeps needs both
+  python3-matplotlib       # bipednav report's plots (tools/report/plot_report.py; Pillow comes with it)
+  slurm-wlm munge          # bipednav sweep --slurm and its test (scripts/slurm-local.sh: single-node cluster)
 )
 # node and npm run the MCAP/Foxglove reader tests (tests/foxglove, npm ci). Debian's nodejs and
 # npm unless a node with npm is already installed (e.g. NodeSource's nodejs, which bundles npm
