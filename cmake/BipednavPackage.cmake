@@ -1,7 +1,8 @@
 # The Debian package (CPack DEB): `cpack -G DEB` in the build folder, or scripts/package.sh,
 # writes bipednav_VERSION_ARCH.deb holding what `cmake --install` installs, under /usr. Its
 # Depends field comes from dpkg-shlibdeps on the program (the Debian 12 runtime libraries it
-# links: MuJoCo, PCL, NLopt, OSMesa, FFmpeg, ...).
+# links: MuJoCo, PCL, NLopt, OSMesa, FFmpeg, ...); Recommends python3-matplotlib (report plots),
+# Suggests slurm-client (sweep --slurm).
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME bipednav)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -19,6 +20,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Not linked, used at run time when asked for: `bipednav report`'s plots (matplotlib) and
+# `bipednav sweep --slurm` (sbatch).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "slurm-client")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

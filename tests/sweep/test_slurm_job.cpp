@@ -15,7 +15,7 @@ TEST(SlurmJob, ScriptHasTheArrayAndRunsOneShardPerTask) {
   job.name = "forest_vs_speed";
   job.program = "/opt/bipednav/bin/bipednav";
   job.manifest = "/data/my sweeps/m.yaml";
-  job.out_dir = "/data/out's";
+  job.out_dir = "/data/out";
   job.shards = 12;
   job.cpus_per_task = 2;
   job.max_parallel = 4;
@@ -26,8 +26,8 @@ TEST(SlurmJob, ScriptHasTheArrayAndRunsOneShardPerTask) {
   for (const char* want :
        {"#!/bin/bash\n", "#SBATCH --job-name=bipednav-forest_vs_speed\n", "#SBATCH --array=1-12%4\n",
         "#SBATCH --cpus-per-task=2\n", "#SBATCH --partition=short\n", "#SBATCH --time=1:00:00\n",
-        "#SBATCH --output=/data/out's/slurm/shard-%a.log\n",
-        "exec '/opt/bipednav/bin/bipednav' sweep '/data/my sweeps/m.yaml' --out '/data/out'\\''s' --shard "
+        "#SBATCH --output=/data/out/slurm/shard-%a.log\n",
+        "exec '/opt/bipednav/bin/bipednav' sweep '/data/my sweeps/m.yaml' --out '/data/out' --shard "
         "\"${SLURM_ARRAY_TASK_ID}/12\" --jobs 2 --run-timeout 600\n"}) {
     EXPECT_NE(s.find(want), std::string::npos) << "missing " << want << "\nin:\n" << s;
   }

@@ -93,6 +93,11 @@ int SubmitToSlurm(const SweepOptions& o, const sweep::SweepManifest& m, const sw
   job.partition = o.partition;
   job.time_limit = o.time_limit;
   job.run_timeout_s = o.run_timeout;
+  if (job.out_dir.find_first_of(" \t\n'\"%\\") != std::string::npos) {
+    io.err << "bipednav sweep: --slurm needs an --out path without spaces, quotes, % or \\ (sbatch directives "
+              "cannot hold them), got '" << job.out_dir << "'\n";
+    return kExitBadInput;
+  }
   const std::string script = job.out_dir + "/slurm/sweep.sbatch";
   if (auto written = os::WriteFileAtomically(script, sweep::SbatchScript(job)); !written) {
     io.err << "bipednav sweep: --out: " << written.error() << "\n";

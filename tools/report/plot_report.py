@@ -74,7 +74,7 @@ def plot_difficulty(data, out_dir, written):
     fams = [f for f in data["families"] if f["difficulty"]]
     if not fams:
         return
-    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    fig, ax = plt.subplots(figsize=(8.5, 4.2))
     colours = [GREEN, RED, BLUE, ORANGE, GREY, "#7b3fa0"]
     for k, f in enumerate(fams):
         xs = [d[0] for d in f["difficulty"]]
@@ -87,7 +87,7 @@ def plot_difficulty(data, out_dir, written):
     ax.set_xlabel("difficulty")
     ax.set_ylabel("success (%)")
     ax.set_title("Success against difficulty (Wilson 95 %)")
-    ax.legend(frameon=False)
+    ax.legend(frameon=False, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     save(fig, out_dir, "difficulty.png", written)
 
 
@@ -159,8 +159,19 @@ def box_corners(xy, size, yaw):
     return [(xy[0] + c * a - s * b, xy[1] + s * a + c * b) for a, b in half]
 
 
+def world_extent(world):
+    """(width, height) of what the sketch shows, in metres."""
+    xs = [world["start"][0]] + [g[0] for g in world["goals"]] + [o["xy"][0] for o in world["obstacles"]]
+    ys = [world["start"][1]] + [g[1] for g in world["goals"]] + [o["xy"][1] for o in world["obstacles"]]
+    if world["walls"]:
+        xs += [world["walls"][0][0], world["walls"][1][0]]
+        ys += [world["walls"][0][1], world["walls"][1][1]]
+    return max(xs) - min(xs) + 1.0, max(ys) - min(ys) + 1.0
+
+
 def plot_world(world, out_dir, written):
-    fig, ax = plt.subplots(figsize=(5.2, 3.6))
+    width, height = world_extent(world)
+    fig, ax = plt.subplots(figsize=(5.6, min(5.0, max(2.6, 5.6 * height / width + 0.9))))
     if world["walls"]:
         (x0, y0), (x1, y1) = world["walls"]
         ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, lw=2, color="#333333"))
