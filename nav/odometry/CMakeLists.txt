@@ -1,4 +1,4 @@
-# LOAM LiDAR odometry (issue #4): features, de-skew, scan-to-scan and scan-to-map registration.
+# LOAM LiDAR odometry (issue #4, #13): features, de-skew, scan-to-map registration with degeneracy analysis, the carved local map.
 bipednav_library(NAME bipednav_nav_odometry
   SOURCES
     so3.cpp

@@ -1,7 +1,7 @@
 // Levenberg–Marquardt on LOAM's stacked point-to-line / point-to-plane residuals
 // (Zhang & Singh 2014, Eq. 13: x <- x - (J^T J + lambda diag(J^T J))^-1 J^T d), with robust
 // weights recomputed from the current residuals at every iteration (IRLS) and an optional
-// projection of each step onto the observable directions (degeneracy.hpp).
+// projection of each step onto the well-constrained directions (localizability.hpp).
 // Unknown: increment x = [phi (rad); t (m)] with q = Exp(phi) p + t (residuals.hpp).
 #pragma once
 

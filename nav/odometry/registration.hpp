@@ -1,4 +1,4 @@
-// The LOAM registration loop shared by scan-to-scan odometry and scan-to-map refinement:
+// The LOAM registration loop of scan-to-map matching:
 // alternate (1) finding point-to-line / point-to-plane correspondences at the current estimate
 // and (2) Levenberg–Marquardt on them (lm_solver.hpp), re-anchoring the estimate after each
 // round as T <- T * Exp(x). Localizability is analysed on every round's normal matrix
