@@ -1,5 +1,6 @@
 #include "sim/digit_link/agility_messages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -8,7 +9,34 @@ namespace {
 
 using nlohmann::json;
 
-std::string Frame(const char* type, json fields) { return json::array({type, std::move(fields)}).dump(); }
+std::string Frame(const char* type, json fields, std::int64_t ref) {
+  return json::array({type, std::move(fields), ref}).dump();
+}
+
+/// Deepest nesting of arrays and objects in `text`, counting only brackets outside strings; stops
+/// counting once `limit` is exceeded. Malformed text gets some number: the parser refuses it.
+int NestingDepth(const std::string& text, int limit) {
+  int depth = 0;
+  int deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;  // skip the escaped character
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) return deepest;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
 
 bool AllFinite(const json& array, std::size_t n) {
   if (!array.is_array() || array.size() != n) return false;
@@ -18,23 +46,26 @@ bool AllFinite(const json& array, std::size_t n) {
   return true;
 }
 
+bool Near(double x, double y, double z) {
+  return std::abs(x) <= kMaxPoseCoordinate && std::abs(y) <= kMaxPoseCoordinate && std::abs(z) <= kMaxPoseCoordinate;
+}
+
 }  // namespace
 
-std::string RequestPrivilege(int priority) {
-  return Frame("request-privilege", {{"privilege", kActionPrivilege}, {"priority", priority}});
+std::string RequestPrivilege(int priority, std::int64_t ref) {
+  return Frame("request-privilege", {{"privilege", kActionPrivilege}, {"priority", priority}}, ref);
 }
 
-std::string GetPrivileges() { return Frame("get-privileges", json::object()); }
-
-std::string ActionMove(const Twist2D& t) {
+std::string ActionMove(const Twist2D& t, std::int64_t ref) {
   return Frame("action-move",
-               {{"velocity", {{"rpyxyz", json::array({0.0, 0.0, t.wz, t.vx, t.vy, 0.0})}}}});
+               {{"velocity", {{"rpyxyz", json::array({0.0, 0.0, t.wz, t.vx, t.vy, 0.0})}}}}, ref);
 }
 
-std::string GetBaseKinematics() {
+std::string GetBaseKinematics(std::int64_t ref) {
   return Frame("get-object-kinematics", {{"object", {{"robot-frame", "base"}}},
                                          {"relative-to", {{"special-frame", "world"}}},
-                                         {"in-coordinates-of", json::object()}});
+                                         {"in-coordinates-of", json::object()}},
+               ref);
 }
 
 std::string Excerpt(const std::string& text, std::size_t max_chars) {
@@ -43,6 +74,13 @@ std::string Excerpt(const std::string& text, std::size_t max_chars) {
 }
 
 Result<Message> ParseMessage(const std::string& text) {
+  if (text.size() > kMaxFrameBytes) {
+    return MakeError("a frame of " + std::to_string(text.size()) + " bytes (the limit is " +
+                     std::to_string(kMaxFrameBytes) + "): '" + Excerpt(text) + "'");
+  }
+  if (NestingDepth(text, kMaxNesting) > kMaxNesting) {
+    return MakeError("JSON nested deeper than " + std::to_string(kMaxNesting) + " levels: '" + Excerpt(text) + "'");
+  }
   json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) return MakeError("malformed JSON: '" + Excerpt(text) + "'");
   if (!doc.is_array() || doc.empty()) {
@@ -59,6 +97,9 @@ Result<Message> ParseMessage(const std::string& text) {
   } else {
     out.fields_json = "{}";
   }
+  const bool fits = doc.size() >= 3 && doc[2].is_number_integer() &&
+                    (!doc[2].is_number_unsigned() || doc[2].get<std::uint64_t>() <= INT64_MAX);
+  if (fits) out.ref = doc[2].get<std::int64_t>();
   return out;
 }
 
@@ -115,6 +156,7 @@ Result<Eigen::Isometry3d> ParseKinematics(const Message& msg) {
       return MakeError("object-kinematics 'rpyxyz' is not 6 finite numbers: '" + Excerpt(r->dump()) + "'");
     }
     const auto v = r->get<std::vector<double>>();
+    if (!Near(v[3], v[4], v[5])) return MakeError("object-kinematics position beyond 10 km: '" + Excerpt(r->dump()) + "'");
     return PoseFromRpyXyz(v[0], v[1], v[2], v[3], v[4], v[5]);
   }
   if (const auto q = tf->find("qxyz"); q != tf->end()) {
@@ -122,8 +164,11 @@ Result<Eigen::Isometry3d> ParseKinematics(const Message& msg) {
       return MakeError("object-kinematics 'qxyz' is not 7 finite numbers: '" + Excerpt(q->dump()) + "'");
     }
     const auto v = q->get<std::vector<double>>();
+    if (!Near(v[4], v[5], v[6])) return MakeError("object-kinematics position beyond 10 km: '" + Excerpt(q->dump()) + "'");
     Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
-    if (quat.norm() < 1e-9) return MakeError("object-kinematics 'qxyz' has a zero quaternion");
+    if (!(std::abs(quat.norm() - 1.0) <= 0.01)) {
+      return MakeError("object-kinematics 'qxyz' is not a unit quaternion: '" + Excerpt(q->dump()) + "'");
+    }
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = quat.normalized().toRotationMatrix();
     pose.translation() = Eigen::Vector3d(v[4], v[5], v[6]);
@@ -134,12 +179,13 @@ Result<Eigen::Isometry3d> ParseKinematics(const Message& msg) {
 }
 
 std::string ErrorInfo(const Message& msg) {
+  constexpr std::size_t kMaxInfoChars = 200;
   const json f = json::parse(msg.fields_json, nullptr, false);
   if (f.is_object()) {
     const auto info = f.find("info");
-    if (info != f.end()) return info->is_string() ? info->get<std::string>() : info->dump();
+    if (info != f.end()) return Excerpt(info->is_string() ? info->get<std::string>() : info->dump(), kMaxInfoChars);
   }
-  return msg.fields_json;
+  return Excerpt(msg.fields_json, kMaxInfoChars);
 }
 
 }  // namespace bipednav::sim::agility

@@ -1,15 +1,24 @@
 // Encoding and decoding of the Agility JSON API messages DigitLink uses (DESIGN.md §2).
 //
 // Wire format: every WebSocket text frame is a JSON array `[type, {fields}]`, optionally followed
-// by a reference number (`[type, {fields}, ref]`), which we ignore. Poses use Agility's `rpyxyz`
+// by a reference number (`[type, {fields}, ref]`): every request we send carries one, and a reply
+// or error that carries one is matched to its request (request_ledger.hpp). Poses use Agility's `rpyxyz`
 // layout [roll, pitch, yaw, x, y, z] (radians, metres) with R = Rz(yaw) * Ry(pitch) * Rx(roll);
 // `qxyz` = [qw, qx, qy, qz, x, y, z] is accepted as well. Velocities sent in `action-move` are
 // body-frame `rpyxyz` = [0, 0, wz, vx, vy, 0] (rad/s, m/s, REP-103: x forward, y left, z up).
+//
+// Only messages the link needs are sent: request-privilege, action-move, get-object-kinematics
+// (docs/digit_link.md says which of them and of the replies we could check against public
+// documentation). Incoming frames are bounded before they are parsed: at most kMaxFrameBytes,
+// JSON nested at most kMaxNesting deep (a deeper frame is malformed, never parsed or recursed
+// into).
 //
 // Pure functions: no sockets, no threads, no clocks.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -21,24 +30,28 @@ namespace bipednav::sim::agility {
 inline constexpr const char* kSubprotocol = "json-v1-agility";
 inline constexpr const char* kActionPrivilege = "change-action-command";
 
-/// `["request-privilege", {"privilege": "change-action-command", "priority": priority}]`
-std::string RequestPrivilege(int priority = 0);
-/// `["get-privileges", {}]`: asks the robot to report which privileges this session holds.
-std::string GetPrivileges();
-/// `["action-move", {"velocity": {"rpyxyz": [0, 0, wz, vx, vy, 0]}}]`
-std::string ActionMove(const Twist2D& body_twist);
-/// `["get-object-kinematics", {"object": {"robot-frame": "base"},
-///   "relative-to": {"special-frame": "world"}, "in-coordinates-of": {}}]`
-std::string GetBaseKinematics();
+inline constexpr std::size_t kMaxFrameBytes = 1u << 20;  // a longer frame is malformed
+inline constexpr int kMaxNesting = 32;                   // arrays/objects; deeper is malformed
+inline constexpr double kMaxPoseCoordinate = 1e4;        // m; a farther reported pose is malformed
 
-/// One decoded message: its type and its field object (empty object when absent).
+/// `["request-privilege", {"privilege": "change-action-command", "priority": priority}, ref]`
+std::string RequestPrivilege(int priority, std::int64_t ref);
+/// `["action-move", {"velocity": {"rpyxyz": [0, 0, wz, vx, vy, 0]}}, ref]`
+std::string ActionMove(const Twist2D& body_twist, std::int64_t ref);
+/// `["get-object-kinematics", {"object": {"robot-frame": "base"},
+///   "relative-to": {"special-frame": "world"}, "in-coordinates-of": {}}, ref]`
+std::string GetBaseKinematics(std::int64_t ref);
+
+/// One decoded message: its type, its field object (empty object when absent) and its
+/// reference number, if it has an integer one.
 struct Message {
   std::string type;
   std::string fields_json;  // the field object, re-serialised (kept as text: no JSON in the API)
+  std::optional<std::int64_t> ref;
 };
 
-/// Decodes a frame; errors describe why it is not an Agility message (bad JSON, not an array,
-/// type not a string, fields not an object).
+/// Decodes a frame; errors describe why it is not an Agility message (too long, nested too deep,
+/// bad JSON, not an array, type not a string, fields not an object).
 Result<Message> ParseMessage(const std::string& text);
 
 /// From a `privileges` message: whether `privilege` is held. Tolerates the documented shape
@@ -47,10 +60,12 @@ Result<Message> ParseMessage(const std::string& text);
 /// mention the privilege (or cannot be read).
 std::optional<bool> PrivilegeHeld(const Message& privileges, const std::string& privilege);
 
-/// From an `object-kinematics` message: the transform as an isometry (world ← base).
+/// From an `object-kinematics` message: the transform as an isometry (world ← base); refused when
+/// a coordinate exceeds kMaxPoseCoordinate or a quaternion is not of unit length (within 1 %).
 Result<Eigen::Isometry3d> ParseKinematics(const Message& kinematics);
 
-/// From an `error` (or `warning`) message: the `info` text, or the whole field object.
+/// From an `error` (or `warning`) message: the `info` text, or the whole field object (at most
+/// 200 characters).
 std::string ErrorInfo(const Message& error);
 
 /// Pose from Agility's rpyxyz layout (see the file comment).

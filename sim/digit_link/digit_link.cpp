@@ -25,24 +25,24 @@ bool IsZero(const Twist2D& t) { return t.vx == 0.0 && t.vy == 0.0 && t.wz == 0.0
 
 }  // namespace
 
-Result<std::unique_ptr<DigitLink>> DigitLink::Create(const DigitLinkConfig& config) {
+Result<std::unique_ptr<DigitLink>> DigitLink::Create(const DigitLinkConfig& config, const std::atomic<bool>* stop) {
   auto valid = ValidateDigitLinkConfig(config);
   if (!valid.ok()) return MakeError(valid.error());
-  auto session = OpenDigitSession(config);
+  auto session = OpenDigitSession(config, stop);
   if (!session.ok()) return MakeError(session.error());
-  std::unique_ptr<DigitLink> link(new DigitLink(config, session->client, session->base_in_world));
+  std::unique_ptr<DigitLink> link(new DigitLink(config, std::move(*session)));
   link->worker_ = std::thread([raw = link.get()] { raw->Run(); });
   return link;
 }
 
-DigitLink::DigitLink(const DigitLinkConfig& config, std::shared_ptr<WsClient> client,
-                     const Eigen::Isometry3d& pose)
-    : config_(config), client_(std::move(client)), pose_(pose) {
+DigitLink::DigitLink(const DigitLinkConfig& config, DigitSession session)
+    : config_(config), client_(std::move(session.client)), ledger_(session.ledger), pose_(session.base_in_world) {
   pose_seq_ = 1;
   last_pose_wall_ = Clock::now();
-  last_diff_pose_ = pose;
+  last_diff_pose_ = pose_;
   last_diff_wall_ = last_pose_wall_;
   stats_.connected = true;
+  if (!session.warnings.empty()) stats_.last_warning = Where() + " reported during the handshake: " + session.warnings.back();
 }
 
 DigitLink::~DigitLink() {
@@ -125,10 +125,38 @@ void DigitLink::Fail(const std::string& message) {
 }
 
 void DigitLink::SendMove(WsClient& client, const Twist2D& command) {
-  if (!client.Send(agility::ActionMove(command))) return;
+  std::int64_t ref = 0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    ref = ledger_.Issue(RequestKind::kMotion);
+  }
+  if (!client.Send(agility::ActionMove(command, ref))) return;
   std::lock_guard<std::mutex> lock(mu_);
   ++stats_.commands_sent;
   if (IsZero(command)) ++stats_.zero_commands_sent;
+}
+
+void DigitLink::SendQuery(WsClient& client) {
+  std::int64_t ref = 0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    ref = ledger_.Issue(RequestKind::kKinematics);
+  }
+  client.Send(agility::GetBaseKinematics(ref));
+}
+
+void DigitLink::OnError(const agility::Message& error) {
+  ++stats_.error_replies;
+  const RequestKind kind = error.ref ? ledger_.Lookup(*error.ref) : RequestKind::kUnknown;
+  const std::string info = agility::ErrorInfo(error);
+  if (IsEssential(kind)) {
+    if (!failed_) failure_ = Where() + " refused " + ToString(kind) + ": " + info;
+    failed_ = true;
+    return;
+  }
+  stats_.last_warning = Where() + (kind != RequestKind::kUnknown
+                                       ? std::string(" answered ") + ToString(kind) + " with an error: "
+                                       : std::string(" reported an error not tied to a request of ours: ")) + info;
 }
 
 void DigitLink::OnPose(const Eigen::Isometry3d& pose, Clock::time_point now) {
@@ -154,12 +182,19 @@ void DigitLink::OnPose(const Eigen::Isometry3d& pose, Clock::time_point now) {
 void DigitLink::HandleFrame(const std::string& frame, Clock::time_point now) {
   auto msg = agility::ParseMessage(frame);
   std::string bad;
+  bool used = false;  // a kinematics reply that answers one of our queries (or names none)
   if (msg.ok() && msg->type == "object-kinematics") {
+    RequestKind kind = RequestKind::kKinematics;
+    if (msg->ref) {
+      std::lock_guard<std::mutex> lock(mu_);
+      kind = ledger_.Lookup(*msg->ref);
+    }
     auto pose = agility::ParseKinematics(*msg);
-    if (pose.ok()) {
-      OnPose(*pose, now);
-    } else {
+    if (!pose.ok()) {
       bad = pose.error();
+    } else if (kind == RequestKind::kKinematics) {
+      OnPose(*pose, now);
+      used = true;
     }
   } else if (!msg.ok()) {
     bad = msg.error();
@@ -176,14 +211,12 @@ void DigitLink::HandleFrame(const std::string& frame, Clock::time_point now) {
   }
   bad_in_a_row_ = 0;
   const std::string& type = msg->type;
-  if (type == "object-kinematics") return;
+  if (type == "object-kinematics") {
+    if (!used) ++stats_.unexpected_messages;
+    return;
+  }
   if (type == "error") {
-    ++stats_.error_replies;
-    stats_.last_warning = Where() + " reported an error: " + agility::ErrorInfo(*msg);
-    if (config_.fail_on_error_reply && !failed_) {
-      failed_ = true;
-      failure_ = stats_.last_warning;
-    }
+    OnError(*msg);
   } else if (type == "privileges") {
     const auto held = agility::PrivilegeHeld(*msg, agility::kActionPrivilege);
     if (held.has_value() && !*held && !failed_) {
@@ -199,6 +232,20 @@ void DigitLink::HandleFrame(const std::string& frame, Clock::time_point now) {
 }
 
 void DigitLink::Run() {
+  try {
+    Loop();
+  } catch (const std::exception& e) {
+    Fail(Where() + ": internal error in the link: " + e.what());
+  }
+  // Leaving (shutdown, failure, exception): stop the robot if the socket still allows it.
+  std::shared_ptr<WsClient> client = CurrentClient();
+  if (client->IsOpen()) SendMove(*client, Twist2D{});
+  client->Close();
+  std::lock_guard<std::mutex> lock(mu_);
+  stats_.connected = false;
+}
+
+void DigitLink::Loop() {
   auto next_command = Clock::now();
   auto next_query = Clock::now();
   bool was_fresh = false;
@@ -207,7 +254,7 @@ void DigitLink::Run() {
     if (!client->IsOpen()) {
       std::string frame;  // drain what arrived before the close
       while (client->Receive(&frame, 0.0)) HandleFrame(frame, Clock::now());
-      if (!Reconnect(client->CloseReason())) break;
+      if (!Reconnect(client->CloseReason())) return;
       client = CurrentClient();
       SendMove(*client, Twist2D{});  // a new session starts standing still
       next_command = next_query = Clock::now();
@@ -232,10 +279,11 @@ void DigitLink::Run() {
       failed = failed_;
       silence = std::chrono::duration<double>(now - last_pose_wall_).count();
     }
-    if (failed) break;
-    if (silence > config_.kinematics_timeout) {
-      Fail(Where() + " stopped answering get-object-kinematics (no reply for " + FormatSeconds(silence) + ")");
-      break;
+    if (failed) return;
+    if (silence > config_.robot_watchdog_timeout) {
+      Fail(Where() + " went silent: no answer to get-object-kinematics for " + FormatSeconds(silence) +
+           " (robot-side watchdog " + FormatSeconds(config_.robot_watchdog_timeout) + ")");
+      return;
     }
     if (pending || (was_fresh && !fresh) || now >= next_command) {
       SendMove(*client, command);
@@ -243,15 +291,10 @@ void DigitLink::Run() {
     }
     was_fresh = fresh;
     if (now >= next_query) {
-      client->Send(agility::GetBaseKinematics());
+      SendQuery(*client);
       next_query = now + Seconds(1.0 / config_.kinematics_rate);
     }
   }
-  // Leaving: on shutdown or failure, stop the robot if the socket still allows it.
-  if (client->IsOpen()) SendMove(*client, Twist2D{});
-  client->Close();
-  std::lock_guard<std::mutex> lock(mu_);
-  stats_.connected = false;
 }
 
 bool DigitLink::Reconnect(const std::string& reason) {
@@ -273,10 +316,11 @@ bool DigitLink::Reconnect(const std::string& reason) {
       std::unique_lock<std::mutex> lock(mu_);
       if (cv_.wait_for(lock, Seconds(backoff), [this] { return shutdown_.load(); })) return false;
     }
-    auto session = OpenDigitSession(config_);
+    auto session = OpenDigitSession(config_, &shutdown_);
     if (session.ok()) {
       std::lock_guard<std::mutex> lock(mu_);
       client_ = session->client;
+      ledger_ = session->ledger;
       pose_ = session->base_in_world;
       ++pose_seq_;
       last_pose_wall_ = last_diff_wall_ = Clock::now();

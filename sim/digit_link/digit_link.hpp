@@ -2,17 +2,24 @@
 // over Agility's JSON API (DESIGN.md §2: ws://HOST:8080, subprotocol `json-v1-agility`).
 //
 // Create() connects, obtains the `change-action-command` privilege and reads the first base
-// pose, or fails with a message naming host:port and the step that failed. Afterwards a
-// background thread (wall clock, the robot is real):
+// pose, or fails with a message naming host:port and the step that failed (digit_session.hpp).
+// Afterwards a background thread (wall clock, the robot is real):
 //   - sends `action-move` with the latest body-frame command (vx, vy, wz) at once when it
 //     changes and again at `command_rate`; commands are clamped to max_vel_* first;
-//   - watchdog: when SetVelocityCommand() has not been called for `watchdog_timeout`, it sends
-//     zero velocity (and keeps doing so) until a new command arrives;
+//   - navigator-side watchdog: when SetVelocityCommand() has not been called for
+//     `watchdog_timeout`, it sends zero velocity (and keeps doing so) until a new command arrives;
 //   - queries `get-object-kinematics` of the base in the world frame at `kinematics_rate`;
+//   - robot-side watchdog: when no kinematics reply has arrived for `robot_watchdog_timeout`
+//     (the robot or the network went silent), it sends zero velocity at once and the link fails;
+//   - every request carries a reference number (request_ledger.hpp): an `error` about the
+//     privilege request or a motion command, a `privileges` message without our privilege, the
+//     robot-side watchdog, `max_consecutive_bad_messages` malformed frames in a row or an
+//     exception fail the link; an error about a kinematics query or about no request of ours is a
+//     warning (Stats().last_warning);
 //   - on a lost connection reconnects with exponential back-off if configured (a new session
-//     starts with a zero-velocity command), else — or when the attempts run out — marks the link
-//     failed; on a protocol failure with the socket still open (error reply, privilege revoked,
-//     kinematics silence, garbage) it first sends zero velocity, then closes.
+//     starts with a zero-velocity command), else — or when the attempts run out — fails.
+// Whenever the link fails, stops (Stop(), the destructor) or its thread ends, a zero-velocity
+// command goes out first if the socket is still open.
 // Update(now) never blocks: it reports that health (ok=false with the reason ends the run) and
 // stamps newly received poses with the sim time `now`. State().velocity is the body-frame twist
 // from finite differences of consecutive reported poses.
@@ -30,11 +37,12 @@
 
 #include "nav/common/result.hpp"
 #include "sim/controller/walking_controller.hpp"
+#include "sim/digit_link/agility_messages.hpp"
 #include "sim/digit_link/digit_link_config.hpp"
+#include "sim/digit_link/digit_session.hpp"
+#include "sim/digit_link/request_ledger.hpp"
 
 namespace bipednav::sim {
-
-class WsClient;
 
 /// Counters for logs and tests; `last_warning` is the latest non-fatal problem.
 struct DigitLinkStats {
@@ -44,15 +52,17 @@ struct DigitLinkStats {
   std::int64_t kinematics_replies = 0;
   std::int64_t malformed_messages = 0;
   std::int64_t unexpected_messages = 0;  // well-formed but not used (events, status, ...)
-  std::int64_t error_replies = 0;
-  std::int64_t watchdog_trips = 0;  // fresh command -> stale transitions
+  std::int64_t error_replies = 0;      // `error` messages (fatal or not)
+  std::int64_t watchdog_trips = 0;     // navigator side: fresh command -> stale transitions
   std::int64_t reconnects = 0;      // successful reconnections
   std::string last_warning;
 };
 
 class DigitLink final : public WalkingController {
  public:
-  static Result<std::unique_ptr<DigitLink>> Create(const DigitLinkConfig& config);
+  /// Connects (digit_session.hpp); gives up early once `stop` becomes true. `stop` must outlive
+  /// the link's creation only.
+  static Result<std::unique_ptr<DigitLink>> Create(const DigitLinkConfig& config, const std::atomic<bool>* stop = nullptr);
   ~DigitLink() override;  // sends zero velocity if still connected, closes; joins the thread
   DigitLink(const DigitLink&) = delete;
   DigitLink& operator=(const DigitLink&) = delete;
@@ -69,14 +79,17 @@ class DigitLink final : public WalkingController {
 
  private:
   using Clock = std::chrono::steady_clock;
-  DigitLink(const DigitLinkConfig& config, std::shared_ptr<WsClient> client, const Eigen::Isometry3d& pose);
+  DigitLink(const DigitLinkConfig& config, DigitSession session);
 
   void Run();                                      // the background thread
+  void Loop();                                     // Run() without the exception guard
   bool Reconnect(const std::string& reason);       // false: give up (failed or shutting down)
   void HandleFrame(const std::string& frame, Clock::time_point now);
   void OnPose(const Eigen::Isometry3d& pose, Clock::time_point now);
   void Fail(const std::string& message);           // marks the link failed (first reason wins)
   void SendMove(WsClient& client, const Twist2D& command);
+  void SendQuery(WsClient& client);
+  void OnError(const agility::Message& error);     // attributes an `error` (locked by caller)
   std::shared_ptr<WsClient> CurrentClient() const;
   Twist2D Clamp(const Twist2D& command) const;
   std::string Where() const;
@@ -85,6 +98,7 @@ class DigitLink final : public WalkingController {
   mutable std::mutex mu_;
   std::condition_variable cv_;  // wakes back-off waits on shutdown
   std::shared_ptr<WsClient> client_;
+  RequestLedger ledger_;  // guarded by mu_
 
   // Command side (guarded by mu_).
   Twist2D command_;

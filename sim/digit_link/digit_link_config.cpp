@@ -23,12 +23,16 @@ Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& c) {
   if (c.port < 1 || c.port > 65535) return bad("port", c.port, "must be in 1..65535");
   if (!Positive(c.connect_timeout)) return bad("connect_timeout", c.connect_timeout, "must be > 0 s");
   if (!Positive(c.privilege_timeout)) return bad("privilege_timeout", c.privilege_timeout, "must be > 0 s");
-  if (!Positive(c.kinematics_timeout)) return bad("kinematics_timeout", c.kinematics_timeout, "must be > 0 s");
+  if (!Positive(c.first_pose_timeout)) return bad("first_pose_timeout", c.first_pose_timeout, "must be > 0 s");
   if (!Positive(c.command_rate)) return bad("command_rate", c.command_rate, "must be > 0 Hz");
   if (!Positive(c.kinematics_rate)) return bad("kinematics_rate", c.kinematics_rate, "must be > 0 Hz");
   if (!Positive(c.watchdog_timeout)) return bad("watchdog_timeout", c.watchdog_timeout, "must be > 0 s");
-  if (1.0 / c.kinematics_rate >= c.kinematics_timeout) {
-    return bad("kinematics_timeout", c.kinematics_timeout, "must exceed the query period 1/kinematics_rate");
+  if (!Positive(c.robot_watchdog_timeout)) {
+    return bad("robot_watchdog_timeout", c.robot_watchdog_timeout, "must be > 0 s");
+  }
+  if (2.0 / c.kinematics_rate > c.robot_watchdog_timeout) {
+    return bad("robot_watchdog_timeout", c.robot_watchdog_timeout,
+               "must be at least two query periods 2/kinematics_rate (one lost reply must not end the run)");
   }
   if (!NonNegative(c.max_vel_x)) return bad("max_vel_x", c.max_vel_x, "must be >= 0 m/s");
   if (!NonNegative(c.max_vel_x_backwards)) return bad("max_vel_x_backwards", c.max_vel_x_backwards, "must be >= 0 m/s");
@@ -52,7 +56,7 @@ Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& c) {
 Result<DigitLinkConfig> DigitLinkConfigForHost(const std::string& host_port, DigitLinkConfig base) {
   const auto default_port = static_cast<std::uint16_t>(base.port >= 1 && base.port <= 65535 ? base.port : 8080);
   auto hp = ParseHostPort(host_port, default_port);
-  if (!hp.ok()) return MakeError("--digit-host " + hp.error());
+  if (!hp.ok()) return MakeError(hp.error());
   base.host = hp->host;
   base.port = hp->port;
   return ValidateDigitLinkConfig(base);

@@ -16,13 +16,15 @@ struct DigitLinkConfig {
 
   double connect_timeout = 3.0;     // DNS + TCP connect + WebSocket handshake
   double privilege_timeout = 3.0;   // request-privilege until `change-action-command` is granted
-  double kinematics_timeout = 1.0;  // longest silence between kinematics replies; also the wait
-                                    // for the first pose in Create()
+  double first_pose_timeout = 1.0;  // the wait for the first kinematics reply in Create()
   int privilege_priority = 0;       // `priority` of request-privilege
 
   double command_rate = 20.0;      // action-move re-send rate; a new command goes out at once
   double kinematics_rate = 20.0;   // get-object-kinematics query rate
-  double watchdog_timeout = 0.2;   // no SetVelocityCommand() for this long -> zero velocity
+  double watchdog_timeout = 0.2;   // navigator side: no SetVelocityCommand() for this long -> zero
+                                   // velocity until a new command arrives
+  double robot_watchdog_timeout = 0.2;  // robot side: no kinematics reply for this long -> zero
+                                        // velocity at once and the link fails (ends the run)
 
   // Safety clamp on every command (names as teb_local_planner).
   double max_vel_x = 1.0;            // forward
@@ -30,7 +32,6 @@ struct DigitLinkConfig {
   double max_vel_y = 0.3;            // lateral, either side
   double max_vel_theta = 1.0;        // yaw rate, either sense
 
-  bool fail_on_error_reply = true;      // an `error` message ends the run (else: a warning)
   int max_consecutive_bad_messages = 5; // malformed frames in a row before the link gives up
 
   bool reconnect = false;                  // re-connect after a lost connection
@@ -43,7 +44,7 @@ struct DigitLinkConfig {
 Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& config);
 
 /// `base` with host and port taken from a `--digit-host HOST[:PORT]` argument (port defaults to
-/// base.port), validated.
+/// base.port), validated; errors quote the argument (the caller names the option).
 Result<DigitLinkConfig> DigitLinkConfigForHost(const std::string& host_port, DigitLinkConfig base = {});
 
 }  // namespace bipednav::sim

@@ -73,6 +73,10 @@ bool IsValidHost(const std::string& host) {
 
 Result<HostPort> ParseHostPort(const std::string& text, std::uint16_t default_port) {
   if (text.empty()) return MakeError("empty Digit host (expected HOST[:PORT])");
+  if (const std::size_t scheme = text.find("://"); scheme != std::string::npos) {
+    return MakeError("'" + text + "': give HOST[:PORT] without the '" + text.substr(0, scheme + 3) +
+                     "' scheme (the link speaks ws:// itself), e.g. 127.0.0.1:8080");
+  }
   HostPort out;
   out.port = default_port;
   std::string port_text;

@@ -4,6 +4,7 @@
 #include <netdb.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -49,7 +50,7 @@ Result<std::string> Lookup(const std::string& host) {
 
 }  // namespace
 
-Result<std::string> ResolveHost(const std::string& host, double timeout_s) {
+Result<std::string> ResolveHost(const std::string& host, double timeout_s, const std::atomic<bool>* stop) {
   in_addr a4{};
   in6_addr a6{};
   if (inet_pton(AF_INET, host.c_str(), &a4) == 1 || inet_pton(AF_INET6, host.c_str(), &a6) == 1) {
@@ -64,10 +65,15 @@ Result<std::string> ResolveHost(const std::string& host, double timeout_s) {
     pending->cv.notify_all();
   }).detach();
   std::unique_lock<std::mutex> lock(pending->mu);
-  const auto limit = std::chrono::duration<double>(timeout_s);
-  if (!pending->cv.wait_for(lock, limit, [&] { return pending->done; })) {
-    return MakeError("cannot resolve host '" + host + "': no answer from DNS within " +
-                     FormatSeconds(timeout_s));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>(timeout_s));
+  while (!pending->done) {
+    if (stop != nullptr && stop->load()) return MakeError("stopped while resolving host '" + host + "'");
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) {
+      return MakeError("cannot resolve host '" + host + "': no answer from DNS within " + FormatSeconds(timeout_s));
+    }
+    pending->cv.wait_for(lock, std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::milliseconds(50)));
   }
   return pending->result;
 }

@@ -5,13 +5,15 @@
 // error (the helper finishes on its own later). Numeric addresses return immediately.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "nav/common/result.hpp"
 
 namespace bipednav::sim {
 
-/// Resolves `host` to a numeric IPv4 (preferred) or IPv6 address string, within `timeout_s`.
-Result<std::string> ResolveHost(const std::string& host, double timeout_s);
+/// Resolves `host` to a numeric IPv4 (preferred) or IPv6 address string, within `timeout_s`
+/// (sooner, with an error, once `stop` becomes true; it is checked every 50 ms).
+Result<std::string> ResolveHost(const std::string& host, double timeout_s, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace bipednav::sim

@@ -139,11 +139,19 @@ Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& opti
   });
 
   std::unique_lock<std::mutex> lock(self->mu);
-  const bool finished = self->cv.wait_for(lock, std::chrono::duration<double>(options.timeout_s),
-                                          [self] { return self->phase != Impl::Phase::kConnecting; });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>(options.timeout_s));
+  bool finished = false;
+  bool stopped = false;
+  while (!finished && !stopped && std::chrono::steady_clock::now() < deadline) {
+    finished = self->cv.wait_for(lock, std::chrono::milliseconds(50),
+                                 [self] { return self->phase != Impl::Phase::kConnecting; });
+    stopped = options.stop != nullptr && options.stop->load();
+  }
   const Impl::Phase phase = self->phase;
   const std::string reason = self->close_reason;
   lock.unlock();
+  if (stopped && !finished) return MakeError("stopped while connecting to " + self->uri);
   if (!finished) {
     return MakeError("no WebSocket connection to " + self->uri + " within " +
                      FormatSeconds(options.timeout_s) + " (host unreachable or not answering)");

@@ -6,6 +6,7 @@
 // than the timeouts passed in.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@ struct WsConnectOptions {
   std::uint16_t port = 8080;
   std::string subprotocol;  // required; the server must select it
   double timeout_s = 3.0;   // TCP connect + opening handshake
+  const std::atomic<bool>* stop = nullptr;  // when it becomes true, Connect() gives up (50 ms checks)
 };
 
 class WsClient {

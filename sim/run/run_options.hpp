@@ -1,6 +1,7 @@
 // What `bipednav run` was asked to do, beyond the scenario file: outputs, overrides, pacing.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct RunOptions {
   nav::NavigatorConfig nav;            // effective navigation parameters (defaults + overrides)
   SimulationConfig simulation;         // effective sensor and loop parameters
   StandInWalkerConfig walker;          // stand-in walker limits
+  /// Checked once per step: when it points at true, the run ends as failed ("stopped on
+  /// request") and the controller is stopped (set from SIGINT/SIGTERM by the program).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 }  // namespace bipednav::sim

@@ -76,6 +76,10 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
         const double f = options_.nav.goal_tolerance_fraction;
         navigator_->SetGoal(g.pose, f * scenario_.success.xy_tolerance, f * scenario_.success.yaw_tolerance);
       }
+      if (options_.stop != nullptr && options_.stop->load()) {
+        finish(RunOutcome::kFailed, "stopped on request");
+        break;
+      }
       if (t - t_start >= scenario_.duration - 1e-9) {
         finish(RunOutcome::kTimeout, "the last goal was not reached within " + std::to_string(scenario_.duration) + " s");
         break;

@@ -8,5 +8,4 @@ bipednav_library(NAME bipednav_sim_scenario
     scenario_loader.cpp
     scenario_reader.cpp
     world_reader.cpp
-    yaml_reader.cpp
-  DEPS bipednav_nav_common yaml-cpp)
+  DEPS bipednav_nav_common bipednav_sim_input yaml-cpp)

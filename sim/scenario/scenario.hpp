@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -18,6 +19,22 @@
 #include "nav/common/pose2d.hpp"
 
 namespace bipednav::sim {
+
+/// Input limits: a file outside them is refused (exit 2, naming the key and the line), so no
+/// value can make the run meaningless (a pose at 1e15 m can no longer move in doubles) or
+/// endless. The YAML itself is bounded too (sim/input/bounded_yaml.hpp: depth 16, 100 000 nodes
+/// after alias expansion, 10 000 characters per value).
+inline constexpr std::size_t kMaxScenarioFileBytes = 1u << 20;  // 1 MiB
+inline constexpr double kWorldBound = 1000.0;   // m: |x|, |y| of every position, sizes, radii, heights
+inline constexpr double kAngleBound = 100.0;    // rad: |yaw| of poses, the yaw tolerance
+inline constexpr double kMaxDuration = 86400.0; // s: one day of sim time
+inline constexpr double kTimeBound = 1e9;       // s: appear, vanish, motion start
+inline constexpr double kMaxSpeed = 100.0;      // m/s: dynamic obstacles
+inline constexpr std::size_t kMaxObstacles = 1000;
+inline constexpr std::size_t kMaxGoals = 1000;
+inline constexpr std::size_t kMaxWaypoints = 1000;    // per obstacle
+inline constexpr std::size_t kMaxNameChars = 128;
+inline constexpr std::size_t kMaxDescriptionChars = 10000;
 
 /// Radius (m) of the disc that stands for the robot's footprint when a scenario is validated:
 /// the start pose and every goal must keep this disc clear of obstacles and inside the walls.

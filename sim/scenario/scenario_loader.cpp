@@ -1,12 +1,9 @@
 #include "sim/scenario/scenario_loader.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <exception>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "sim/input/bounded_file.hpp"
+#include "sim/input/bounded_yaml.hpp"
 #include "sim/scenario/scenario_reader.hpp"
 
 namespace bipednav::sim {
@@ -33,17 +30,12 @@ const char* ToString(ControllerKind kind) {
 
 Result<Scenario> ParseScenario(const std::string& yaml_text, const std::string& source_name) {
   yaml::Diagnostics diag(source_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    diag.Add(e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
-    return MakeError(diag.Joined());
-  }
+  auto root = input::LoadBoundedYaml(yaml_text, source_name);
+  if (!root) return MakeError(root.error());
   detail::SourceLines lines;
   Scenario scenario;
   try {
-    scenario = detail::ReadScenario(root, diag, lines);
+    scenario = detail::ReadScenario(*root, diag, lines);
     if (diag.empty()) detail::CheckScenario(scenario, lines, diag);
   } catch (const std::exception& e) {  // not expected: the readers check before converting
     diag.Add(0, "", std::string("cannot read scenario: ") + e.what());
@@ -54,18 +46,9 @@ Result<Scenario> ParseScenario(const std::string& yaml_text, const std::string& 
 }
 
 Result<Scenario> LoadScenario(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return MakeError(path + ": cannot open scenario file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return MakeError(path + ": cannot open scenario file: " + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return MakeError(path + ": cannot read scenario file");
-  return ParseScenario(text.str(), path);
+  auto text = input::ReadRegularFile(path, kMaxScenarioFileBytes, "scenario file");
+  if (!text) return MakeError(text.error());
+  return ParseScenario(*text, path);
 }
 
 }  // namespace bipednav::sim

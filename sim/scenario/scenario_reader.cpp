@@ -1,5 +1,7 @@
 // Structural reading of the top level, robot, goals, success, nav and sensors (DESIGN.md §3.1).
-#include <regex>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "sim/scenario/scenario_reader.hpp"
@@ -11,32 +13,37 @@ using yaml::Diagnostics;
 using yaml::Field;
 using yaml::MapView;
 
+/// [x, y, yaw]: x and y within kWorldBound (m), yaw within kAngleBound (rad).
 std::optional<Pose2D> ReadPose(const Field& field, Diagnostics& diag) {
-  const auto v = yaml::ReadNumbers(field, 3, diag);
+  const auto v = yaml::ReadNumbers(field, 3, std::numeric_limits<double>::max(), "", diag);
   if (!v) return std::nullopt;
+  bool ok = true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double bound = i < 2 ? kWorldBound : kAngleBound;
+    if (std::abs((*v)[i]) <= bound) continue;
+    diag.Add(field.line, field.path + "[" + std::to_string(i) + "]",
+             "must be in [-" + yaml::FormatNumber(bound) + ", " + yaml::FormatNumber(bound) + "] " +
+                 (i < 2 ? "m (the world bound)" : "rad") + ", got " + yaml::FormatNumber((*v)[i]));
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
   return Pose2D{(*v)[0], (*v)[1], (*v)[2]};
 }
 
+bool IsNameChar(char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; }
+
 void ReadName(const Field& field, Diagnostics& diag, Scenario& s) {
-  const auto name = yaml::ReadString(field, diag);
+  const auto name = yaml::ReadString(field, kMaxNameChars, diag);
   if (!name) return;
-  static const std::regex kPattern("[a-z0-9_]+");
-  if (!std::regex_match(*name, kPattern)) {
-    diag.Add(field.line, field.path, "must match [a-z0-9_]+, got '" + *name + "'");
+  if (name->empty() || !std::all_of(name->begin(), name->end(), IsNameChar)) {
+    diag.Add(field.line, field.path, "must match [a-z0-9_]+, got " + yaml::Quote(*name));
     return;
   }
   s.name = *name;
 }
 
 void ReadSeed(const Field& field, Diagnostics& diag, Scenario& s) {
-  static const std::regex kDigits("[0-9]{1,19}");
-  if (!field.node.IsScalar() || field.node.Tag() == "!" ||
-      !std::regex_match(field.node.Scalar(), kDigits)) {
-    diag.Add(field.line, field.path,
-             "expected a non-negative integer, got " + yaml::Describe(field.node));
-    return;
-  }
-  s.seed = std::stoull(field.node.Scalar());
+  if (const auto seed = yaml::ReadUnsigned(field, diag)) s.seed = *seed;
 }
 
 void ReadRobot(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& lines) {
@@ -56,7 +63,7 @@ void ReadRobot(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& 
 }
 
 void ReadGoals(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& lines) {
-  const auto items = yaml::ReadList(field, diag);
+  const auto items = yaml::ReadList(field, kMaxGoals, diag);
   if (!items) return;
   if (items->empty()) {
     diag.Add(field.line, field.path, "needs at least one goal, got an empty list");
@@ -69,7 +76,7 @@ void ReadGoals(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& 
     if (!goal.is_map()) continue;
     const Field time = goal.Get("time");
     if (time.present()) {
-      if (const auto t = yaml::ReadNonNegative(time, diag)) {
+      if (const auto t = yaml::ReadNonNegative(time, kTimeBound, "s", diag)) {
         g.time = *t;
         if (!s.goals.empty() && g.time < s.goals.back().time) {
           diag.Add(time.line, time.path,
@@ -97,15 +104,16 @@ void ReadSuccess(const Field& field, Diagnostics& diag, Scenario& s) {
   if (!success.is_map()) return;
   const Field xy = success.Get("xy_tolerance");
   if (xy.present()) {
-    if (const auto v = yaml::ReadPositive(xy, diag)) s.success.xy_tolerance = *v;
+    if (const auto v = yaml::ReadPositive(xy, kWorldBound, "m", diag)) s.success.xy_tolerance = *v;
   }
   const Field yaw = success.Get("yaw_tolerance");
   if (yaw.present()) {
-    if (const auto v = yaml::ReadPositive(yaw, diag)) s.success.yaw_tolerance = *v;
+    if (const auto v = yaml::ReadPositive(yaw, kAngleBound, "rad", diag)) s.success.yaw_tolerance = *v;
   }
 }
 
-/// `nav` / `sensors`: kept raw; must be a map (null, i.e. `nav:` with nothing, is an empty map).
+/// `nav` / `sensors`: kept raw (with their marks, for the lines of later messages); must be a
+/// map (null, i.e. `nav:` with nothing, is an empty map).
 YAML::Node ReadOverrides(const Field& field, Diagnostics& diag) {
   if (field.node.IsNull()) return YAML::Node(YAML::NodeType::Map);
   if (!field.node.IsMap()) {
@@ -113,7 +121,7 @@ YAML::Node ReadOverrides(const Field& field, Diagnostics& diag) {
                                          yaml::Describe(field.node));
     return YAML::Node(YAML::NodeType::Map);
   }
-  return YAML::Clone(field.node);
+  return field.node;
 }
 
 }  // namespace
@@ -132,13 +140,13 @@ Scenario ReadScenario(const YAML::Node& root, Diagnostics& diag, SourceLines& li
   if (name.present()) ReadName(name, diag, s);
   const Field description = map.Get("description");
   if (description.present()) {
-    if (const auto d = yaml::ReadString(description, diag)) s.description = *d;
+    if (const auto d = yaml::ReadString(description, kMaxDescriptionChars, diag)) s.description = *d;
   }
   const Field seed = map.Get("seed");
   if (seed.present()) ReadSeed(seed, diag, s);
   const Field duration = map.Require("duration");
   if (duration.present()) {
-    if (const auto d = yaml::ReadPositive(duration, diag)) s.duration = *d;
+    if (const auto d = yaml::ReadPositive(duration, kMaxDuration, "s", diag)) s.duration = *d;
   }
   const Field world = map.Get("world");
   if (world.present()) ReadWorld(world, diag, s, lines);

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sim/scenario/scenario.hpp"
-#include "sim/scenario/yaml_reader.hpp"
+#include "sim/input/yaml_reader.hpp"
 
 namespace bipednav::sim::detail {
 

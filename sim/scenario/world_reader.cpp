@@ -15,7 +15,7 @@ using yaml::MapView;
 constexpr double kSamePointTolerance = 1e-9;
 
 std::optional<Eigen::Vector2d> ReadPoint(const Field& field, Diagnostics& diag) {
-  const auto v = yaml::ReadNumbers(field, 2, diag);
+  const auto v = yaml::ReadNumbers(field, 2, kWorldBound, "m (the world bound)", diag);
   if (!v) return std::nullopt;
   return Eigen::Vector2d((*v)[0], (*v)[1]);
 }
@@ -26,7 +26,7 @@ void ReadWalls(const Field& field, Diagnostics& diag, Scenario& s) {
              "expected [[min_x, min_y], [max_x, max_y]], got " + yaml::Describe(field.node));
     return;
   }
-  const auto corners = yaml::ReadList(field, diag);
+  const auto corners = yaml::ReadList(field, 2, diag);
   const auto lo = ReadPoint((*corners)[0], diag);
   const auto hi = ReadPoint((*corners)[1], diag);
   if (!lo || !hi) return;
@@ -47,7 +47,7 @@ std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) 
   bool ok = true;
   const Field waypoints = map.Require("waypoints");
   if (waypoints.present()) {
-    const auto items = yaml::ReadList(waypoints, diag);
+    const auto items = yaml::ReadList(waypoints, kMaxWaypoints, diag);
     if (items && items->empty()) {
       diag.Add(waypoints.line, waypoints.path, "needs at least one waypoint, got an empty list");
     }
@@ -62,7 +62,7 @@ std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) 
   }
   const Field speed = map.Require("speed");
   if (speed.present()) {
-    const auto v = yaml::ReadPositive(speed, diag);
+    const auto v = yaml::ReadPositive(speed, kMaxSpeed, "m/s", diag);
     ok = ok && v.has_value();
     m.speed = v.value_or(0.0);
   } else {
@@ -70,7 +70,7 @@ std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) 
   }
   const Field start = map.Get("start");
   if (start.present()) {
-    const auto v = yaml::ReadNonNegative(start, diag);
+    const auto v = yaml::ReadNonNegative(start, kTimeBound, "s", diag);
     ok = ok && v.has_value();
     m.start = v.value_or(0.0);
   }
@@ -104,7 +104,7 @@ Obstacle ReadObstacle(const Field& field, Diagnostics& diag) {
   if (kind) o.shape = *kind == 0 ? ObstacleShape::kCylinder : ObstacleShape::kBox;
   if (kind && o.shape == ObstacleShape::kCylinder) {
     const Field radius = map.Require("radius");
-    if (radius.present()) o.radius = yaml::ReadPositive(radius, diag).value_or(0.0);
+    if (radius.present()) o.radius = yaml::ReadPositive(radius, kWorldBound, "m", diag).value_or(0.0);
     Forbid(map, "size", "only boxes have a size (a cylinder has a radius)", diag);
     Forbid(map, "yaw", "only boxes have a yaw", diag);
   } else if (kind) {
@@ -121,17 +121,17 @@ Obstacle ReadObstacle(const Field& field, Diagnostics& diag) {
     }
     Forbid(map, "radius", "only cylinders have a radius (a box has a size)", diag);
     const Field yaw = map.Get("yaw");
-    if (yaw.present()) o.yaw = yaml::ReadNumber(yaw, diag).value_or(0.0);
+    if (yaw.present()) o.yaw = yaml::ReadNumberIn(yaw, -kAngleBound, kAngleBound, "rad", diag).value_or(0.0);
   }
   const Field height = map.Require("height");
-  if (height.present()) o.height = yaml::ReadPositive(height, diag).value_or(0.0);
+  if (height.present()) o.height = yaml::ReadPositive(height, kWorldBound, "m", diag).value_or(0.0);
   const Field appear = map.Get("appear");
   std::optional<double> appear_value = 0.0;
-  if (appear.present()) appear_value = yaml::ReadNonNegative(appear, diag);
+  if (appear.present()) appear_value = yaml::ReadNonNegative(appear, kTimeBound, "s", diag);
   o.appear = appear_value.value_or(0.0);
   const Field vanish = map.Get("vanish");
   if (vanish.present()) {
-    if (const auto v = yaml::ReadNumber(vanish, diag)) {
+    if (const auto v = yaml::ReadNumberIn(vanish, -kTimeBound, kTimeBound, "s", diag)) {
       o.vanish = *v;
       if (appear_value && *v <= *appear_value) {
         diag.Add(vanish.line, vanish.path,
@@ -173,7 +173,7 @@ void ReadWorld(const Field& field, Diagnostics& diag, Scenario& s, SourceLines& 
   if (walls.present()) ReadWalls(walls, diag, s);
   const Field obstacles = world.Get("obstacles");
   if (!obstacles.present() || obstacles.node.IsNull()) return;  // `obstacles:` alone: none
-  const auto items = yaml::ReadList(obstacles, diag);
+  const auto items = yaml::ReadList(obstacles, kMaxObstacles, diag);
   if (!items) return;
   for (const Field& item : *items) s.obstacles.push_back(ReadObstacle(item, diag));
 }

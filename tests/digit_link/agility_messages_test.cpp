@@ -16,23 +16,47 @@ Message Parsed(const std::string& text) {
   return m.ok() ? *m : Message{};
 }
 
-TEST(AgilityMessages, RequestsHaveTheDocumentedShape) {
-  EXPECT_EQ(json::parse(RequestPrivilege()),
-            json::parse(R"(["request-privilege", {"privilege": "change-action-command", "priority": 0}])"));
-  EXPECT_EQ(json::parse(ActionMove(Twist2D{0.5, -0.1, 0.25})),
-            json::parse(R"(["action-move", {"velocity": {"rpyxyz": [0, 0, 0.25, 0.5, -0.1, 0]}}])"));
-  EXPECT_EQ(json::parse(GetBaseKinematics()),
+TEST(AgilityMessages, RequestsHaveTheDocumentedShapeAndCarryTheirReference) {
+  EXPECT_EQ(json::parse(RequestPrivilege(0, 1)),
+            json::parse(R"(["request-privilege", {"privilege": "change-action-command", "priority": 0}, 1])"));
+  EXPECT_EQ(json::parse(ActionMove(Twist2D{0.5, -0.1, 0.25}, 7)),
+            json::parse(R"(["action-move", {"velocity": {"rpyxyz": [0, 0, 0.25, 0.5, -0.1, 0]}}, 7])"));
+  EXPECT_EQ(json::parse(GetBaseKinematics(42)),
             json::parse(R"(["get-object-kinematics", {"object": {"robot-frame": "base"},
-                            "relative-to": {"special-frame": "world"}, "in-coordinates-of": {}}])"));
-  EXPECT_EQ(json::parse(GetPrivileges()), json::parse(R"(["get-privileges", {}])"));
+                            "relative-to": {"special-frame": "world"}, "in-coordinates-of": {}}, 42])"));
 }
 
 TEST(AgilityMessages, ParsesFramesWithOrWithoutFieldsAndReference) {
-  EXPECT_EQ(Parsed(R"(["event", {"info": "x"}, 17])").type, "event");
+  const Message with_ref = Parsed(R"(["event", {"info": "x"}, 17])");
+  EXPECT_EQ(with_ref.type, "event");
+  EXPECT_EQ(with_ref.ref, std::optional<std::int64_t>(17));
   EXPECT_EQ(Parsed(R"(["get-timestamp"])").fields_json, "{}");
+  EXPECT_FALSE(Parsed(R"(["get-timestamp"])").ref.has_value());
+  EXPECT_FALSE(Parsed(R"(["x", {}, "17"])").ref.has_value());                   // not an integer
+  EXPECT_FALSE(Parsed(R"(["x", {}, 18446744073709551615])").ref.has_value());  // beyond int64
   for (const char* bad : {"", "{not json", "{\"a\": 1}", "[]", "[3, {}]", "[\"x\", [1]]", "[\"x\", 2]"}) {
     EXPECT_FALSE(ParseMessage(bad).ok()) << bad;
   }
+}
+
+TEST(AgilityMessages, DeepOrHugeFramesAreRefusedBeforeParsing) {
+  // 100 000 levels of nesting used to overflow the stack while the frame was parsed and dumped.
+  const std::string deep = "[\"x\", {\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}]";
+  auto r = ParseMessage(deep);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("nested deeper than 32"), std::string::npos) << r.error();
+  EXPECT_LT(r.error().size(), 200u);
+  // Exactly at the limit is fine; brackets inside strings do not count.
+  const auto nested = [](int arrays) {
+    return "[\"x\", {\"a\": " + std::string(arrays, '[') + std::string(arrays, ']') + "}]";
+  };
+  EXPECT_TRUE(ParseMessage(nested(kMaxNesting - 2)).ok());
+  EXPECT_FALSE(ParseMessage(nested(kMaxNesting - 1)).ok());
+  EXPECT_TRUE(ParseMessage("[\"x\", {\"s\": \"" + std::string(1000, '[') + "\\\"\"}]").ok());
+  const std::string huge = "[\"x\", {\"s\": \"" + std::string(kMaxFrameBytes, 'a') + "\"}]";
+  auto h = ParseMessage(huge);
+  ASSERT_FALSE(h.ok());
+  EXPECT_NE(h.error().find("bytes (the limit is"), std::string::npos) << h.error().substr(0, 200);
 }
 
 TEST(AgilityMessages, PrivilegeRepliesInSeveralShapes) {
@@ -78,7 +102,9 @@ TEST(AgilityMessages, KinematicsQxyzAndBadTransforms) {
   for (const char* bad : {R"(["object-kinematics", {}])", R"(["object-kinematics", {"transform": {}}])",
                           R"(["object-kinematics", {"transform": {"rpyxyz": [1, 2, 3]}}])",
                           R"(["object-kinematics", {"transform": {"rpyxyz": [0, 0, 0, "x", 0, 0]}}])",
-                          R"(["object-kinematics", {"transform": {"qxyz": [0, 0, 0, 0, 1, 2, 3]}}])"}) {
+                          R"(["object-kinematics", {"transform": {"qxyz": [0, 0, 0, 0, 1, 2, 3]}}])",
+                          R"(["object-kinematics", {"transform": {"qxyz": [2, 0, 0, 0, 1, 2, 3]}}])",
+                          R"(["object-kinematics", {"transform": {"rpyxyz": [0, 0, 0, 1e15, 0, 0]}}])"}) {
     auto r = ParseKinematics(Parsed(bad));
     EXPECT_FALSE(r.ok()) << bad;
   }
@@ -87,6 +113,7 @@ TEST(AgilityMessages, KinematicsQxyzAndBadTransforms) {
 TEST(AgilityMessages, ErrorInfoText) {
   EXPECT_EQ(ErrorInfo(Parsed(R"(["error", {"info": "robot is not standing"}])")), "robot is not standing");
   EXPECT_EQ(ErrorInfo(Parsed(R"(["error", {"code": 3}])")), R"({"code":3})");
+  EXPECT_LE(ErrorInfo(Parsed("[\"error\", {\"info\": \"" + std::string(100000, 'x') + "\"}]")).size(), 203u);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // DigitLink failure handling: refused / unreachable / misbehaving robots must give clear errors,
-// never a crash or a hang.
+// never a crash or a hang, and a robot that was walking is always sent a stop.
 #include <arpa/inet.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,8 +8,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
 #include "tests/digit_link/link_test_util.hpp"
+#include "tests/digit_link/trickle_server.hpp"
 
 namespace bipednav::sim::digit_test {
 namespace {
@@ -163,52 +166,94 @@ TEST(DigitLinkFailure, DroppedConnectionEndsTheRunWithAClearMessage) {
   EXPECT_FALSE(link.Update(0.0).ok);
 }
 
-TEST(DigitLinkFailure, KinematicsSilenceStopsTheRobotAndFails) {
+TEST(DigitLinkFailure, RobotSilenceStopsTheRobotAndFails) {
   FakeDigit fake;
   DigitLinkConfig c = FakeConfig(fake);
-  c.kinematics_timeout = 0.3;
-  c.watchdog_timeout = 2.0;  // only the failure path may stop the robot here
+  c.robot_watchdog_timeout = 0.2;  // the default: the robot-side watchdog under test
+  c.watchdog_timeout = 2.0;        // the navigator keeps commanding: only the robot side may stop it
   auto created = DigitLink::Create(c);
   ASSERT_TRUE(created.ok()) << created.error();
   DigitLink& link = **created;
   link.SetVelocityCommand(Twist2D{0.2, 0.0, 0.0}, 0.0);
+  ASSERT_TRUE(Drive(link, 1.0, [&](double) { link.SetVelocityCommand(Twist2D{0.2, 0.0, 0.0}, 0.0); },
+                    [&] { return LastVelocity(fake).vx == 0.2; }));
   fake.SetKinematicsMode(FakeDigit::KinematicsMode::kSilent);
   ControllerStatus status;
   ASSERT_TRUE(EndsWithFailure(link, 3.0, &status, Twist2D{0.2, 0.0, 0.0}));
-  EXPECT_THAT(status.message, HasSubstr("stopped answering get-object-kinematics"));
-  // The navigator kept commanding (no watchdog), yet the last command the robot got is a stop.
+  EXPECT_THAT(status.message, HasSubstr("went silent"));
+  EXPECT_THAT(status.message, HasSubstr("robot-side watchdog 0.2 s"));
+  // The navigator kept commanding (no navigator-side watchdog), yet the last command is a stop.
   EXPECT_TRUE(Drive(link, 1.0, [](double) {}, [&] { return LastVelocity(fake).vx == 0.0; }));
   EXPECT_EQ(link.Stats().watchdog_trips, 0);
 }
 
-TEST(DigitLinkFailure, ErrorReplyDuringTheRunIsSurfacedAndStops) {
+TEST(DigitLinkFailure, RefusedMotionCommandStopsAndFails) {
   FakeDigit fake;
   DigitLinkConfig c = FakeConfig(fake);
   c.watchdog_timeout = 2.0;  // only the failure path may stop the robot here
   auto created = DigitLink::Create(c);
   ASSERT_TRUE(created.ok()) << created.error();
   DigitLink& link = **created;
+  fake.SetRefuseMoves(true);
   link.SetVelocityCommand(Twist2D{0.2, 0.0, 0.0}, 0.0);
-  fake.SendRaw(R"(["error", {"info": "action-move rejected: robot is not standing"}])");
   ControllerStatus status;
   ASSERT_TRUE(EndsWithFailure(link, 3.0, &status, Twist2D{0.2, 0.0, 0.0}));
-  EXPECT_THAT(status.message, HasSubstr("robot is not standing"));
-  EXPECT_EQ(link.Stats().error_replies, 1);
+  EXPECT_THAT(status.message, HasSubstr("refused action-move: action-move rejected: robot is not standing"));
+  EXPECT_GE(link.Stats().error_replies, 1);
   EXPECT_TRUE(Drive(link, 1.0, [](double) {}, [&] { return LastVelocity(fake).vx == 0.0; }));
   EXPECT_EQ(link.Stats().watchdog_trips, 0);
 }
 
-TEST(DigitLinkFailure, ErrorReplyAsWarningWhenConfigured) {
+TEST(DigitLinkFailure, ErrorAboutAKinematicsQueryIsAWarning) {
   FakeDigit fake;
-  DigitLinkConfig c = FakeConfig(fake);
-  c.fail_on_error_reply = false;
-  auto created = DigitLink::Create(c);
+  auto created = DigitLink::Create(FakeConfig(fake));
+  ASSERT_TRUE(created.ok()) << created.error();
+  DigitLink& link = **created;
+  fake.SetKinematicsMode(FakeDigit::KinematicsMode::kErrorOnce);
+  ASSERT_TRUE(Drive(link, 2.0, [](double) {}, [&] { return link.Stats().error_replies == 1; }));
+  const auto replies = link.Stats().kinematics_replies;
+  ASSERT_TRUE(Drive(link, 2.0, [](double) {}, [&] { return link.Stats().kinematics_replies > replies + 2; }));
+  EXPECT_TRUE(link.Update(0.0).ok);
+  EXPECT_THAT(link.Stats().last_warning, HasSubstr("answered get-object-kinematics with an error: kinematics unavailable"));
+}
+
+TEST(DigitLinkFailure, ErrorTiedToNoRequestIsAWarning) {
+  FakeDigit fake;
+  auto created = DigitLink::Create(FakeConfig(fake));
   ASSERT_TRUE(created.ok()) << created.error();
   DigitLink& link = **created;
   fake.SendRaw(R"(["error", {"info": "minor trouble"}])");
-  ASSERT_TRUE(Drive(link, 2.0, [](double) {}, [&] { return link.Stats().error_replies == 1; }));
+  fake.SendRaw(R"(["error", {"info": "about something old"}, 999999])");
+  ASSERT_TRUE(Drive(link, 2.0, [](double) {}, [&] { return link.Stats().error_replies == 2; }));
   EXPECT_TRUE(link.Update(0.0).ok);
-  EXPECT_THAT(link.Stats().last_warning, HasSubstr("minor trouble"));
+  EXPECT_THAT(link.Stats().last_warning, HasSubstr("not tied to a request of ours: about something old"));
+}
+
+TEST(DigitLinkFailure, DeeplyNestedMessageIsMalformedNotACrash) {
+  FakeDigit fake;
+  auto created = DigitLink::Create(FakeConfig(fake));
+  ASSERT_TRUE(created.ok()) << created.error();
+  DigitLink& link = **created;
+  fake.SendRaw("[\"robot-status\", {\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}]");
+  ASSERT_TRUE(Drive(link, 2.0, [](double) {}, [&] { return link.Stats().malformed_messages == 1; }));
+  EXPECT_TRUE(link.Update(0.0).ok);
+  EXPECT_THAT(link.Stats().last_warning, HasSubstr("nested deeper than 32 levels"));
+}
+
+TEST(DigitLinkFailure, SendsOnlyTheMessagesTheLinkNeedsEachWithAReference) {
+  FakeDigit fake;
+  {
+    auto created = DigitLink::Create(FakeConfig(fake));
+    ASSERT_TRUE(created.ok()) << created.error();
+    DigitLink& link = **created;
+    Drive(link, 0.3, [&](double) { link.SetVelocityCommand(Twist2D{0.1, 0.0, 0.0}, 0.0); }, [] { return false; });
+  }
+  const auto types = fake.ReceivedTypes();
+  ASSERT_FALSE(types.empty());
+  for (const std::string& t : types) {
+    EXPECT_TRUE(t == "request-privilege" || t == "action-move" || t == "get-object-kinematics") << t;
+  }
+  EXPECT_TRUE(fake.Violations().empty()) << fake.Violations().front();  // every request had a reference
 }
 
 TEST(DigitLinkFailure, MalformedAndUnexpectedMessagesAreToleratedThenFatal) {
@@ -242,6 +287,41 @@ TEST(DigitLinkFailure, PrivilegeRevokedMidRun) {
   ControllerStatus status;
   ASSERT_TRUE(EndsWithFailure(link, 3.0, &status));
   EXPECT_THAT(status.message, HasSubstr("revoked"));
+}
+
+TEST(DigitLinkFailure, SessionClosedRightAfterOpening) {
+  FakeDigit fake;
+  fake.SetCloseOnOpen(true);
+  auto r = DigitLink::Create(FakeConfig(fake));
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error(), HasSubstr("connection closed during the privilege request"));
+}
+
+TEST(DigitLinkFailure, TrickledHandshakeTimesOut) {
+  TrickleServer trickle;  // accepts, then sends an HTTP response one byte at a time
+  DigitLinkConfig c;
+  c.port = trickle.port();
+  c.connect_timeout = 0.5;
+  auto r = DigitLink::Create(c);
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error(), HasSubstr("127.0.0.1:" + std::to_string(trickle.port())));
+  EXPECT_THAT(r.error(), HasSubstr("timed out"));
+}
+
+TEST(DigitLinkFailure, StopFlagEndsTheHandshakeEarly) {
+  FakeDigit fake;
+  fake.SetPrivilegeMode(FakeDigit::PrivilegeMode::kSilent);
+  DigitLinkConfig c = FakeConfig(fake);
+  c.privilege_timeout = 30.0;
+  std::atomic<bool> stop{false};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop = true;
+  });
+  auto r = DigitLink::Create(c, &stop);
+  stopper.join();
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.error(), HasSubstr("stopped during the privilege request"));
 }
 
 TEST(DigitLinkFailure, ReconnectsAfterADropWhenConfigured) {

@@ -24,10 +24,17 @@ namespace {
 constexpr const char* kSubprotocol = "json-v1-agility";
 constexpr const char* kPrivilege = "change-action-command";
 
-std::string Privileges(bool has) {
-  return json::array({"privileges", {{"privileges", json::array({{{"privilege", kPrivilege}, {"has", has}, {"priority", 0}}})}}}).dump();
+/// `[type, fields]`, or `[type, fields, ref]` when the request had a reference number.
+std::string WithRef(const char* type, json fields, const json& ref) {
+  json frame = json::array({type, std::move(fields)});
+  if (!ref.is_null()) frame.push_back(ref);
+  return frame.dump();
 }
-std::string ErrorFrame(const std::string& info) { return json::array({"error", {{"info", info}}}).dump(); }
+std::string Privileges(bool has, const json& ref) {
+  return WithRef("privileges", {{"privileges", json::array({{{"privilege", kPrivilege}, {"has", has}, {"priority", 0}}})}},
+                 ref);
+}
+std::string ErrorFrame(const std::string& info, const json& ref) { return WithRef("error", {{"info", info}}, ref); }
 const std::string kMalformed = "[\"privileges\", {\"privileges\": [tru";
 }  // namespace
 
@@ -41,7 +48,10 @@ struct FakeDigit::Impl {
   KinematicsMode kinematics_mode = KinematicsMode::kAnswer;
   std::chrono::milliseconds delay{0};
   bool select_subprotocol = true;
+  bool refuse_moves = false;
+  bool close_on_open = false;
   double time_scale = 1.0;
+  std::vector<std::string> received_types;
 
   Pose2D pose;
   Twist2D command;
@@ -95,11 +105,11 @@ struct FakeDigit::Impl {
     });
   }
 
-  std::string PrivilegeReply(PrivilegeMode mode, bool has) {
+  std::string PrivilegeReply(PrivilegeMode mode, bool has, const json& ref) {
     switch (mode) {
-      case PrivilegeMode::kGrant: return Privileges(has);
-      case PrivilegeMode::kDeny: return Privileges(false);
-      case PrivilegeMode::kError: return ErrorFrame("privilege request refused: the operator tablet holds control");
+      case PrivilegeMode::kGrant: return Privileges(has, ref);
+      case PrivilegeMode::kDeny: return Privileges(false, ref);
+      case PrivilegeMode::kError: return ErrorFrame("privilege request refused: the operator tablet holds control", ref);
       case PrivilegeMode::kMalformed: return kMalformed;
       case PrivilegeMode::kSilent: break;
     }
@@ -117,6 +127,9 @@ struct FakeDigit::Impl {
       }
       const std::string type = doc[0].get<std::string>();
       const json& f = doc[1];
+      const json ref = doc.size() >= 3 ? doc[2] : json();
+      received_types.push_back(type);
+      if (ref.is_null()) violations.push_back("request without a reference number: " + payload);
       bool& has = privileged[hdl];
       if (type == "request-privilege") {
         ++privilege_requests;
@@ -124,9 +137,7 @@ struct FakeDigit::Impl {
           violations.push_back("bad request-privilege: " + payload);
         }
         if (privilege_mode == PrivilegeMode::kGrant) has = true;
-        reply = PrivilegeReply(privilege_mode, has);
-      } else if (type == "get-privileges") {
-        reply = PrivilegeReply(privilege_mode, has);
+        reply = PrivilegeReply(privilege_mode, has, ref);
       } else if (type == "action-move") {
         const json v = f.contains("velocity") ? f["velocity"].value("rpyxyz", json()) : json();
         if (!v.is_array() || v.size() != 6 || v[0] != 0.0 || v[1] != 0.0 || v[5] != 0.0) {
@@ -136,10 +147,12 @@ struct FakeDigit::Impl {
         Integrate(Clock::now());
         const Twist2D asked{v[3].get<double>(), v[4].get<double>(), v[2].get<double>()};
         moves.push_back(Move{asked, has, Clock::now()});
-        if (has) command = asked;  // a real robot ignores commands without the privilege
+        if (has && !refuse_moves) command = asked;  // a real robot ignores commands without the privilege
         if (!has) {
           violations.push_back("action-move without the privilege");
-          reply = ErrorFrame("action-move requires the change-action-command privilege");
+          reply = ErrorFrame("action-move requires the change-action-command privilege", ref);
+        } else if (refuse_moves) {
+          reply = ErrorFrame("action-move rejected: robot is not standing", ref);
         }
       } else if (type == "get-object-kinematics") {
         ++kinematics_queries;
@@ -149,16 +162,19 @@ struct FakeDigit::Impl {
         Integrate(Clock::now());
         switch (kinematics_mode) {
           case KinematicsMode::kAnswer:
-            reply = json::array({"object-kinematics",
-                                 {{"transform", {{"rpyxyz", {0.0, 0.0, pose.yaw, pose.x, pose.y, 1.0}}}}}})
-                        .dump();
+            reply = WithRef("object-kinematics", {{"transform", {{"rpyxyz", {0.0, 0.0, pose.yaw, pose.x, pose.y, 1.0}}}}},
+                            ref);
             break;
-          case KinematicsMode::kError: reply = ErrorFrame("kinematics unavailable: localization lost"); break;
+          case KinematicsMode::kErrorOnce:
+            kinematics_mode = KinematicsMode::kAnswer;
+            [[fallthrough]];
+          case KinematicsMode::kError: reply = ErrorFrame("kinematics unavailable: localization lost", ref); break;
           case KinematicsMode::kMalformed: reply = "[\"object-kinematics\", {\"transform\": {\"rpyxyz\": [0, 0"; break;
           case KinematicsMode::kSilent: break;
         }
       } else {
         violations.push_back("unknown message type: " + type);
+        reply = ErrorFrame("unknown message type " + type, ref);
       }
     }
     if (!reply.empty()) Reply(hdl, reply);
@@ -185,9 +201,17 @@ FakeDigit::FakeDigit() : impl_(std::make_unique<Impl>()) {
     return true;
   });
   s.set_open_handler([self](Hdl hdl) {
-    std::lock_guard<std::mutex> lock(self->mu);
-    self->privileged[hdl] = false;
-    ++self->connections;
+    bool close_now = false;
+    {
+      std::lock_guard<std::mutex> lock(self->mu);
+      self->privileged[hdl] = false;
+      ++self->connections;
+      close_now = self->close_on_open;
+    }
+    if (close_now) {
+      websocketpp::lib::error_code ec;
+      self->server.close(hdl, websocketpp::close::status::going_away, "robot shutting down", ec);
+    }
   });
   auto gone = [self](Hdl hdl) {
     std::lock_guard<std::mutex> lock(self->mu);
@@ -227,6 +251,14 @@ void FakeDigit::SetReplyDelay(std::chrono::milliseconds delay) {
 void FakeDigit::SetSelectSubprotocol(bool select) {
   std::lock_guard<std::mutex> lock(impl_->mu);
   impl_->select_subprotocol = select;
+}
+void FakeDigit::SetRefuseMoves(bool refuse) {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  impl_->refuse_moves = refuse;
+}
+void FakeDigit::SetCloseOnOpen(bool close) {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  impl_->close_on_open = close;
 }
 void FakeDigit::SetPose(const Pose2D& pose) {
   std::lock_guard<std::mutex> lock(impl_->mu);
@@ -298,6 +330,10 @@ int FakeDigit::PrivilegeRequests() const {
 int FakeDigit::KinematicsQueries() const {
   std::lock_guard<std::mutex> lock(impl_->mu);
   return impl_->kinematics_queries;
+}
+std::vector<std::string> FakeDigit::ReceivedTypes() const {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  return impl_->received_types;
 }
 bool FakeDigit::SawSubprotocol() const {
   std::lock_guard<std::mutex> lock(impl_->mu);

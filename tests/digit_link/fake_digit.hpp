@@ -2,7 +2,9 @@
 // Agility's JSON API that DigitLink uses. It checks the subprotocol and the privilege handshake,
 // integrates the commanded body-frame velocities into a planar pose (exact unicycle integration
 // between commands, wall clock times `time_scale`), answers base kinematics queries, and can be
-// told to misbehave.
+// told to misbehave. Replies and errors carry the reference number of the request they answer
+// (the third element of `[type, {fields}, ref]`); a message type it does not know is answered
+// with an `error` (and recorded as a violation), as a robot would.
 #pragma once
 
 #include <chrono>
@@ -24,7 +26,13 @@ class FakeDigit {
     kError,      // answers ["error", {"info": ...}]
     kMalformed,  // answers with broken JSON
   };
-  enum class KinematicsMode { kAnswer, kSilent, kError, kMalformed };
+  enum class KinematicsMode {
+    kAnswer,
+    kSilent,
+    kError,      // every query answered with an error (its reference number)
+    kErrorOnce,  // the next query answered with an error, then kAnswer again
+    kMalformed,
+  };
 
   struct Move {
     Twist2D velocity;
@@ -44,6 +52,8 @@ class FakeDigit {
   void SetKinematicsMode(KinematicsMode mode);
   void SetReplyDelay(std::chrono::milliseconds delay);  // every reply is sent this much later
   void SetSelectSubprotocol(bool select);               // false: accept without selecting it
+  void SetRefuseMoves(bool refuse);                     // answer every action-move with an error
+  void SetCloseOnOpen(bool close);                      // close each session as soon as it opens
   void SetPose(const Pose2D& pose);
   void SetTimeScale(double scale);  // world seconds per wall second
   void DropConnections();           // abrupt TCP close, no WebSocket close handshake
@@ -56,6 +66,7 @@ class FakeDigit {
   int Connections() const;   // accepted WebSocket sessions
   int PrivilegeRequests() const;
   int KinematicsQueries() const;
+  std::vector<std::string> ReceivedTypes() const;  // the type of every message received, in order
   bool SawSubprotocol() const;  // every client offered json-v1-agility
   std::vector<std::string> Violations() const;  // protocol errors the client made
 

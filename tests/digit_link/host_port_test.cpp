@@ -52,6 +52,11 @@ TEST(HostPort, RejectsMalformedInput) {
   auto v6 = ParseHostPort("fe80::1:8080");
   ASSERT_FALSE(v6.ok());
   EXPECT_NE(v6.error().find("brackets"), std::string::npos) << v6.error();
+  // A URL is not an IPv6 address: say that the scheme does not belong there.
+  auto url = ParseHostPort("ws://127.0.0.1:8080");
+  ASSERT_FALSE(url.ok());
+  EXPECT_NE(url.error().find("without the 'ws://' scheme"), std::string::npos) << url.error();
+  EXPECT_EQ(url.error().find("brackets"), std::string::npos) << url.error();
 }
 
 TEST(HostPort, ConfigForHostKeepsTheOtherSettings) {
@@ -68,7 +73,7 @@ TEST(HostPort, ConfigForHostKeepsTheOtherSettings) {
   EXPECT_EQ(p->port, 9090);
   auto bad = DigitLinkConfigForHost("robot:http");
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.error().find("--digit-host 'robot:http'"), std::string::npos) << bad.error();
+  EXPECT_EQ(bad.error().rfind("'robot:http': ", 0), 0u) << bad.error();
 }
 
 }  // namespace

@@ -11,13 +11,16 @@
 
 namespace bipednav::sim::digit_test {
 
+/// Short handshake timeouts; a lenient robot-side watchdog (1 s) so that a loaded test machine
+/// does not trip it (the tests of the watchdog set the real 0.2 s).
 inline DigitLinkConfig FakeConfig(const FakeDigit& fake) {
   DigitLinkConfig c;
   c.host = "127.0.0.1";
   c.port = fake.port();
   c.connect_timeout = 2.0;
   c.privilege_timeout = 2.0;
-  c.kinematics_timeout = 1.0;
+  c.first_pose_timeout = 1.0;
+  c.robot_watchdog_timeout = 1.0;
   return c;
 }
 

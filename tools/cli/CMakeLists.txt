@@ -11,20 +11,28 @@ _bipednav_common(bipednav_build_info)
 add_dependencies(bipednav_build_info bipednav_build_info_source)
 
 # The bipednav command line: one source file per subcommand, registered in cli_app.cpp.
+# The parameter registry is a library of its own (the scenario fuzz target links it).
+bipednav_library(NAME bipednav_cli_parameters
+  SOURCES parameters.cpp
+  DEPS bipednav_sim_input bipednav_sim_run)
+
 bipednav_library(NAME bipednav_cli
   SOURCES
     check_command.cpp
     cli_app.cpp
-    scenario_summary.cpp
-    run_command.cpp
     config_command.cpp
-    info_command.cpp
     data_dir.cpp
-    parameters.cpp
+    info_command.cpp
+    output_paths.cpp
+    run_command.cpp
     run_observers.cpp
     run_recording.cpp
-  DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot bipednav_sim_digit_link
-       bipednav_sim_run_record bipednav_sim_foxglove_ws bipednav_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
+    scenario_setup.cpp
+    scenario_summary.cpp
+    stop_signals.cpp
+  DEPS bipednav_cli_parameters bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot
+       bipednav_sim_digit_link bipednav_sim_run_record bipednav_sim_foxglove_ws bipednav_build_info CLI11::CLI11
+       nlohmann_json::nlohmann_json)
 # Where the data folder is (tools/cli/data_dir.hpp): names and relative paths only, no absolute
 # path of this machine.
 target_compile_definitions(bipednav_cli PRIVATE

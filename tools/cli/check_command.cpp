@@ -1,12 +1,14 @@
-// `bipednav check FILE.yaml [FILE...]`: validates scenario files (DESIGN.md §3.1) and prints a
-// short summary of each world. Exit 0 when every file is valid, 2 otherwise (each problem on
-// stderr as `FILE:LINE: KEY.PATH: what is wrong`).
+// `bipednav check FILE.yaml [FILE...]`: validates scenario files (DESIGN.md §3.1) exactly as
+// `run` does before its first step (scenario_setup.hpp: the file, its nav:/sensors: overrides,
+// the world, sensors and navigator built and discarded) and prints a short summary of each
+// world. Exit 0 when every file is valid, 2 otherwise (each problem on stderr as
+// `FILE:LINE: KEY.PATH: what is wrong`).
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario_loader.hpp"
 #include "tools/cli/command.hpp"
+#include "tools/cli/scenario_setup.hpp"
 #include "tools/cli/scenario_summary.hpp"
 
 namespace bipednav::cli {
@@ -20,13 +22,13 @@ struct CheckOptions {
 int RunCheck(const CheckOptions& options, const CommandIo& io) {
   int failed = 0;
   for (const std::string& file : options.files) {
-    Result<sim::Scenario> scenario = sim::LoadScenario(file);
-    if (!scenario) {
-      io.err << scenario.error() << "\n";
+    Result<ScenarioSetup> setup = ValidateScenario(file);
+    if (!setup) {
+      io.err << setup.error() << "\n";
       ++failed;
       continue;
     }
-    if (!options.quiet) io.out << file << ": OK\n" << FormatScenarioSummary(*scenario);
+    if (!options.quiet) io.out << file << ": OK\n" << FormatScenarioSummary(setup->scenario);
   }
   if (failed > 0) {
     io.err << "bipednav check: " << failed << " of " << options.files.size()

@@ -1,12 +1,12 @@
 // `bipednav config [SCENARIO.yaml]`: prints the effective parameters as YAML — the defaults, or
-// a scenario's defaults with its `nav:` and `sensors:` overrides applied. Exit 0, or 2 on a bad
-// scenario or override.
+// a scenario's defaults with its `nav:` and `sensors:` overrides applied. Exit 0, or 2 on a
+// scenario that `check` (the same validation, scenario_setup.hpp) refuses.
 #include <memory>
 #include <string>
 
-#include "sim/scenario/scenario_loader.hpp"
 #include "tools/cli/command.hpp"
 #include "tools/cli/parameters.hpp"
+#include "tools/cli/scenario_setup.hpp"
 
 namespace bipednav::cli {
 
@@ -18,16 +18,12 @@ Command AddConfigCommand(CLI::App& parent, const CommandIo& io) {
   return Command{app, [file, io]() {
                    sim::RunOptions options;
                    if (!file->empty()) {
-                     auto scenario = sim::LoadScenario(*file);
-                     if (!scenario) {
-                       io.err << scenario.error() << "\n";
+                     auto setup = ValidateScenario(*file);
+                     if (!setup) {
+                       io.err << setup.error() << "\n";
                        return kExitBadInput;
                      }
-                     auto applied = ApplyParameterOverrides(scenario->nav, scenario->sensors, scenario->source, options);
-                     if (!applied) {
-                       io.err << applied.error() << "\n";
-                       return kExitBadInput;
-                     }
+                     options = setup->options;
                    }
                    io.out << FormatParameters(options);
                    return kExitSuccess;

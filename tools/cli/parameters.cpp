@@ -1,12 +1,18 @@
 #include "tools/cli/parameters.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <vector>
 
+#include "sim/input/yaml_reader.hpp"
+
 namespace bipednav::cli {
 namespace {
+
+using sim::yaml::Diagnostics;
+using sim::yaml::Field;
 
 enum class Kind { kNumber, kInteger, kBool, kText };
 
@@ -15,7 +21,8 @@ struct Parameter {
   Kind kind;
   const char* help;  // unit and meaning
   std::function<std::string(const sim::RunOptions&)> get;
-  std::function<std::string(const YAML::Node&, sim::RunOptions&)> set;  // "" or what is wrong
+  /// Reads the value into the options; problems go to `diag` (naming the key and line).
+  std::function<void(const Field&, Diagnostics&, sim::RunOptions&)> set;
 };
 
 std::string Show(double v) {
@@ -27,45 +34,24 @@ std::string Show(double v) {
 Parameter Number(const char* key, const char* help, std::function<double&(sim::RunOptions&)> field, double lo, double hi) {
   return Parameter{key, Kind::kNumber, help,
                    [field](const sim::RunOptions& o) { return Show(field(const_cast<sim::RunOptions&>(o))); },
-                   [field, lo, hi](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                     double v = 0.0;
-                     try {
-                       v = n.as<double>();
-                     } catch (const YAML::Exception&) {
-                       return "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
-                     }
-                     if (!std::isfinite(v) || v < lo || v > hi) return "must be in [" + Show(lo) + ", " + Show(hi) + "], got " + Show(v);
-                     field(o) = v;
-                     return "";
+                   [field, lo, hi](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                     if (const auto v = sim::yaml::ReadNumberIn(f, lo, hi, "", diag)) field(o) = *v;
                    }};
 }
 
 Parameter Integer(const char* key, const char* help, std::function<int&(sim::RunOptions&)> field, int lo, int hi) {
   return Parameter{key, Kind::kInteger, help,
                    [field](const sim::RunOptions& o) { return std::to_string(field(const_cast<sim::RunOptions&>(o))); },
-                   [field, lo, hi](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                     int v = 0;
-                     try {
-                       v = n.as<int>();
-                     } catch (const YAML::Exception&) {
-                       return "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
-                     }
-                     if (v < lo || v > hi) return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v);
-                     field(o) = v;
-                     return "";
+                   [field, lo, hi](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                     if (const auto v = sim::yaml::ReadInteger(f, lo, hi, diag)) field(o) = static_cast<int>(*v);
                    }};
 }
 
 Parameter Flag(const char* key, const char* help, std::function<bool&(sim::RunOptions&)> field) {
   return Parameter{key, Kind::kBool, help,
                    [field](const sim::RunOptions& o) { return field(const_cast<sim::RunOptions&>(o)) ? "true" : "false"; },
-                   [field](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                     try {
-                       field(o) = n.as<bool>();
-                     } catch (const YAML::Exception&) {
-                       return "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
-                     }
-                     return "";
+                   [field](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                     if (const auto v = sim::yaml::ReadBool(f, diag)) field(o) = *v;
                    }};
 }
 
@@ -75,11 +61,11 @@ const std::vector<Parameter>& Registry() {
   static const std::vector<Parameter> kParameters = {
       Parameter{"nav.localization", Kind::kText, "loam (paper) | ground_truth",
                 [](const sim::RunOptions& o) { return std::string(odometry::ToString(o.nav.localization)); },
-                [](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                  auto s = odometry::ParseLocalizationSource(n.IsScalar() ? n.Scalar() : "");
-                  if (!s) return s.error();
-                  o.nav.localization = *s;
-                  return "";
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  static const std::vector<std::string> kChoices = {"loam", "ground_truth"};
+                  if (const auto i = sim::yaml::ReadChoice(f, kChoices, diag)) {
+                    o.nav.localization = *odometry::ParseLocalizationSource(kChoices[*i]);
+                  }
                 }},
       Number("nav.max_vel_x", "m/s, TEB forward limit", F(nav.local_planner.max_vel_x), 0.01, 2.0),
       Number("nav.max_vel_x_backwards", "m/s, TEB backward limit", F(nav.local_planner.max_vel_x_backwards), 0.0, 1.0),
@@ -142,26 +128,31 @@ const std::vector<Parameter>& Registry() {
 
 #undef F
 
-// Walks a section map, applying every leaf; nested maps extend the key ("sensors.lidar.rate_hz").
-void ApplySection(const YAML::Node& node, const std::string& prefix, const std::string& source, sim::RunOptions& o,
-                  std::vector<std::string>& errors) {
-  for (const auto& kv : node) {
-    const std::string key = prefix + "." + kv.first.as<std::string>();
-    const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + key + ": ";
-    if (kv.second.IsMap()) {
-      ApplySection(kv.second, key, source, o, errors);
+/// True when some parameter's key starts with `prefix.` (a section such as "sensors.lidar").
+bool IsSection(const std::string& prefix) {
+  const auto& all = Registry();
+  return std::any_of(all.begin(), all.end(), [&](const Parameter& p) {
+    return std::string(p.key).rfind(prefix + ".", 0) == 0;
+  });
+}
+
+/// Applies every leaf of a section map; nested maps extend the key ("sensors.lidar.rate_hz").
+/// Depth is bounded by the YAML limits the scenario was loaded under.
+void ApplySection(const Field& section, Diagnostics& diag, sim::RunOptions& o) {
+  for (const auto& [key, field] : sim::yaml::ReadEntries(section, diag)) {
+    if (field.node.IsMap() && IsSection(field.path)) {
+      ApplySection(field, diag, o);
       continue;
     }
-    const Parameter* found = nullptr;
-    for (const Parameter& p : Registry()) {
-      if (key == p.key) found = &p;
-    }
-    if (!found) {
-      errors.push_back(where + "unknown parameter (bipednav config lists them)");
+    const auto& all = Registry();
+    const auto found = std::find_if(all.begin(), all.end(), [&](const Parameter& p) { return field.path == p.key; });
+    if (found == all.end()) {
+      diag.Add(field.line, field.path,
+               IsSection(field.path) ? "expected a map of parameters, got " + sim::yaml::Describe(field.node)
+                                     : "unknown parameter (bipednav config lists them)");
       continue;
     }
-    const std::string problem = found->set(kv.second, o);
-    if (!problem.empty()) errors.push_back(where + problem);
+    found->set(field, diag, o);
   }
 }
 
@@ -169,17 +160,16 @@ void ApplySection(const YAML::Node& node, const std::string& prefix, const std::
 
 Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& sensors, const std::string& source,
                                      sim::RunOptions& options) {
-  std::vector<std::string> errors;
-  if (nav && nav.IsMap()) ApplySection(nav, "nav", source, options, errors);
-  if (sensors && sensors.IsMap()) ApplySection(sensors, "sensors", source, options, errors);
+  Diagnostics diag(source);
+  for (const auto& [name, node] : {std::pair<const char*, const YAML::Node&>{"nav", nav}, {"sensors", sensors}}) {
+    if (node && node.IsMap()) ApplySection(Field{node, name, sim::yaml::LineOf(node)}, diag, options);
+  }
   // One depth setting serves both cameras.
   const bool enabled = options.simulation.sensors.depth_front.enabled;
   options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
   options.simulation.sensors.depth_rear.enabled = enabled;
-  if (errors.empty()) return true;
-  std::string all;
-  for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
-  return MakeError(all);
+  if (diag.empty()) return true;
+  return MakeError(diag.Joined());
 }
 
 std::string FormatParameters(const sim::RunOptions& options) {

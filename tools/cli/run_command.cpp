@@ -1,25 +1,31 @@
 // `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--record RUN.mcap] [--foxglove [PORT]] ...`
 // (DESIGN.md §3.2): builds the world, runs sensors, navigator and walking controller in one
-// process and reports. Exit 0 success; 1 collision, timeout or navigation failure; 2 bad input.
-// The metrics file is written on every path that got as far as running (also on failures).
+// process and reports. Exit 0 success; 1 collision, timeout, navigation failure, a run that could
+// not start (the Digit link refused, ...) or was stopped by SIGINT/SIGTERM; 2 bad input.
+// Every input and output is checked before the run starts (the scenario as `check` checks it,
+// the options, every output path); from then on every ending writes the metrics file (outcome
+// `failed` with the reason when the run could not start or was stopped).
 #include <unistd.h>
 
+#include <chrono>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sim/controller/aligned_controller.hpp"
 #include "sim/digit_link/digit_link.hpp"
 #include "sim/digit_link/world_alignment.hpp"
 #include "sim/metrics/run_metrics.hpp"
-#include "sim/robot/urdf_robot_description.hpp"
-#include "sim/run/scenario_runner.hpp"
-#include "sim/scenario/scenario_loader.hpp"
 #include "tools/cli/command.hpp"
 #include "tools/cli/data_dir.hpp"
-#include "tools/cli/parameters.hpp"
+#include "tools/cli/output_paths.hpp"
 #include "tools/cli/run_observers.hpp"
 #include "tools/cli/run_recording.hpp"
+#include "tools/cli/scenario_setup.hpp"
+#include "tools/cli/stop_signals.hpp"
 
 namespace bipednav::cli {
 namespace {
@@ -50,50 +56,32 @@ struct RunCliOptions {
   CLI::Option* foxglove_bind_flag = nullptr;
 };
 
-// --record and --foxglove [PORT]; false (with a message) on bad input.
-bool ParseRecording(const RunCliOptions& o, RecordingOptions& r, const CommandIo& io) {
+/// --record and --foxglove [PORT], or what is wrong with them.
+Result<RecordingOptions> ParseRecording(const RunCliOptions& o) {
+  RecordingOptions r;
   r.mcap_path = o.record;
   r.lidar_every = o.record_lidar_every;
   r.foxglove_bind = o.foxglove_bind;
   if (o.foxglove_flag == nullptr || o.foxglove_flag->count() == 0) {
     if (o.foxglove_bind_flag != nullptr && o.foxglove_bind_flag->count() > 0) {
-      io.err << "bipednav run: --foxglove-bind needs --foxglove\n";
-      return false;
+      return MakeError("--foxglove-bind needs --foxglove");
     }
-    return true;
+    return r;
   }
   if (o.foxglove.empty()) {
     r.foxglove_port = 8765;
-    return true;
+    return r;
   }
   try {
     std::size_t used = 0;
     const int port = std::stoi(o.foxglove, &used);
     if (used == o.foxglove.size() && port >= 0 && port <= 65535) {
       r.foxglove_port = static_cast<std::uint16_t>(port);
-      return true;
+      return r;
     }
   } catch (...) {
   }
-  io.err << "bipednav run: --foxglove: the port must be an integer in [0, 65535] (0: any free port), got '" << o.foxglove
-         << "'\n";
-  return false;
-}
-
-struct RobotFiles {
-  std::string mjcf;  // simulator model
-  std::string urdf;  // navigation side's robot description
-};
-
-/// The robot files given on the command line, the others from the data folder (data_dir.hpp).
-Result<RobotFiles> ResolveRobotFiles(const RunCliOptions& o) {
-  RobotFiles files{o.robot_mjcf, o.robot_urdf};
-  if (!files.mjcf.empty() && !files.urdf.empty()) return files;
-  auto data = FindDataDir(ThisProcessDataDirInputs());
-  if (!data) return MakeError(data.error());
-  if (files.mjcf.empty()) files.mjcf = (data->Models() / "digit.xml").string();
-  if (files.urdf.empty()) files.urdf = (data->Models() / "digit.urdf").string();
-  return files;
+  return MakeError("--foxglove: the port must be an integer in [0, 65535] (0: any free port), got '" + o.foxglove + "'");
 }
 
 bool ParseSize(const std::string& s, int& w, int& h) {
@@ -108,120 +96,59 @@ bool ParseSize(const std::string& s, int& w, int& h) {
   return w >= 16 && h >= 16 && w <= 3840 && h <= 2160 && w % 2 == 0 && h % 2 == 0;
 }
 
-int RunRun(const RunCliOptions& o, const CommandIo& io) {
-  auto scenario = sim::LoadScenario(o.scenario);
-  if (!scenario) {
-    io.err << scenario.error() << "\n";
-    return kExitBadInput;
-  }
-  sim::RunOptions options;
+/// The command line's changes to the scenario's run options; what is wrong otherwise.
+Result<bool> ApplyCommandLine(const RunCliOptions& o, sim::RunOptions& options) {
   options.metrics_path = o.metrics;
   options.video_path = o.video;
   if (!ParseSize(o.video_size, options.video_width, options.video_height)) {
-    io.err << "bipednav run: --video-size must be WIDTHxHEIGHT with even numbers in [16, 3840] x [16, 2160], got '"
-           << o.video_size << "'\n";
-    return kExitBadInput;
+    return MakeError("--video-size must be WIDTHxHEIGHT with even numbers in [16, 3840] x [16, 2160], got '" +
+                     o.video_size + "'");
   }
   options.video_fps = o.video_fps;
   options.video_top_down = o.top_down;
   options.figure_path = o.figure;
   options.figure_times = o.figure_times;
-  if (!o.figure.empty() && o.figure_times.empty()) {
-    io.err << "bipednav run: --figure needs --figure-times t1,t2,...\n";
-    return kExitBadInput;
-  }
-  RecordingOptions recording_options;
-  if (!ParseRecording(o, recording_options, io)) return kExitBadInput;
+  if (!o.figure.empty() && o.figure_times.empty()) return MakeError("--figure needs --figure-times t1,t2,...");
   if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
   options.realtime = o.realtime;
   options.verbose = o.verbose;
   options.progress = !o.no_progress && isatty(STDERR_FILENO);
   if (!o.localization.empty()) {
     auto source = odometry::ParseLocalizationSource(o.localization);
-    if (!source) {
-      io.err << "bipednav run: --localization: " << source.error() << "\n";
-      return kExitBadInput;
-    }
+    if (!source) return MakeError("--localization: " + source.error());
     options.nav.localization = *source;
   }
-  auto overrides = ApplyParameterOverrides(scenario->nav, scenario->sensors, scenario->source, options);
-  if (!overrides) {
-    io.err << overrides.error() << "\n";
-    return kExitBadInput;
+  for (const auto& [option, path] : {std::pair<const char*, std::string>{"--metrics", o.metrics},
+                                     {"--video", o.video}, {"--figure", o.figure}, {"--record", o.record}}) {
+    if (path.empty()) continue;
+    auto ok = CheckOutputPath(option, path);
+    if (!ok) return MakeError(ok.error());
   }
-  std::string controller = o.controller.empty() ? sim::ToString(scenario->robot.controller) : o.controller;
-  if (controller != "standin" && controller != "digit") {
-    io.err << "bipednav run: --controller must be standin or digit, got '" << controller << "'\n";
-    return kExitBadInput;
-  }
-  if (controller == "digit" && o.digit_host.empty()) {
-    io.err << (o.controller.empty() ? scenario->source + ": robot.controller: 'digit'" : std::string("--controller digit"))
-           << " needs --digit-host HOST[:PORT]\n";
-    return kExitBadInput;
-  }
-  auto robot_files = ResolveRobotFiles(o);
-  if (!robot_files) {
-    io.err << "bipednav run: " << robot_files.error() << "\n";
-    return kExitBadInput;
-  }
-  // The navigation side's robot description comes from the URDF (footprint, base height).
-  auto robot = sim::LoadRobotDescription(robot_files->urdf);
-  if (!robot) {
-    io.err << "bipednav run: " << robot.error() << "\n";
-    return kExitBadInput;
-  }
-  options.nav.footprint_radius = robot->footprint_radius;
-  options.nav.base_height = robot->base_height;
-  options.simulation.robot_mjcf = robot_files->mjcf;
-  std::unique_ptr<sim::WalkingController> walking;
-  if (controller == "digit") {
-    auto link_config = sim::DigitLinkConfigForHost(o.digit_host);
-    if (!link_config) {
-      io.err << "bipednav run: --digit-host: " << link_config.error() << "\n";
-      return kExitBadInput;
-    }
-    auto link = sim::DigitLink::Create(*link_config);
-    if (!link) {
-      io.err << "bipednav run: Digit link: " << link.error() << "\n";
-      return kExitRunFailed;
-    }
-    // The simulated world follows the robot: its reported start is the scenario's start.
-    const Eigen::Isometry3d align = sim::ScenarioFromRobotWorld((*link)->State().base_in_world, scenario->robot.start);
-    walking = std::make_unique<sim::AlignedController>(std::move(*link), align);
-  } else {
-    auto walker = sim::StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
-    if (!walker) {
-      io.err << "bipednav run: " << walker.error() << "\n";
-      return kExitBadInput;
-    }
-    walking = std::make_unique<sim::StandInWalker>(std::move(*walker));
-  }
-  auto runner = sim::ScenarioRunner::Create(*scenario, options, std::move(walking));
-  if (!runner) {
-    io.err << o.scenario << ": " << runner.error() << "\n";
-    return kExitBadInput;
-  }
-  auto observers = RunObservers::Create(options, (*runner)->simulation(), *scenario, io);
-  if (!observers) {
-    io.err << "bipednav run: " << observers.error() << "\n";
-    return kExitBadInput;
-  }
-  auto recording = RunRecording::Create(recording_options, *scenario, io);
-  if (!recording) {
-    io.err << "bipednav run: " << recording.error() << "\n";
-    return kExitBadInput;
-  }
-  RunRecording* rec = recording->get();
-  const sim::RunMetrics metrics = (*runner)->Run([&](const sim::StepView& v) {
-    (*observers)->OnStep(v);
-    if (rec != nullptr) rec->OnStep(v);
-  });
-  (*observers)->Finish((*runner)->simulation(), metrics);
-  if (rec != nullptr) rec->Finish(metrics, (*runner)->simulation().time());
+  return true;
+}
+
+/// The metrics of a run that never reached its first step: what is known, null for the rest.
+sim::RunMetrics NotStartedMetrics(const ScenarioSetup& setup, const std::string& reason, double wall_s) {
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  sim::RunMetrics m;
+  m.scenario = setup.scenario.name;
+  m.seed = setup.options.seed.value_or(setup.scenario.seed);
+  m.outcome = sim::RunOutcome::kFailed;
+  m.outcome_detail = reason;
+  m.min_clearance_m = m.final_xy_error_m = m.final_yaw_error_rad = unknown;
+  m.wall_time_s = wall_s;
+  m.localization.source = odometry::ToString(setup.options.nav.localization);
+  m.localization.ate_rmse_m = m.localization.final_drift_pct = unknown;
+  return m;
+}
+
+/// Writes the metrics (or the summary line without --metrics) and reports a failure; the exit status.
+int Report(const sim::RunMetrics& metrics, const sim::RunOptions& options, const CommandIo& io) {
   if (!options.metrics_path.empty()) {
     auto written = sim::WriteMetricsFile(metrics, options.metrics_path);
     if (!written) {
       io.err << "bipednav run: " << written.error() << "\n";
+      io.out << sim::SummaryLine(metrics) << "\n";  // the outcome is not lost
       return kExitBadInput;
     }
   } else {
@@ -229,6 +156,106 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
   }
   if (!metrics.success()) io.err << "bipednav run: " << sim::ToString(metrics.outcome) << ": " << metrics.outcome_detail << "\n";
   return metrics.success() ? kExitSuccess : kExitRunFailed;
+}
+
+int RunRun(const RunCliOptions& o, const CommandIo& io) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+  StopOnSignals signals;
+  auto models = ResolveModelPaths(o.robot_mjcf, o.robot_urdf);
+  if (!models) {
+    io.err << "bipednav run: " << models.error() << "\n";
+    return kExitBadInput;
+  }
+  auto setup = LoadScenarioSetup(o.scenario, *models);
+  if (!setup) {
+    io.err << setup.error() << "\n";
+    return kExitBadInput;
+  }
+  sim::RunOptions& options = setup->options;
+  auto applied = ApplyCommandLine(o, options);
+  if (!applied) {
+    io.err << "bipednav run: " << applied.error() << "\n";
+    return kExitBadInput;
+  }
+  auto recording_options = ParseRecording(o);
+  if (!recording_options) {
+    io.err << "bipednav run: " << recording_options.error() << "\n";
+    return kExitBadInput;
+  }
+  options.stop = signals.stop_flag();
+  const std::string controller = o.controller.empty() ? sim::ToString(setup->scenario.robot.controller) : o.controller;
+  if (controller != "standin" && controller != "digit") {
+    io.err << "bipednav run: --controller must be standin or digit, got '" << controller << "'\n";
+    return kExitBadInput;
+  }
+  std::optional<sim::DigitLinkConfig> link_config;
+  if (controller == "digit") {
+    if (o.digit_host.empty()) {
+      io.err << (o.controller.empty() ? setup->scenario.source + ": robot.controller: 'digit'" : std::string("--controller digit"))
+             << " needs --digit-host HOST[:PORT]\n";
+      return kExitBadInput;
+    }
+    auto config = sim::DigitLinkConfigForHost(o.digit_host);
+    if (!config) {
+      io.err << "bipednav run: --digit-host: " << config.error() << "\n";
+      return kExitBadInput;
+    }
+    link_config = *config;
+    // The robot is contacted only once everything else is known to be valid.
+    auto valid = ValidateRun(*setup);
+    if (!valid) {
+      io.err << valid.error() << "\n";
+      return kExitBadInput;
+    }
+  }
+  auto recording = RunRecording::Create(*recording_options, setup->scenario, io);
+  if (!recording) {
+    io.err << "bipednav run: " << recording.error() << "\n";
+    return kExitBadInput;
+  }
+  RunRecording* rec = recording->get();
+  // From here on every ending writes the metrics.
+  const auto not_started = [&](const std::string& why) {
+    const sim::RunMetrics m = NotStartedMetrics(*setup, "the run could not start: " + why, wall());
+    if (rec != nullptr) rec->Finish(m, 0.0);
+    return Report(m, options, io);
+  };
+  std::unique_ptr<sim::WalkingController> walking;
+  if (link_config) {
+    auto link = sim::DigitLink::Create(*link_config, signals.stop_flag());
+    if (!link) {
+      const std::string why = signals.SignalName().empty() ? "" : " (stopped by " + signals.SignalName() + ")";
+      return not_started("Digit link: " + link.error() + why);
+    }
+    // The simulated world follows the robot: its reported start is the scenario's start.
+    const Eigen::Isometry3d align = sim::ScenarioFromRobotWorld((*link)->State().base_in_world, setup->scenario.robot.start);
+    walking = std::make_unique<sim::AlignedController>(std::move(*link), align);
+  } else {
+    auto walker = MakeStandIn(*setup);
+    if (!walker) {
+      io.err << walker.error() << "\n";
+      return kExitBadInput;
+    }
+    walking = std::move(*walker);
+  }
+  auto runner = BuildRunner(*setup, std::move(walking));
+  if (!runner) {
+    io.err << runner.error() << "\n";
+    return kExitBadInput;
+  }
+  auto observers = RunObservers::Create(options, (*runner)->simulation(), setup->scenario, io);
+  if (!observers) return not_started(observers.error());
+  sim::RunMetrics metrics = (*runner)->Run([&](const sim::StepView& v) {
+    (*observers)->OnStep(v);
+    if (rec != nullptr) rec->OnStep(v);
+  });
+  if (!signals.SignalName().empty() && metrics.outcome == sim::RunOutcome::kFailed) {
+    metrics.outcome_detail = "stopped by " + signals.SignalName() + " (" + metrics.outcome_detail + ")";
+  }
+  (*observers)->Finish((*runner)->simulation(), metrics);
+  if (rec != nullptr) rec->Finish(metrics, (*runner)->simulation().time());
+  return Report(metrics, options, io);
 }
 
 }  // namespace
@@ -279,7 +306,9 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
                                                        "0.0.0.0 for every interface)")->type_name("ADDR");
   app->add_flag("-v,--verbose", o->verbose, "Print the navigator's state transitions (with sim time and reason) on stderr");
   app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
-  app->footer(DescribeDataDirLookup() + "\nExit status: 0 success; 1 collision, timeout or navigation failure (metrics still written); 2 bad input or usage.");
+  app->footer(DescribeDataDirLookup() + "\nExit status: 0 success; 1 collision, timeout, navigation failure, a run that could not start (e.g. the "
+              "Digit link refused) or was stopped by SIGINT/SIGTERM (metrics still written, outcome failed with the "
+              "reason); 2 bad input or usage (checked before the run starts, output paths included).");
   return Command{app, [o, io]() { return RunRun(*o, io); }};
 }
 
