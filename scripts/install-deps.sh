@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package bipednav needs to build, test, benchmark and render.
 # Idempotent: packages already present are skipped by apt; safe to run again.
+# `--fuzz` adds Debian's clang 14 and libFuzzer for the fuzz targets (scripts/fuzz.sh).
 set -euo pipefail
 
 PACKAGES=(
@@ -28,6 +29,9 @@ PACKAGES=(
 # and conflicts with Debian's npm package).
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   PACKAGES+=(nodejs npm)
+fi
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang-14 libfuzzer-14-dev)  # scripts/fuzz.sh: libFuzzer targets under fuzz/
 fi
 
 missing=()

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/input/printable.hpp"
+
 namespace bipednav::sim::agility {
 namespace {
 
@@ -68,10 +70,7 @@ std::string GetBaseKinematics(std::int64_t ref) {
                ref);
 }
 
-std::string Excerpt(const std::string& text, std::size_t max_chars) {
-  if (text.size() <= max_chars) return text;
-  return text.substr(0, max_chars) + "...";
-}
+std::string Excerpt(const std::string& text, std::size_t max_chars) { return input::Printable(text, max_chars); }
 
 Result<Message> ParseMessage(const std::string& text) {
   if (text.size() > kMaxFrameBytes) {
@@ -91,7 +90,7 @@ Result<Message> ParseMessage(const std::string& text) {
   out.type = doc[0].get<std::string>();
   if (doc.size() >= 2 && !doc[1].is_null()) {
     if (!doc[1].is_object()) {
-      return MakeError("fields of '" + out.type + "' are not an object: '" + Excerpt(text) + "'");
+      return MakeError("fields of '" + Excerpt(out.type, 40) + "' are not an object: '" + Excerpt(text) + "'");
     }
     out.fields_json = doc[1].dump();
   } else {

@@ -72,7 +72,8 @@ std::string ErrorInfo(const Message& error);
 Eigen::Isometry3d PoseFromRpyXyz(double roll, double pitch, double yaw, double x, double y,
                                  double z);
 
-/// Shortens a frame for an error message (at most `max_chars`, with "..." appended).
+/// Shortens a frame for an error message (at most `max_chars`, with "..." appended; control
+/// characters escaped).
 std::string Excerpt(const std::string& text, std::size_t max_chars = 80);
 
 }  // namespace bipednav::sim::agility

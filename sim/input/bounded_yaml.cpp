@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include "sim/input/printable.hpp"
+
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -126,8 +128,7 @@ class Guard final : public YAML::EventHandler {
                                         std::to_string(limits_.max_scalar_chars) + ")"};
       }
       Frame& map = stack_.back();
-      map.key = scalar == nullptr ? "~" : *scalar;
-      if (map.key.size() > kKeyChars) map.key = map.key.substr(0, kKeyChars) + "...";
+      map.key = scalar == nullptr ? "~" : Printable(*scalar, kKeyChars);
     } else if (scalar != nullptr && scalar->size() > limits_.max_scalar_chars) {
       throw Refusal{line, ChildPath(), "a value of " + std::to_string(scalar->size()) + " characters (the limit is " +
                                            std::to_string(limits_.max_scalar_chars) + ")"};
@@ -185,7 +186,7 @@ std::string Format(const std::string& source, int line, const std::string& path,
 std::string TagName(const std::string& tag) {
   const std::string prefix = kCoreTagPrefix;
   if (tag.rfind(prefix, 0) == 0) return "!!" + tag.substr(prefix.size());
-  return tag.size() > kKeyChars ? tag.substr(0, kKeyChars) + "..." : tag;
+  return Printable(tag, kKeyChars);
 }
 
 Result<YAML::Node> LoadBoundedYaml(const std::string& text, const std::string& source, const YamlLimits& limits) {
@@ -199,7 +200,7 @@ Result<YAML::Node> LoadBoundedYaml(const std::string& text, const std::string& s
   } catch (const Refusal& r) {
     return MakeError(Format(source, r.line, r.path, r.what));
   } catch (const YAML::Exception& e) {
-    return MakeError(Format(source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg));
+    return MakeError(Format(source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + Printable(e.msg, 200)));
   }
 }
 

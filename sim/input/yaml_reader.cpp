@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/input/bounded_yaml.hpp"
+#include "sim/input/printable.hpp"
 
 namespace bipednav::sim::yaml {
 namespace {
@@ -58,9 +59,7 @@ int LineOf(const YAML::Node& node) {
   return mark.is_null() ? 0 : mark.line + 1;
 }
 
-std::string Shorten(const std::string& text) {
-  return text.size() <= kQuoteChars ? text : text.substr(0, kQuoteChars) + "...";
-}
+std::string Shorten(const std::string& text) { return input::Printable(text, kQuoteChars); }
 
 std::string Quote(const std::string& text) {
   const std::string note = text.size() <= kQuoteChars ? "" : " (" + std::to_string(text.size()) + " characters)";

@@ -59,7 +59,7 @@ struct Field {
 /// '90' tagged !!str.
 std::string Describe(const YAML::Node& node);
 
-/// `text` cut to kQuoteChars characters ("..." appended when cut).
+/// `text` cut to kQuoteChars characters ("..." appended when cut), control characters escaped.
 std::string Shorten(const std::string& text);
 
 /// `text` quoted for a message, shortened to kQuoteChars: 'abc' or 'abcd...' (30000 characters).

@@ -12,9 +12,10 @@ add_dependencies(bipednav_build_info bipednav_build_info_source)
 
 # The bipednav command line: one source file per subcommand, registered in cli_app.cpp.
 # The parameter registry is a library of its own (the scenario fuzz target links it).
+# Its header needs only the option structs (header-only), not the libraries behind them.
 bipednav_library(NAME bipednav_cli_parameters
   SOURCES parameters.cpp
-  DEPS bipednav_sim_input bipednav_sim_run)
+  DEPS bipednav_sim_input bipednav_nav_common Eigen3::Eigen NLopt::nlopt)
 
 bipednav_library(NAME bipednav_cli
   SOURCES

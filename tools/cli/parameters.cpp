@@ -139,7 +139,8 @@ bool IsSection(const std::string& prefix) {
 /// Applies every leaf of a section map; nested maps extend the key ("sensors.lidar.rate_hz").
 /// Depth is bounded by the YAML limits the scenario was loaded under.
 void ApplySection(const Field& section, Diagnostics& diag, sim::RunOptions& o) {
-  for (const auto& [key, field] : sim::yaml::ReadEntries(section, diag)) {
+  for (const auto& entry : sim::yaml::ReadEntries(section, diag)) {
+    const Field& field = entry.second;
     if (field.node.IsMap() && IsSection(field.path)) {
       ApplySection(field, diag, o);
       continue;
