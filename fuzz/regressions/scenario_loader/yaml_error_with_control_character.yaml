@@ -1,0 +1,3 @@
+name: ok
+duration: 10
+description: "\"
