@@ -253,15 +253,23 @@ void DigitLink::Loop() {
   while (!shutdown_) {
     if (!client->IsOpen()) {
       std::string frame;  // drain what arrived before the close
-      while (client->Receive(&frame, 0.0)) HandleFrame(frame, Clock::now());
+      Clock::time_point arrived;
+      while (client->Receive(&frame, 0.0, &arrived)) HandleFrame(frame, arrived);
       if (!Reconnect(client->CloseReason())) return;
       client = CurrentClient();
       SendMove(*client, Twist2D{});  // a new session starts standing still
       next_command = next_query = Clock::now();
       continue;
     }
+    // Everything that has arrived, stamped with its arrival: the robot-side watchdog judges the
+    // robot, not how promptly this thread was scheduled.
     std::string frame;
-    if (client->Receive(&frame, kTick)) HandleFrame(frame, Clock::now());
+    Clock::time_point arrived;
+    if (client->Receive(&frame, kTick, &arrived)) {
+      do {
+        HandleFrame(frame, arrived);
+      } while (client->Receive(&frame, 0.0, &arrived));
+    }
     const auto now = Clock::now();
 
     Twist2D command;

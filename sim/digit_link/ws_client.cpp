@@ -30,7 +30,11 @@ struct WsClient::Impl {
   std::condition_variable cv;
   Phase phase = Phase::kConnecting;
   std::string close_reason;
-  std::deque<std::string> inbox;
+  struct Received {
+    std::string frame;
+    std::chrono::steady_clock::time_point arrived;
+  };
+  std::deque<Received> inbox;
   bool torn_down = false;
 
   void MarkClosed(const std::string& reason) {
@@ -125,7 +129,7 @@ Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& opti
                             ? msg->get_payload()
                             : "<binary frame of " + std::to_string(msg->get_payload().size()) + " bytes>";
     std::lock_guard<std::mutex> lock(self->mu);
-    self->inbox.push_back(std::move(frame));
+    self->inbox.push_back(Impl::Received{std::move(frame), std::chrono::steady_clock::now()});
     self->cv.notify_all();
   });
   self->hdl = con->get_handle();
@@ -183,13 +187,14 @@ bool WsClient::Send(const std::string& text, std::string* error) {
   return true;
 }
 
-bool WsClient::Receive(std::string* frame, double timeout_s) {
+bool WsClient::Receive(std::string* frame, double timeout_s, std::chrono::steady_clock::time_point* arrived) {
   std::unique_lock<std::mutex> lock(impl_->mu);
   impl_->cv.wait_for(lock, std::chrono::duration<double>(timeout_s), [this] {
     return !impl_->inbox.empty() || impl_->phase == Impl::Phase::kClosed;
   });
   if (impl_->inbox.empty()) return false;
-  *frame = std::move(impl_->inbox.front());
+  *frame = std::move(impl_->inbox.front().frame);
+  if (arrived != nullptr) *arrived = impl_->inbox.front().arrived;
   impl_->inbox.pop_front();
   return true;
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -37,7 +38,9 @@ class WsClient {
 
   /// Waits up to `timeout_s` for a received frame. False on timeout or when the connection has
   /// closed and the inbox is empty. Binary frames are delivered as "<binary frame of N bytes>".
-  bool Receive(std::string* frame, double timeout_s);
+  /// `arrived` (optional) gets the time the network thread received the frame: a consumer that
+  /// was not scheduled for a while still sees when the robot spoke.
+  bool Receive(std::string* frame, double timeout_s, std::chrono::steady_clock::time_point* arrived = nullptr);
 
   /// True while the connection is open.
   bool IsOpen() const;

@@ -16,3 +16,9 @@ bipednav_program_test(NAME bipednav_run_video_tests
 bipednav_program_test(NAME bipednav_run_record_tests
   SOURCES test_run_record.cpp
   LABELS unit TIMEOUT 120)
+
+# Signals and output paths: runs a scenario and ends it from outside.
+bipednav_program_test(NAME bipednav_run_robustness_tests
+  SOURCES test_run_robustness.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS sim TIMEOUT 300)

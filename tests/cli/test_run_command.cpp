@@ -134,3 +134,84 @@ sensors:
 
 }  // namespace
 }  // namespace bipednav
+
+namespace bipednav {
+namespace {
+
+/// The first line of a message.
+std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+TEST(OneValidationPath, CheckConfigAndRunRefuseTheSameOverridesNamingKeyAndLine) {
+  const std::string head = "name: overrides\nduration: 10\nrobot: {start: [0, 0, 0]}\ngoals: [{time: 0, pose: [2, 0, 0]}]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"nav: {max_vel_x: !!str 0.3}", ":5: nav.max_vel_x: expected a number, got '0.3' tagged !!str"},
+      {"nav: {max_vel_x: \"0.3\"}", ":5: nav.max_vel_x: expected a number, got the string '0.3'"},
+      {"nav: {max_vel_x: 7}", ":5: nav.max_vel_x: must be in [0.01, 2], got 7"},
+      {"nav: {max_number_classes: 0x3}", ":5: nav.max_number_classes: expected an integer, got '0x3'"},
+      {"nav: {use_lidar: \"yes\"}", ":5: nav.use_lidar: expected true or false, got the string 'yes'"},
+      {"nav:\n  max_vel_x: 0.3\n  ? [a, b]\n  : 3", ":7: nav: keys must be plain names, got a list"},
+      {"nav: {teb: {max_vel_x: 0.3}}", ":5: nav.teb: unknown parameter"},
+      {"sensors: {lidar: 5}", ":5: sensors.lidar: expected a map of parameters, got '5'"},
+      {"sensors: {depth: {width: 64.5}}", ":5: sensors.depth.width: expected an integer, got '64.5'"},
+      {"nav: {localization: gps}", ":5: nav.localization: must be one of loam | ground_truth, got 'gps'"},
+      // Only the factories behind `run` refused this one before `check` built the run too.
+      {"nav: {depth_median_window: 4}", ": nav.mapping: CloudFilterConfig.median: DepthMedianConfig: window must be odd"},
+  };
+  for (const auto& [overrides, expected] : cases) {
+    const std::string path = WriteScenario("bad_override", head + overrides + "\n");
+    for (const char* cmd : {"check", "config", "run"}) {
+      const Outcome o = RunBipednav(std::string(cmd) + " '" + path + "'");
+      EXPECT_EQ(o.exit_code, 2) << cmd << " accepted " << overrides;
+      EXPECT_EQ(FirstLine(o.err).rfind(path + expected, 0), 0u) << cmd << ": " << overrides << "\n" << o.err;
+    }
+  }
+}
+
+TEST(OneValidationPath, CheckAcceptsWhatRunAccepts) {
+  const std::string path = WriteScenario("good_overrides", R"(
+name: good_overrides
+duration: 0.5
+robot: {start: [0, 0, 0]}
+goals: [{time: 0, pose: [2, 0, 0]}]
+nav: {max_vel_x: 0.3, depth_median_window: 5, use_lidar: true}
+sensors: {lidar: {rate_hz: 5}, depth: {width: 64, height: 48}}
+)");
+  EXPECT_EQ(RunBipednav("check '" + path + "'").exit_code, 0);
+  EXPECT_EQ(RunBipednav("run '" + path + "' --localization ground_truth").exit_code, 1);  // a timeout, not bad input
+}
+
+TEST(MetricsOnEveryPath, ARunThatCannotStartStillWritesFailedMetrics) {
+  const std::string scenario = Scenario("paper_hw_static.yaml");
+  struct Case {
+    std::string host;
+    std::string reason;
+  };
+  for (const Case& c : {Case{"127.0.0.1:1", "refused"}, Case{"no-such-digit.invalid", "resolve"}}) {
+    const std::string metrics = ::testing::TempDir() + "/not_started_" + std::to_string(getpid()) + ".json";
+    std::remove(metrics.c_str());
+    const Outcome o = RunBipednav("run " + scenario + " --controller digit --digit-host " + c.host + " --metrics '" +
+                                  metrics + "'");
+    EXPECT_EQ(o.exit_code, 1) << o.err;
+    const nlohmann::json m = ReadMetrics(metrics);
+    ASSERT_FALSE(m.is_discarded()) << c.host << ": no metrics\n" << o.err;
+    EXPECT_EQ(m["outcome"], "failed");
+    EXPECT_EQ(m["scenario"], "paper_hw_static");
+    EXPECT_EQ(m["success"], false);
+    EXPECT_EQ(m["sim_time_s"], 0.0);
+    EXPECT_TRUE(m["min_clearance_m"].is_null());  // not measured
+    const std::string detail = m["outcome_detail"];
+    EXPECT_EQ(detail.rfind("the run could not start: Digit link: ", 0), 0u) << detail;
+    EXPECT_NE(detail.find(c.reason), std::string::npos) << detail;
+  }
+}
+
+TEST(MetricsOnEveryPath, BadHostSyntaxIsBadInputWithOneClearMessage) {
+  const Outcome o = RunBipednav("run " + Scenario("paper_hw_static.yaml") + " --controller digit --digit-host ws://127.0.0.1:8080");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_TRUE(Contains(o.err, "bipednav run: --digit-host: 'ws://127.0.0.1:8080': give HOST[:PORT] without the 'ws://' scheme"))
+      << o.err;
+  EXPECT_FALSE(Contains(o.err, "--digit-host: --digit-host")) << o.err;
+}
+
+}  // namespace
+}  // namespace bipednav

@@ -4,6 +4,7 @@ bipednav_test(NAME bipednav_scenario_tests
     test_malformed_scenarios.cpp
     test_obstacle_motion.cpp
     test_scenario_loader.cpp
+    test_scenario_limits.cpp
     test_scenario_robustness.cpp
   DEPS bipednav_sim_scenario
   LABELS unit)

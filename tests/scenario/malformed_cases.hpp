@@ -16,6 +16,14 @@ struct MalformedCase {
 
 inline const std::vector<MalformedCase>& MalformedCases() {
   static const std::vector<MalformedCase> kCases = {
+      {"alias_bomb.yaml", 12, "nav.a5[0]: the document has more than 100000 nodes once its aliases are expanded"},
+      {"alias_cycle_nav.yaml", 6, "nav.x: an alias names the node that contains it (a cycle)"},
+      {"beyond_world_bound.yaml", 4, "robot.start[0]: must be in [-1000, 1000] m (the world bound), got 1e+15"},
+      {"complex_key.yaml", 8, "nav: keys must be plain names, got a list"},
+      {"second_document.yaml", 6, "a second YAML document starts here"},
+      {"str_tag_for_number.yaml", 3, "duration: expected a number, got '90' tagged !!str"},
+      {"too_many_goals.yaml", 5, "goals: at most 1000 entries, got 1001"},
+      {"unknown_tag.yaml", 4, "robot.start: unsupported tag !point"},
       {"appear_after_vanish.yaml", 6, "world.obstacles[0].vanish: must be > appear (5), got 2"},
       {"bad_controller.yaml", 4, "robot.controller: must be one of standin | digit"},
       {"bad_motion_mode.yaml", 12, "world.obstacles[0].motion.mode: must be one of once | loop"},

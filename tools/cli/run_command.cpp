@@ -46,6 +46,7 @@ struct RunCliOptions {
   bool verbose = false;
   std::string controller;  // empty: the scenario's robot.controller
   std::string digit_host;
+  double digit_watchdog = sim::DigitLinkConfig{}.robot_watchdog_timeout;
   std::string robot_mjcf;  // empty: DATA_DIR/models/digit.xml
   std::string robot_urdf;  // empty: DATA_DIR/models/digit.urdf
   std::string record;
@@ -196,7 +197,9 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
              << " needs --digit-host HOST[:PORT]\n";
       return kExitBadInput;
     }
-    auto config = sim::DigitLinkConfigForHost(o.digit_host);
+    sim::DigitLinkConfig base;
+    base.robot_watchdog_timeout = o.digit_watchdog;
+    auto config = sim::DigitLinkConfigForHost(o.digit_host, base);
     if (!config) {
       io.err << "bipednav run: --digit-host: " << config.error() << "\n";
       return kExitBadInput;
@@ -286,6 +289,10 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_option("--digit-host", o->digit_host, "Digit's JSON API endpoint (port 8080 by default); the run is paced to "
                                                  "the wall clock and the simulated sensors see the scenario around the robot")
       ->type_name("HOST[:PORT]");
+  app->add_option("--digit-watchdog", o->digit_watchdog, "Robot-side watchdog of the Digit link: when no kinematics reply "
+                                                         "arrives for this long (s), the robot is sent zero velocity at once "
+                                                         "and the run ends (default 0.2; at least 0.1)")
+      ->check(CLI::PositiveNumber)->type_name("SECONDS");
   app->add_option("--robot-mjcf", o->robot_mjcf, "Robot model for the simulator (default: DATA_DIR/models/digit.xml; "
                                                 "see `bipednav info`)")
       ->check(CLI::ExistingFile)->type_name("FILE");
