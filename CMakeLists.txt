@@ -33,6 +33,7 @@ include(BipednavPackage)
 
 if(BIPEDNAV_BUILD_TESTS)
   add_subdirectory(tests)
+  bipednav_label_targets()
 endif()
 if(BIPEDNAV_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -56,6 +56,9 @@ function(bipednav_test)
   if(NOT A_LABELS)
     set(A_LABELS unit)
   endif()
+  foreach(label ${A_LABELS})
+    set_property(GLOBAL APPEND PROPERTY BIPEDNAV_TEST_TARGETS_${label} ${A_NAME})
+  endforeach()
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
@@ -74,6 +77,18 @@ function(bipednav_benchmark)
   add_executable(${A_NAME} ${A_SOURCES})
   _bipednav_common(${A_NAME})
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} benchmark::benchmark)
+endfunction()
+
+# bipednav_tests_<label>: builds every test program of that label (e.g. the sanitizer job builds
+# only bipednav_tests_unit and bipednav_tests_sim). Call once, after every test is defined.
+function(bipednav_label_targets)
+  foreach(label unit sim scenario)
+    get_property(targets GLOBAL PROPERTY BIPEDNAV_TEST_TARGETS_${label})
+    add_custom_target(bipednav_tests_${label})
+    if(targets)
+      add_dependencies(bipednav_tests_${label} ${targets})
+    endif()
+  endforeach()
 endfunction()
 
 # Adds every immediate sub-directory of the current source dir that has a CMakeLists.txt, in

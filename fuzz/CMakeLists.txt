@@ -34,6 +34,7 @@ function(bipednav_fuzz_target)
     target_link_libraries(fuzz_replay_${A_NAME} PRIVATE ${A_DEPS})
     add_test(NAME fuzz_replay.${A_NAME} COMMAND fuzz_replay_${A_NAME} ${corpus} ${regressions} ${A_SEEDS})
     set_tests_properties(fuzz_replay.${A_NAME} PROPERTIES LABELS unit TIMEOUT 300)
+    set_property(GLOBAL APPEND PROPERTY BIPEDNAV_TEST_TARGETS_unit fuzz_replay_${A_NAME})
   endif()
 endfunction()
 

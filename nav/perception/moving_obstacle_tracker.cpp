@@ -10,8 +10,12 @@ namespace bipednav::perception {
 
 namespace {
 
+/// The cell (i, j) as one hash key: i in the high 32 bits, j in the low ones. Shifted as unsigned
+/// (a left shift of a negative signed value is undefined behaviour, which UBSan reported).
 std::int64_t Key(std::int32_t i, std::int32_t j) {
-  return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(j));
+  const std::uint64_t bits = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+                             static_cast<std::uint64_t>(static_cast<std::uint32_t>(j));
+  return static_cast<std::int64_t>(bits);
 }
 
 }  // namespace

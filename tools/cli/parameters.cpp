@@ -117,9 +117,10 @@ const std::vector<Parameter>& Registry() {
       Number("sensors.lidar.range_noise_stddev", "m, range noise", F(simulation.sensors.lidar.range_noise_stddev), 0.0, 0.5),
       Number("sensors.lidar.max_range", "m", F(simulation.sensors.lidar.max_range), 1.0, 200.0),
       Flag("sensors.depth.enabled", "simulate both D430s", F(simulation.sensors.depth_front.enabled)),
-      Integer("sensors.depth.width", "px (native 848)", F(simulation.sensors.depth_front.width), 2, 4096),
-      Integer("sensors.depth.height", "px (native 480)", F(simulation.sensors.depth_front.height), 2, 4096),
-      Number("sensors.depth.rate_hz", "frames per second (native 30)", F(simulation.sensors.depth_front.rate_hz), 0.5, 120.0),
+      // At most the D430's largest depth mode (1280 x 720, 90 fps): beyond it a run only crawls.
+      Integer("sensors.depth.width", "px (native 848, at most 1280)", F(simulation.sensors.depth_front.width), 2, 1280),
+      Integer("sensors.depth.height", "px (native 480, at most 720)", F(simulation.sensors.depth_front.height), 2, 720),
+      Number("sensors.depth.rate_hz", "frames per second (native 30, at most 90)", F(simulation.sensors.depth_front.rate_hz), 0.5, 90.0),
       Number("sensors.depth.depth_noise_coeff", "1/m, noise stddev = coeff * depth^2", F(simulation.sensors.depth_front.depth_noise_coeff), 0.0, 0.5),
       Number("sensors.depth.max_range", "m", F(simulation.sensors.depth_front.max_range), 0.5, 50.0),
   };
