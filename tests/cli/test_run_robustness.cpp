@@ -72,7 +72,7 @@ TEST(RunRobustness, UnwritableOutputsAreRefusedBeforeTheRun) {
   const std::string scenario = Scenario("paper_sim_static.yaml");
   const Outcome metrics = RunBipednav("run " + scenario + " --metrics /nonexistent/dir/m.json");
   EXPECT_EQ(metrics.exit_code, 2);
-  EXPECT_TRUE(Contains(metrics.err, "--metrics /nonexistent/dir/m.json: the directory /nonexistent/dir does not exist"))
+  EXPECT_TRUE(Contains(metrics.err, "--metrics /nonexistent/dir/m.json: cannot create it: the directory /nonexistent/dir does not exist"))
       << metrics.err;
   EXPECT_EQ(metrics.out, "");  // nothing was simulated: no summary line
   const Outcome video = RunBipednav("run " + scenario + " --video /nonexistent/v.mp4");
@@ -80,10 +80,10 @@ TEST(RunRobustness, UnwritableOutputsAreRefusedBeforeTheRun) {
   EXPECT_TRUE(Contains(video.err, "--video /nonexistent/v.mp4")) << video.err;
   const Outcome figure = RunBipednav("run " + scenario + " --figure '" + ::testing::TempDir() + "' --figure-times 1");
   EXPECT_EQ(figure.exit_code, 2);
-  EXPECT_TRUE(Contains(figure.err, "is a directory")) << figure.err;
+  EXPECT_TRUE(Contains(figure.err, "cannot create it: it is a directory")) << figure.err;
   const Outcome device = RunBipednav("run " + scenario + " --metrics /dev/null");
   EXPECT_EQ(device.exit_code, 2);
-  EXPECT_TRUE(Contains(device.err, "exists and is not a regular file")) << device.err;
+  EXPECT_TRUE(Contains(device.err, "cannot create it: it exists and is not a regular file")) << device.err;
 }
 
 }  // namespace

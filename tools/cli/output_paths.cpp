@@ -11,11 +11,11 @@
 namespace bipednav::cli {
 
 Result<bool> CheckOutputPath(const std::string& option, const std::string& path) {
-  const std::string where = option + " " + path + ": ";
+  const std::string where = option + " " + path + ": cannot create it: ";
   if (path.empty()) return MakeError(option + ": an empty file name");
   struct stat st {};
   if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    return MakeError(where + (S_ISDIR(st.st_mode) ? "is a directory" : "exists and is not a regular file"));
+    return MakeError(where + (S_ISDIR(st.st_mode) ? "it is a directory" : "it exists and is not a regular file"));
   }
   std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (dir.empty()) dir = ".";
@@ -25,7 +25,7 @@ Result<bool> CheckOutputPath(const std::string& option, const std::string& path)
   // file first, then are renamed into place).
   const std::string probe = path + ".probe-" + std::to_string(getpid());
   const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return MakeError(where + "cannot create a file there: " + std::strerror(errno));
+  if (fd < 0) return MakeError(where + std::strerror(errno));
   close(fd);
   unlink(probe.c_str());
   return true;
