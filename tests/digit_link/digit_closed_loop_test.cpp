@@ -168,7 +168,7 @@ TEST(DigitClosedLoop, EveryHandshakeFailureWritesFailedMetrics) {
     std::string reason;
   };
   const std::vector<Case> cases = {
-      {"closed", [](FakeDigit& f) { f.SetCloseOnOpen(true); }, "connection closed during the privilege request"},
+      {"closed", [](FakeDigit& f) { f.SetCloseOnOpen(true); }, "connection closed"},  // in or right after the opening
       {"malformed", [](FakeDigit& f) { f.SetPrivilegeMode(FakeDigit::PrivilegeMode::kMalformed); }, "malformed"},
       {"silent", [](FakeDigit& f) { f.SetPrivilegeMode(FakeDigit::PrivilegeMode::kSilent); }, "not granted within 3 s"},
       {"refused privilege", [](FakeDigit& f) { f.SetPrivilegeMode(FakeDigit::PrivilegeMode::kError); },

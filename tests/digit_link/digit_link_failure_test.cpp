@@ -294,7 +294,9 @@ TEST(DigitLinkFailure, SessionClosedRightAfterOpening) {
   fake.SetCloseOnOpen(true);
   auto r = DigitLink::Create(FakeConfig(fake));
   ASSERT_FALSE(r.ok());
-  EXPECT_THAT(r.error(), HasSubstr("connection closed during the privilege request"));
+  // Closed in the opening handshake or right after it, depending on which side is faster.
+  EXPECT_THAT(r.error(), HasSubstr("connection closed"));
+  EXPECT_THAT(r.error(), HasSubstr("robot shutting down"));
 }
 
 TEST(DigitLinkFailure, TrickledHandshakeTimesOut) {
