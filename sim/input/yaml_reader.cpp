@@ -240,30 +240,31 @@ std::optional<std::vector<double>> ReadNumbers(const Field& field, std::size_t c
   return out;
 }
 
-std::optional<double> ReadPositive(const Field& field, double hi, const std::string& unit, Diagnostics& diag) {
+namespace {
+
+/// A number above 0 (`open` true: > 0, else >= 0) and at most `hi`.
+std::optional<double> ReadFromZero(const Field& field, bool open, double hi, const std::string& unit, Diagnostics& diag) {
   const auto v = ReadNumber(field, diag);
-  if (v && *v <= 0.0) {
-    diag.Add(field.line, field.path, "must be > 0, got " + FormatNumber(*v));
+  if (!v) return v;
+  if (open ? *v <= 0.0 : *v < 0.0) {
+    diag.Add(field.line, field.path, std::string(open ? "must be > 0" : "must be >= 0") + ", got " + FormatNumber(*v));
     return std::nullopt;
   }
-  if (v && *v > hi) {
-    diag.Add(field.line, field.path, "must be in " + Range(0.0, hi, unit, true) + ", got " + FormatNumber(*v));
+  if (*v > hi) {
+    diag.Add(field.line, field.path, "must be in " + Range(0.0, hi, unit, open) + ", got " + FormatNumber(*v));
     return std::nullopt;
   }
   return v;
 }
 
+}  // namespace
+
+std::optional<double> ReadPositive(const Field& field, double hi, const std::string& unit, Diagnostics& diag) {
+  return ReadFromZero(field, true, hi, unit, diag);
+}
+
 std::optional<double> ReadNonNegative(const Field& field, double hi, const std::string& unit, Diagnostics& diag) {
-  const auto v = ReadNumber(field, diag);
-  if (v && *v < 0.0) {
-    diag.Add(field.line, field.path, "must be >= 0, got " + FormatNumber(*v));
-    return std::nullopt;
-  }
-  if (v && *v > hi) {
-    diag.Add(field.line, field.path, "must be in " + Range(0.0, hi, unit, false) + ", got " + FormatNumber(*v));
-    return std::nullopt;
-  }
-  return v;
+  return ReadFromZero(field, false, hi, unit, diag);
 }
 
 std::optional<std::int64_t> ReadInteger(const Field& field, std::int64_t lo, std::int64_t hi, Diagnostics& diag) {
