@@ -161,7 +161,7 @@ std::vector<std::pair<std::string, Field>> ReadEntries(const Field& field, Diagn
       diag.Add(key_line, path, "duplicate key");
       continue;
     }
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: the iterator's pair is a temporary
     const bool has_own_line = value.IsScalar() || value.IsSequence() || value.IsMap();
     out.emplace_back(key, Field{value, path, has_own_line ? LineOf(value) : key_line});
   }

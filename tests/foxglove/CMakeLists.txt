@@ -25,3 +25,7 @@ bipednav_node_test(read_fixture read_fixture.test.mjs "unit;foxglove" --fixture 
 bipednav_node_test(recording recording.test.mjs "sim;foxglove" ${run_args})
 bipednav_node_test(interrupted interrupted.test.mjs "sim;foxglove" ${run_args})
 bipednav_node_test(live live.test.mjs "sim;foxglove" ${run_args})
+
+# What these tests run, for the per-label build targets (the sanitizer job builds only those).
+set_property(GLOBAL APPEND PROPERTY BIPEDNAV_TEST_TARGETS_unit bipednav_mcap_fixture)
+set_property(GLOBAL APPEND PROPERTY BIPEDNAV_TEST_TARGETS_sim bipednav)
