@@ -2,12 +2,11 @@
 
 #include <yaml-cpp/eventhandler.h>
 
-#include "sim/input/printable.hpp"
-
-#include <algorithm>
 #include <map>
 #include <sstream>
 #include <vector>
+
+#include "sim/input/printable.hpp"
 
 namespace bipednav::sim::input {
 namespace {
