@@ -30,7 +30,11 @@ struct WsClient::Impl {
   std::condition_variable cv;
   Phase phase = Phase::kConnecting;
   std::string close_reason;
-  std::deque<std::string> inbox;
+  struct Received {
+    std::string frame;
+    std::chrono::steady_clock::time_point arrived;
+  };
+  std::deque<Received> inbox;
   bool torn_down = false;
 
   void MarkClosed(const std::string& reason) {
@@ -125,7 +129,7 @@ Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& opti
                             ? msg->get_payload()
                             : "<binary frame of " + std::to_string(msg->get_payload().size()) + " bytes>";
     std::lock_guard<std::mutex> lock(self->mu);
-    self->inbox.push_back(std::move(frame));
+    self->inbox.push_back(Impl::Received{std::move(frame), std::chrono::steady_clock::now()});
     self->cv.notify_all();
   });
   self->hdl = con->get_handle();
@@ -139,11 +143,19 @@ Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& opti
   });
 
   std::unique_lock<std::mutex> lock(self->mu);
-  const bool finished = self->cv.wait_for(lock, std::chrono::duration<double>(options.timeout_s),
-                                          [self] { return self->phase != Impl::Phase::kConnecting; });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>(options.timeout_s));
+  bool finished = false;
+  bool stopped = false;
+  while (!finished && !stopped && std::chrono::steady_clock::now() < deadline) {
+    finished = self->cv.wait_for(lock, std::chrono::milliseconds(50),
+                                 [self] { return self->phase != Impl::Phase::kConnecting; });
+    stopped = options.stop != nullptr && options.stop->load();
+  }
   const Impl::Phase phase = self->phase;
   const std::string reason = self->close_reason;
   lock.unlock();
+  if (stopped && !finished) return MakeError("stopped while connecting to " + self->uri);
   if (!finished) {
     return MakeError("no WebSocket connection to " + self->uri + " within " +
                      FormatSeconds(options.timeout_s) + " (host unreachable or not answering)");
@@ -175,13 +187,14 @@ bool WsClient::Send(const std::string& text, std::string* error) {
   return true;
 }
 
-bool WsClient::Receive(std::string* frame, double timeout_s) {
+bool WsClient::Receive(std::string* frame, double timeout_s, std::chrono::steady_clock::time_point* arrived) {
   std::unique_lock<std::mutex> lock(impl_->mu);
   impl_->cv.wait_for(lock, std::chrono::duration<double>(timeout_s), [this] {
     return !impl_->inbox.empty() || impl_->phase == Impl::Phase::kClosed;
   });
   if (impl_->inbox.empty()) return false;
-  *frame = std::move(impl_->inbox.front());
+  *frame = std::move(impl_->inbox.front().frame);
+  if (arrived != nullptr) *arrived = impl_->inbox.front().arrived;
   impl_->inbox.pop_front();
   return true;
 }

@@ -6,4 +6,4 @@ bipednav_library(NAME bipednav_sim_reachability
     clearance_field.cpp
     route_search.cpp
     scenario_route.cpp
-  DEPS bipednav_sim_scenario)
+  DEPS bipednav_sim_scenario bipednav_sim_input)

@@ -5,7 +5,7 @@
 #include <limits>
 #include <queue>
 
-#include "sim/scenario/yaml_reader.hpp"
+#include "sim/input/yaml_reader.hpp"
 
 namespace bipednav::sim {
 namespace {

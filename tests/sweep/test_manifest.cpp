@@ -1,6 +1,7 @@
 // The sweep manifest reader: every form of entry, and malformed manifests rejected with
 // FILE:LINE: KEY.PATH: what is wrong (all problems at once).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "tests/sweep/sweep_test_util.hpp"
 #include "tools/sweep/manifest.hpp"
@@ -8,15 +9,15 @@
 namespace bipednav::sweep {
 namespace {
 
-/// Stands in for the run parameter table: nav.max_vel_x takes numbers in (0, 2].
-std::string Check(const std::string& key, const std::string& value) {
-  if (key == "sensors.depth.width") return "";
-  if (key != "nav.max_vel_x") return "unknown parameter (bipednav config lists them)";
-  try {
-    const double v = std::stod(value);
-    return v > 0.0 && v <= 2.0 ? "" : "must be in [0.01, 2]";
-  } catch (...) {
-    return "expected a number, got '" + value + "'";
+/// Stands in for the run parameter table: nav.max_vel_x takes numbers in (0, 2], sensors.depth.width
+/// integers in [16, 4096].
+void Check(const std::string& key, const sim::yaml::Field& value, sim::yaml::Diagnostics& diag) {
+  if (key == "sensors.depth.width") {
+    sim::yaml::ReadInteger(value, 16, 4096, diag);
+  } else if (key == "nav.max_vel_x") {
+    sim::yaml::ReadPositive(value, 2.0, "m/s", diag);
+  } else {
+    diag.Add(value.line, value.path, "unknown parameter (bipednav config lists them)");
   }
 }
 
@@ -98,7 +99,7 @@ extra: 1
         m + ":4: scenarios[1].difficulty[3]: repeats difficulty 0.2",
         m + ":5: scenarios[2].colour: unknown key (allowed here: glob, family)",
         m + ":6: scenarios[3]: expected a glob or {generate: KIND, count: N, ...}, got a list of 2",
-        m + ":7: seeds[1]: expected a non-negative integer, got '2'",
+        m + ":7: seeds[1]: expected a non-negative integer, got the string '2'",
         m + ":7: seeds[2]: expected a non-negative integer, got '-3'",
         m + ":7: seeds[3]: repeats seed 1",
         m + ":9: parameters.nav.max_vel_x[1]: expected a number, got 'fast'",
@@ -123,6 +124,41 @@ TEST(Manifest, RequiredKeysSyntaxAndEmptyLists) {
   auto missing = LoadManifest((f.dir / "absent.yaml").string(), Check);
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().find("absent.yaml: cannot read the manifest"), std::string::npos);
+}
+
+TEST(Manifest, ReadUnderTheScenarioFileLimits) {
+  Fixture f;
+  const std::string m = (f.dir / "m.yaml").string();
+  // Larger than a scenario file may be.
+  EXPECT_NE(f.Errors("name: a\ndescription: \"" + std::string(kMaxManifestFileBytes, 'x') + "\"\n")
+                .find(m + ": cannot read the manifest: it has"),
+            std::string::npos);
+  // An alias bomb is refused before it expands.
+  std::string bomb = "name: a\nscenarios: [\"worlds/*.yaml\"]\nx0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < 7; ++i) {
+    bomb += "x" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) bomb += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  EXPECT_NE(f.Errors(bomb).find(m + ":"), std::string::npos);
+  EXPECT_EQ(f.Errors(bomb).find("unknown key"), std::string::npos) << "refused before the keys are read";
+  // Lists and the grid are bounded.
+  std::string seeds = "name: a\nscenarios: [\"worlds/*.yaml\"]\nseeds: [0";
+  for (std::size_t i = 1; i <= kMaxSeeds; ++i) seeds += ", " + std::to_string(i);
+  EXPECT_NE(f.Errors(seeds + "]\n").find(m + ":3: seeds: at most 10000 entries, got 10001"), std::string::npos);
+  std::string grid = "name: a\nscenarios: [\"worlds/*.yaml\"]\nparameters:\n";
+  grid += "  nav.max_vel_x: [";
+  for (int i = 1; i <= 200; ++i) grid += (i > 1 ? ", " : "") + std::to_string(i / 100.0);
+  grid += "]\n  sensors.depth.width: [";
+  for (int i = 16; i < 76; ++i) grid += (i > 16 ? ", " : "") + std::to_string(i);
+  EXPECT_NE(f.Errors(grid + "]\n").find(m + ":5: parameters.sensors.depth.width: the grid would have more than 10000"),
+            std::string::npos);
+  // A FIFO is refused at once, without waiting for a writer.
+  const std::filesystem::path fifo = f.dir / "fifo.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  auto from_fifo = LoadManifest(fifo.string(), Check);
+  ASSERT_FALSE(from_fifo);
+  EXPECT_NE(from_fifo.error().find("it is a FIFO"), std::string::npos) << from_fifo.error();
 }
 
 TEST(Manifest, ParameterValuesKeepTheirTypes) {

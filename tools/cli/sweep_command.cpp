@@ -59,18 +59,19 @@ int UsableCores() {
   return static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
 }
 
-std::string CheckParameter(const std::string& key, const std::string& text) {
+void CheckParameter(const std::string& key, const sim::yaml::Field& value, sim::yaml::Diagnostics& diag) {
   sim::RunOptions scratch;
-  auto applied = ApplyParameter(key, YAML::Load(text), scratch);
-  return applied ? "" : applied.error();
+  ApplyParameter(key, value, diag, scratch);
 }
 
+/// The run's top speed (m/s) under `parameters`, set as the run sets them (--set); NaN when they
+/// do not apply.
 double MaxSpeed(const sim::Scenario& s, const nlohmann::json& parameters) {
   sim::RunOptions o;
   if (!ApplyParameterOverrides(s.nav, s.sensors, s.source, o)) return NAN;
-  for (const auto& [key, value] : parameters.items()) {
-    if (!ApplyParameter(key, YAML::Load(sweep::ParameterText(value)), o)) return NAN;
-  }
+  std::vector<std::string> sets;
+  for (const auto& [key, value] : parameters.items()) sets.push_back(key + "=" + sweep::ParameterText(value));
+  if (!ApplySetOptions(sets, o)) return NAN;
   return o.nav.local_planner.max_vel_x;
 }
 

@@ -3,13 +3,13 @@
 #include <glob.h>
 
 #include <algorithm>
-#include <regex>
 #include <cmath>
-#include <fstream>
-#include <set>
-#include <sstream>
+#include <regex>
 
-#include "sim/scenario/yaml_reader.hpp"
+#include "sim/input/bounded_file.hpp"
+#include "sim/input/bounded_yaml.hpp"
+#include "sim/input/yaml_reader.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "sim/worldgen/generator.hpp"
 
 namespace bipednav::sweep {
@@ -19,29 +19,41 @@ using sim::yaml::Describe;
 using sim::yaml::Diagnostics;
 using sim::yaml::Field;
 using sim::yaml::MapView;
+using sim::yaml::Quote;
+
+/// A name-like value ([a-z0-9_]+, at most kMaxNameChars): the manifest's name, a family.
+std::optional<std::string> ReadName(const Field& f, Diagnostics& diag) {
+  const auto name = sim::yaml::ReadString(f, sim::kMaxNameChars, diag);
+  if (name && !std::regex_match(*name, std::regex("[a-z0-9_]+"))) {
+    diag.Add(f.line, f.path, "must match [a-z0-9_]+, got " + Quote(*name));
+    return std::nullopt;
+  }
+  return name;
+}
+
+/// A list, or one value standing for a list of one; reports an empty list.
+std::vector<Field> ReadOneOrList(const Field& f, std::size_t max_items, const std::string& what, Diagnostics& diag) {
+  if (!f.node.IsSequence()) return {f};
+  const std::vector<Field> items = sim::yaml::ReadList(f, max_items, diag).value_or(std::vector<Field>{});
+  if (f.node.size() == 0) diag.Add(f.line, f.path, "expected at least one " + what);
+  return items;
+}
 
 void ReadGlob(const Field& f, const std::filesystem::path& folder, Diagnostics& diag, ScenarioSource& out) {
   if (f.node.IsScalar()) {
-    if (const auto p = sim::yaml::ReadString(f, diag)) out.glob.pattern = *p;
+    if (const auto p = sim::yaml::ReadString(f, kMaxPatternChars, diag)) out.glob.pattern = *p;
   } else {
     const MapView m(f, {"glob", "family"}, diag);
     if (!m.is_map()) return;
     const Field pattern = m.Require("glob");
     if (pattern.present()) {
-      if (const auto p = sim::yaml::ReadString(pattern, diag)) out.glob.pattern = *p;
+      if (const auto p = sim::yaml::ReadString(pattern, kMaxPatternChars, diag)) out.glob.pattern = *p;
     }
     const Field family = m.Get("family");
-    if (family.present()) {
-      const auto name = sim::yaml::ReadString(family, diag);
-      if (name && !std::regex_match(*name, std::regex("[a-z0-9_]+"))) {
-        diag.Add(family.line, family.path, "must match [a-z0-9_]+, got '" + *name + "'");
-      } else if (name) {
-        out.glob.family = *name;
-      }
-    }
+    if (family.present()) out.glob.family = ReadName(family, diag).value_or("");
   }
   if (!out.glob.pattern.empty() && ExpandGlob(folder, out.glob.pattern).empty()) {
-    diag.Add(f.line, f.path, "'" + out.glob.pattern + "' matches no file (relative to " + folder.string() + ")");
+    diag.Add(f.line, f.path, Quote(out.glob.pattern) + " matches no file (relative to " + folder.string() + ")");
   }
 }
 
@@ -49,7 +61,7 @@ void ReadGenerate(const MapView& m, Diagnostics& diag, ScenarioSource& out) {
   out.generated = true;
   const Field kind = m.Require("generate");
   if (kind.present()) {
-    if (const auto name = sim::yaml::ReadString(kind, diag)) {
+    if (const auto name = sim::yaml::ReadString(kind, sim::kMaxNameChars, diag)) {
       auto family = sim::ParseWorldFamily(*name);
       if (family) {
         out.generate.family = *family;
@@ -60,12 +72,7 @@ void ReadGenerate(const MapView& m, Diagnostics& diag, ScenarioSource& out) {
   }
   const Field count = m.Require("count");
   if (count.present()) {
-    const auto n = sim::yaml::ReadUnsigned(count, diag);
-    if (n && (*n < 1 || *n > 100000)) {
-      diag.Add(count.line, count.path, "must be in [1, 100000], got " + std::to_string(*n));
-    } else if (n) {
-      out.generate.count = static_cast<int>(*n);
-    }
+    if (const auto n = sim::yaml::ReadInteger(count, 1, kMaxGeneratedCount, diag)) out.generate.count = static_cast<int>(*n);
   }
   const Field seed = m.Get("seed");
   if (seed.present()) {
@@ -73,15 +80,8 @@ void ReadGenerate(const MapView& m, Diagnostics& diag, ScenarioSource& out) {
   }
   const Field difficulty = m.Get("difficulty");
   if (!difficulty.present()) return;
-  std::vector<Field> items;
-  if (difficulty.node.IsSequence()) {
-    items = sim::yaml::ReadList(difficulty, diag).value_or(std::vector<Field>{});
-    if (items.empty()) diag.Add(difficulty.line, difficulty.path, "expected at least one difficulty");
-  } else {
-    items.push_back(difficulty);
-  }
   out.generate.difficulty_pct.clear();
-  for (const Field& item : items) {
+  for (const Field& item : ReadOneOrList(difficulty, kMaxDifficulties, "difficulty", diag)) {
     const auto d = sim::yaml::ReadNumber(item, diag);
     if (!d) continue;
     auto pct = sim::DifficultyPercent(*d);
@@ -96,7 +96,7 @@ void ReadGenerate(const MapView& m, Diagnostics& diag, ScenarioSource& out) {
 }
 
 void ReadScenarios(const Field& f, const std::filesystem::path& folder, Diagnostics& diag, SweepManifest& m) {
-  const auto items = sim::yaml::ReadList(f, diag);
+  const auto items = sim::yaml::ReadList(f, kMaxScenarioSources, diag);
   if (!items) return;
   if (items->empty()) diag.Add(f.line, f.path, "expected at least one entry");
   for (const Field& item : *items) {
@@ -115,7 +115,7 @@ void ReadScenarios(const Field& f, const std::filesystem::path& folder, Diagnost
 }
 
 void ReadSeeds(const Field& f, Diagnostics& diag, SweepManifest& m) {
-  const auto items = sim::yaml::ReadList(f, diag);
+  const auto items = sim::yaml::ReadList(f, kMaxSeeds, diag);
   if (!items) return;
   if (items->empty()) diag.Add(f.line, f.path, "expected at least one seed (or leave seeds out)");
   for (const Field& item : *items) {
@@ -129,10 +129,10 @@ void ReadSeeds(const Field& f, Diagnostics& diag, SweepManifest& m) {
   }
 }
 
-/// A plain scalar as JSON: integer, number, true/false, or text (quoted scalars stay text).
+/// A scalar as JSON: integer, number, true/false, or text (quoted or !!str scalars stay text).
 nlohmann::json ScalarJson(const YAML::Node& n) {
   const std::string& text = n.Scalar();
-  if (n.Tag() != "!") {
+  if (n.Tag() != "!" && n.Tag() != std::string(sim::input::kCoreTagPrefix) + "str") {
     if (std::regex_match(text, std::regex("-?[0-9]{1,15}"))) return std::stoll(text);
     double v = 0.0;
     if (YAML::convert<double>::decode(n, v) && std::isfinite(v)) return v;
@@ -147,44 +147,36 @@ void ReadParameters(const Field& f, Diagnostics& diag, const ParameterCheck& che
     diag.Add(f.line, f.path, "expected a map of parameter keys to lists of values, got " + Describe(f.node));
     return;
   }
-  std::set<std::string> seen;
-  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
-    const int key_line = sim::yaml::LineOf(it->first);
-    const std::string key = it->first.IsScalar() ? it->first.Scalar() : "";
-    const std::string path = f.path + "." + key;
+  std::size_t sets = 1;
+  for (const auto& [key, values] : sim::yaml::ReadEntries(f, diag)) {
     if (key.rfind("nav.", 0) != 0 && key.rfind("sensors.", 0) != 0) {
-      diag.Add(key_line, path, "expected a key under nav. or sensors. (`bipednav config` lists them)");
+      diag.Add(values.line, values.path, "expected a key under nav. or sensors. (`bipednav config` lists them)");
       continue;
-    }
-    if (!seen.insert(key).second) {
-      diag.Add(key_line, path, "duplicate key");
-      continue;
-    }
-    const Field values{it->second, path, sim::yaml::LineOf(it->second) > 0 ? sim::yaml::LineOf(it->second) : key_line};
-    std::vector<Field> items;
-    if (values.node.IsSequence()) {
-      items = sim::yaml::ReadList(values, diag).value_or(std::vector<Field>{});
-      if (items.empty()) diag.Add(values.line, values.path, "expected at least one value");
-    } else {
-      items.push_back(values);
     }
     ParameterAxis axis{key, {}};
-    for (const Field& item : items) {
+    for (const Field& item : ReadOneOrList(values, kMaxParameterValues, "value", diag)) {
       if (!item.node.IsScalar()) {
         diag.Add(item.line, item.path, "expected a number, true/false or a word, got " + Describe(item.node));
         continue;
       }
+      const std::size_t problems = diag.size();
+      check(key, item, diag);
+      if (diag.size() > problems) continue;
       const nlohmann::json value = ScalarJson(item.node);
-      const std::string problem = check(key, ParameterText(value));
-      if (!problem.empty()) {
-        diag.Add(item.line, item.path, problem);
-      } else if (std::count(axis.values.begin(), axis.values.end(), value) > 0) {
+      if (std::count(axis.values.begin(), axis.values.end(), value) > 0) {
         diag.Add(item.line, item.path, "repeats the value " + ParameterText(value));
       } else {
         axis.values.push_back(value);
       }
     }
-    if (!axis.values.empty()) m.parameters.push_back(axis);
+    if (axis.values.empty()) continue;
+    sets *= axis.values.size();
+    if (sets > kMaxParameterSets) {
+      diag.Add(values.line, values.path,
+               "the grid would have more than " + std::to_string(kMaxParameterSets) + " parameter sets");
+      return;
+    }
+    m.parameters.push_back(axis);
   }
 }
 
@@ -212,32 +204,19 @@ Result<SweepManifest> LoadManifest(const std::string& path, const ParameterCheck
   SweepManifest m;
   m.file = std::filesystem::absolute(path, ec);
   m.folder = m.file.parent_path();
-  YAML::Node root;
-  try {
-    if (std::filesystem::is_directory(path, ec)) return MakeError(path + ": cannot read the manifest: it is a folder");
-    std::ifstream in(path);
-    if (!in) return MakeError(path + ": cannot read the manifest: no such file or no permission");
-    std::ostringstream text;
-    text << in.rdbuf();
-    m.text = text.str();
-    root = YAML::Load(m.text);
-  } catch (const YAML::Exception& e) {
-    diag.Add(e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
-    return MakeError(diag.Joined());
-  }
-  const MapView top(Field{root, "", 0}, {"name", "description", "scenarios", "seeds", "parameters"}, diag);
+  auto text = sim::input::ReadRegularFile(path, kMaxManifestFileBytes, "manifest");
+  if (!text) return MakeError(text.error());
+  m.text = *text;
+  auto root = sim::input::LoadBoundedYaml(m.text, path);
+  if (!root) return MakeError(root.error());
+  const MapView top(Field{*root, "", 0}, {"name", "description", "scenarios", "seeds", "parameters"}, diag);
   if (!top.is_map()) return MakeError(diag.Joined());
   const Field name = top.Require("name");
-  if (name.present()) {
-    const auto n = sim::yaml::ReadString(name, diag);
-    if (n && !std::regex_match(*n, std::regex("[a-z0-9_]+"))) {
-      diag.Add(name.line, name.path, "must match [a-z0-9_]+, got '" + *n + "'");
-    } else if (n) {
-      m.name = *n;
-    }
-  }
+  if (name.present()) m.name = ReadName(name, diag).value_or("");
   const Field description = top.Get("description");
-  if (description.present()) m.description = sim::yaml::ReadString(description, diag).value_or("");
+  if (description.present()) {
+    m.description = sim::yaml::ReadString(description, sim::kMaxDescriptionChars, diag).value_or("");
+  }
   const Field scenarios = top.Require("scenarios");
   if (scenarios.present()) ReadScenarios(scenarios, m.folder, diag, m);
   const Field seeds = top.Get("seeds");

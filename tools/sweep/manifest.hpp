@@ -16,11 +16,14 @@
 //     nav.max_vel_x: [0.4, 0.6]      #   key: a `bipednav config` key under nav. or sensors.;
 //     sensors.depth.width: 212       #   value: a list of scalars or one scalar
 //
-// A glob must match at least one file; seeds and a key's values must not repeat.
+// A glob must match at least one file; seeds and a key's values must not repeat. The file is read
+// under the scenario file's limits (sim/input: a regular file of at most 1 MiB, YAML bounded in
+// depth, nodes, scalar length and tags) and the list limits below.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -28,9 +31,20 @@
 #include <vector>
 
 #include "nav/common/result.hpp"
+#include "sim/input/yaml_reader.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "sim/worldgen/world_family.hpp"
 
 namespace bipednav::sweep {
+
+inline constexpr std::size_t kMaxManifestFileBytes = sim::kMaxScenarioFileBytes;
+inline constexpr std::size_t kMaxScenarioSources = 1000;   // entries of `scenarios`
+inline constexpr std::size_t kMaxPatternChars = 4096;      // one glob (PATH_MAX)
+inline constexpr std::int64_t kMaxGeneratedCount = 100000; // `count` of one generator entry
+inline constexpr std::size_t kMaxDifficulties = 101;       // 0, 0.01, ..., 1
+inline constexpr std::size_t kMaxSeeds = 10000;
+inline constexpr std::size_t kMaxParameterValues = 1000;   // values of one key
+inline constexpr std::size_t kMaxParameterSets = 10000;    // combinations of the grid
 
 /// `scenarios[i]` as a glob (string or {glob, family}).
 struct GlobSource {
@@ -70,10 +84,12 @@ struct SweepManifest {
   std::vector<ParameterAxis> parameters;
 };
 
-/// Checks one parameter value: "" when `value` is fine for `key`, else what is wrong
-/// (e.g. "unknown parameter", "expected a number, got 'fast'"). The sweep command checks against
-/// the same parameter table `bipednav run --set` uses.
-using ParameterCheck = std::function<std::string(const std::string& key, const std::string& value_text)>;
+/// Checks one parameter value (a scalar of the manifest) for `key`, reporting what is wrong on
+/// `diag` at the value's path and line (e.g. "unknown parameter", "expected a number, got
+/// 'fast'"). The sweep command checks against the run's parameter table (tools/cli/parameters.hpp),
+/// read by the same strict readers as a scenario's nav:/sensors: sections.
+using ParameterCheck =
+    std::function<void(const std::string& key, const sim::yaml::Field& value, sim::yaml::Diagnostics& diag)>;
 
 /// Reads and validates a manifest; the error holds every problem, one per line.
 Result<SweepManifest> LoadManifest(const std::string& path, const ParameterCheck& check);
