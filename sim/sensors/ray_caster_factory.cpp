@@ -6,22 +6,6 @@
 
 namespace bipednav::sim {
 
-const char* ToString(RayBackend backend) {
-  switch (backend) {
-    case RayBackend::kEmbree: return "embree";
-    case RayBackend::kCulled: return "culled";
-    case RayBackend::kMujoco: return "mujoco";
-  }
-  return "?";
-}
-
-Result<RayBackend> ParseRayBackend(const std::string& text) {
-  for (RayBackend b : {RayBackend::kEmbree, RayBackend::kCulled, RayBackend::kMujoco}) {
-    if (text == ToString(b)) return b;
-  }
-  return MakeError("expected embree, culled or mujoco, got '" + text + "'");
-}
-
 Result<std::unique_ptr<RayCaster>> MakeRayCaster(RayBackend backend, const World& world, int num_threads) {
   switch (backend) {
     case RayBackend::kEmbree: {

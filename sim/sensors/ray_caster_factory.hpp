@@ -11,16 +11,11 @@
 #include <string>
 
 #include "nav/common/result.hpp"
+#include "sim/sensors/ray_backend.hpp"
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/world/world.hpp"
 
 namespace bipednav::sim {
-
-enum class RayBackend { kEmbree, kCulled, kMujoco };
-
-const char* ToString(RayBackend backend);
-/// "embree", "culled" or "mujoco".
-Result<RayBackend> ParseRayBackend(const std::string& text);
 
 /// A caster over `world` (which must outlive it); `num_threads` <= 0: all cores.
 Result<std::unique_ptr<RayCaster>> MakeRayCaster(RayBackend backend, const World& world, int num_threads);
