@@ -73,6 +73,16 @@ TEST(Sweep, BadManifestAndOptionsExit2) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(Contains(bad.err, (dir / "bad.yaml").string() + ":6: parameters.nav.max_vel_x[0]: expected a number, "
                                                               "got 'fast'")) << bad.err;
+  // In range for the parameter table, refused when the run is built (the depth median needs an
+  // odd window): found before anything runs, as `bipednav run` would refuse it.
+  std::ofstream(dir / "even.yaml") << "name: even\nscenarios:\n  - {generate: rooms, count: 1}\n"
+                                      "parameters:\n  nav.depth_median_window: [3, 4]\n";
+  const Outcome even = RunBipednav("sweep " + Q(dir / "even.yaml") + " --out " + Q(dir / "out"));
+  EXPECT_EQ(even.exit_code, 2);
+  EXPECT_TRUE(Contains(even.err, "rooms_d050_s0_000.yaml: ") && Contains(even.err, "(with parameters "
+                                                                                     "{\"nav.depth_median_window\":4})"))
+      << even.err;
+  EXPECT_FALSE(Contains(even.err, "\"nav.depth_median_window\":3")) << even.err;
   const fs::path tiny = TinyManifest(dir);
   const Outcome partition = RunBipednav("sweep " + Q(tiny) + " --out " + Q(dir / "out") + " --partition short");
   EXPECT_EQ(partition.exit_code, 2);
@@ -133,19 +143,33 @@ TEST(Sweep, RunsResumesShardsAndReports) {
   EXPECT_EQ(pngs.out.substr(0, 2), "5 ") << pngs.out;  // rates, difficulty, distributions, two worlds
 }
 
-TEST(Sweep, ATimedOutRunIsRecordedWithoutMetrics) {
+TEST(Sweep, ARunOverItsTimeLimitIsStoppedAndRecorded) {
   const fs::path dir = Fresh("sweep_timeout");
   const fs::path tiny = TinyManifest(dir);
   const Outcome o = RunBipednav("sweep " + Q(tiny) + " --out " + Q(dir / "out") + " --run-timeout 0.5 --jobs 2");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const auto lines = ResultLines(dir / "out" / "results.jsonl");
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_TRUE(lines[0]["metrics"].is_null());
-  EXPECT_EQ(lines[0]["signal"], "SIGTERM");
-  EXPECT_TRUE(Contains(lines[0]["error"].get<std::string>(), "time limit")) << lines[0].dump();
+  int stopped = 0;
+  for (const nlohmann::json& l : lines) {
+    EXPECT_TRUE(Contains(l["error"].get<std::string>(), "time limit")) << l.dump();
+    if (l["metrics"].is_object()) {
+      // The run caught the sweep's SIGTERM and ended as failed with its metrics written.
+      EXPECT_EQ(l["exit_code"], 1) << l.dump();
+      EXPECT_EQ(l["metrics"]["outcome"], "failed") << l.dump();
+      EXPECT_TRUE(Contains(l["metrics"]["outcome_detail"].get<std::string>(), "SIGTERM")) << l.dump();
+      ++stopped;
+    } else {
+      // SIGTERM came before the run set up its handlers (a heavily loaded machine).
+      EXPECT_EQ(l["signal"], "SIGTERM") << l.dump();
+    }
+  }
   const Outcome r = RunBipednav("report " + Q(dir / "out") + " --out " + Q(dir / "report") + " --no-plots");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(ReadAll((dir / "report" / "summary.json").string()))["crashed"], 2);
+  const auto summary = nlohmann::json::parse(ReadAll((dir / "report" / "summary.json").string()));
+  EXPECT_EQ(summary["failed"], stopped);
+  EXPECT_EQ(summary["crashed"], 2 - stopped);
+  EXPECT_EQ(summary["succeeded"], 0);
 }
 
 TEST(Sweep, AnInterruptedSweepKeepsWhatItRecordedAndResumes) {

@@ -60,9 +60,10 @@ TEST(InstalledTree, HoldsTheProgramTheDataAsInTheSourceTreeAndTheDocs) {
   EXPECT_NE(fs::status(program).permissions() & fs::perms::owner_exec, fs::perms::none);
   EXPECT_EQ(FilesUnder(kInstalled / "bin"), std::set<std::string>{"bipednav"}) << "no build-tree pointer file installed";
 
-  // The data folder mirrors models/ and scenarios/ of the source tree, byte for byte.
+  // The data folder mirrors models/ and scenarios/ of the source tree, byte for byte, and holds
+  // the plot script `bipednav report` runs.
   const fs::path data = kInstalled / "share" / "bipednav";
-  std::set<std::string> expected;
+  std::set<std::string> expected = {"tools/report/plot_report.py"};
   for (const char* folder : {"models", "scenarios"}) {
     for (const std::string& f : FilesUnder(kSource / folder)) expected.insert((fs::path(folder) / f).string());
   }

@@ -105,7 +105,8 @@ TEST_F(Package, HoldsTheProgramTheDataAndTheDocsUnderUsr) {
     files.insert(path);
   }
   std::set<std::string> expected = {"./usr/bin/bipednav", "./usr/share/doc/bipednav/README.md",
-                                    "./usr/share/doc/bipednav/CONTRIBUTING.md"};
+                                    "./usr/share/doc/bipednav/CONTRIBUTING.md",
+                                    "./usr/share/bipednav/tools/report/plot_report.py"};
   for (const char* folder : {"models", "scenarios"}) {
     for (const std::string& f : FilesUnder(kSource / folder)) expected.insert("./usr/share/bipednav/" + std::string(folder) + "/" + f);
   }

@@ -15,6 +15,7 @@
 #include "tools/cli/build_info.hpp"
 #include "tools/cli/command.hpp"
 #include "tools/cli/parameters.hpp"
+#include "tools/cli/scenario_setup.hpp"
 #include "tools/os/atomic_file.hpp"
 #include "tools/sweep/manifest.hpp"
 #include "tools/sweep/results_file.hpp"
@@ -64,15 +65,43 @@ void CheckParameter(const std::string& key, const sim::yaml::Field& value, sim::
   ApplyParameter(key, value, diag, scratch);
 }
 
+/// A parameter set as the runs' `--set KEY=VALUE` items.
+std::vector<std::string> SetItems(const nlohmann::json& parameters) {
+  std::vector<std::string> sets;
+  for (const auto& [key, value] : parameters.items()) sets.push_back(key + "=" + sweep::ParameterText(value));
+  return sets;
+}
+
 /// The run's top speed (m/s) under `parameters`, set as the run sets them (--set); NaN when they
 /// do not apply.
 double MaxSpeed(const sim::Scenario& s, const nlohmann::json& parameters) {
   sim::RunOptions o;
   if (!ApplyParameterOverrides(s.nav, s.sensors, s.source, o)) return NAN;
-  std::vector<std::string> sets;
-  for (const auto& [key, value] : parameters.items()) sets.push_back(key + "=" + sweep::ParameterText(value));
-  if (!ApplySetOptions(sets, o)) return NAN;
+  if (!ApplySetOptions(SetItems(parameters), o)) return NAN;
   return o.nav.local_planner.max_vel_x;
+}
+
+/// Builds runs as `bipednav run` builds them before its first step (scenario_setup.hpp: world,
+/// sensors, navigator, every factory validating its part) and discards them: every scenario with
+/// the first parameter set, and every other parameter set with the first scenario, so a
+/// combination the run would refuse (exit 2) stops the sweep before anything runs. All problems.
+Result<bool> ValidatePlan(const sweep::SweepPlan& plan) {
+  auto models = ResolveModelPaths("", "");
+  if (!models) return MakeError(models.error());
+  std::string errors;
+  const auto validate = [&](const sweep::ScenarioEntry& entry, const sweep::ParameterSet& set) {
+    auto setup = LoadScenarioSetup(entry.path, *models);
+    Result<bool> ok = setup ? ApplySetOptions(SetItems(set.values), setup->options) : MakeError(setup.error());
+    if (ok) ok = ValidateRun(*setup);
+    if (!ok) {
+      errors += (errors.empty() ? "" : "\n") + ok.error() +
+                (set.values.empty() ? std::string() : " (with parameters " + set.values.dump() + ")");
+    }
+  };
+  for (const sweep::ScenarioEntry& entry : plan.scenarios) validate(entry, plan.parameter_sets.front());
+  for (std::size_t p = 1; p < plan.parameter_sets.size() && !plan.scenarios.empty(); ++p) validate(plan.scenarios.front(), plan.parameter_sets[p]);
+  if (!errors.empty()) return MakeError(errors);
+  return true;
 }
 
 std::string ThisProgram() {
@@ -151,6 +180,10 @@ int RunSweepCommand(const SweepOptions& o, const CommandIo& io) {
   auto plan = sweep::PlanSweep(*manifest, o.out);
   if (!plan) {
     io.err << plan.error() << "\n";
+    return kExitBadInput;
+  }
+  if (auto valid = ValidatePlan(*plan); !valid) {
+    io.err << valid.error() << "\n";
     return kExitBadInput;
   }
   if (o.slurm) return SubmitToSlurm(o, *manifest, *plan, io);

@@ -71,7 +71,8 @@ std::vector<RunRow> ToRows(const std::vector<nlohmann::json>& lines) {
     r.exit_code = line.contains("exit_code") && line["exit_code"].is_number_integer() ? line["exit_code"].get<int>() : -1;
     const nlohmann::json metrics = line.contains("metrics") ? line["metrics"] : nlohmann::json(nullptr);
     r.outcome = metrics.is_object() ? OutcomeOf(metrics) : Outcome::kCrashed;
-    r.detail = metrics.is_object() ? Text(metrics, "outcome_detail") : Text(line, "error");
+    // The sweep's error (a time limit, a signal) says more than the metrics of a stopped run.
+    r.detail = !Text(line, "error").empty() || !metrics.is_object() ? Text(line, "error") : Text(metrics, "outcome_detail");
     r.sim_time_s = Number(metrics, "sim_time_s");
     r.path_length_m = Number(metrics, "path_length_m");
     r.min_clearance_m = Number(metrics, "min_clearance_m");

@@ -13,8 +13,9 @@
 
 namespace bipednav::report {
 
-/// What happened, from the run's metrics; "crashed" when it wrote none (a signal, a time limit,
-/// bad input).
+/// What happened, from the run's metrics; "crashed" when it wrote none (a signal, bad input, a
+/// run that ignored the sweep's SIGTERM at its time limit). A run stopped at its time limit
+/// writes its metrics as failed.
 enum class Outcome { kSucceeded, kCollision, kTimeout, kFailed, kCrashed };
 const char* ToString(Outcome outcome);
 
@@ -29,7 +30,7 @@ struct RunRow {
   std::string revision;
   int exit_code = 0;
   Outcome outcome = Outcome::kCrashed;
-  std::string detail;               // metrics.outcome_detail, or the results line's error
+  std::string detail;               // the results line's error if any, else metrics.outcome_detail
   std::optional<double> sim_time_s, path_length_m, min_clearance_m;
   std::optional<double> optimal_time_s, optimal_path_length_m;
   std::optional<double> score;      // BARN-style, see above

@@ -161,7 +161,8 @@ Result<SweepRunSummary> RunSweep(const SweepManifest& manifest, const SweepPlan&
     if (r.signal != 0) line["signal"] = SignalName(r.signal);
     std::string what;
     if (r.timed_out) {
-      what = "killed after the run's time limit of " + std::to_string(static_cast<int>(specs[r.index].time_limit_s)) + " s";
+      // SIGTERM first: the run then ends as failed with its metrics written; SIGKILL 5 s later.
+      what = "stopped at the run's time limit of " + std::to_string(static_cast<int>(specs[r.index].time_limit_s)) + " s";
     } else if (r.signal != 0) {
       what = "ended by " + SignalName(r.signal);
     } else if (line["metrics"].is_null()) {
