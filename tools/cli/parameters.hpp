@@ -25,7 +25,7 @@ Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& se
 
 /// Applies one parameter by its full key ("nav.max_vel_x", "sensors.depth.width"), the value read
 /// by the same strict readers as a scenario's sections; problems go to `diag` at the value's path
-/// and line ("m.yaml:7: parameters.nav.max_vel_x[1]: must be in [0, 5], got 9"). How sweep
+/// and line ("m.yaml:7: parameters.nav.max_vel_x[1]: must be in [0.01, 2], got 9"). How sweep
 /// manifests check their parameter grid.
 void ApplyParameter(const std::string& key, const sim::yaml::Field& value, sim::yaml::Diagnostics& diag,
                     sim::RunOptions& options);
