@@ -5,7 +5,7 @@
 // moves what it documents.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cstdio>
 
 #include "sim/reachability/clearance_field.hpp"
 #include "sim/scenario/footprint.hpp"
@@ -48,7 +48,9 @@ TEST_P(EveryFamily, WorldsAreValidAndReachableAtEveryDifficulty) {
     for (int index = 0; index < 6; ++index) {
       const Scenario s = Generate(GetParam(), pct, 7, index);
       SCOPED_TRACE(s.name);
-      EXPECT_TRUE(std::regex_match(s.name, std::regex(std::string(ToString(GetParam())) + "_d[0-9]{3}_s7_00[0-5]")));
+      char expected[64];
+      std::snprintf(expected, sizeof expected, "%s_d%03d_s7_%03d", ToString(GetParam()), pct, index);
+      EXPECT_EQ(s.name, expected);
       EXPECT_TRUE(Reachable(s));
       EXPECT_LE(s.duration, 100.0);  // short runs: sweeps and CI stay in budget
     }

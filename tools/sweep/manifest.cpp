@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 
 #include "sim/input/bounded_file.hpp"
 #include "sim/input/bounded_yaml.hpp"
@@ -23,8 +22,11 @@ using sim::yaml::Quote;
 
 /// A name-like value ([a-z0-9_]+, at most kMaxNameChars): the manifest's name, a family.
 std::optional<std::string> ReadName(const Field& f, Diagnostics& diag) {
+  // No std::regex here or below: GCC 12 warns inside it under the sanitizers (-Werror), and its
+  // recursion overflows the stack on long text.
+  const auto is_name_char = [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; };
   const auto name = sim::yaml::ReadString(f, sim::kMaxNameChars, diag);
-  if (name && !std::regex_match(*name, std::regex("[a-z0-9_]+"))) {
+  if (name && (name->empty() || !std::all_of(name->begin(), name->end(), is_name_char))) {
     diag.Add(f.line, f.path, "must match [a-z0-9_]+, got " + Quote(*name));
     return std::nullopt;
   }
@@ -133,7 +135,12 @@ void ReadSeeds(const Field& f, Diagnostics& diag, SweepManifest& m) {
 nlohmann::json ScalarJson(const YAML::Node& n) {
   const std::string& text = n.Scalar();
   if (n.Tag() != "!" && n.Tag() != std::string(sim::input::kCoreTagPrefix) + "str") {
-    if (std::regex_match(text, std::regex("-?[0-9]{1,15}"))) return std::stoll(text);
+    const std::size_t digits_from = !text.empty() && text[0] == '-' ? 1 : 0;
+    const std::size_t digits = text.size() - digits_from;
+    if (digits >= 1 && digits <= 15 &&
+        std::all_of(text.begin() + static_cast<long>(digits_from), text.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      return std::stoll(text);
+    }
     double v = 0.0;
     if (YAML::convert<double>::decode(n, v) && std::isfinite(v)) return v;
     if (text == "true") return true;

@@ -1,8 +1,8 @@
 #include "tools/sweep/run_plan.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "sim/scenario/scenario_loader.hpp"
@@ -20,14 +20,31 @@ std::string Recorded(const fs::path& file, const fs::path& out_dir) {
   return file.string();
 }
 
-/// Family and difficulty from a generated world's name, if it has the generator's form.
+/// True when text[from, to) is `min_count` or more decimal digits (and at most `max_count`).
+bool DigitsAt(const std::string& text, std::size_t from, std::size_t to, std::size_t min_count, std::size_t max_count) {
+  if (to < from || to > text.size() || to - from < min_count || to - from > max_count) return false;
+  return std::all_of(text.begin() + static_cast<long>(from), text.begin() + static_cast<long>(to),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// Family and difficulty from a generated world's name, if it has the generator's form
+/// KIND_dDDD_sS_III (KIND a family, DDD three digits, S digits, III three or more digits).
 bool FromGeneratedName(const std::string& name, ScenarioEntry& e) {
-  static const std::regex kName("(forest|rooms|pedestrians|open)_d([0-9]{3})_s[0-9]+_[0-9]{3,}");
-  std::smatch m;
-  if (!std::regex_match(name, m, kName)) return false;
-  e.family = m[1];
-  e.difficulty_pct = std::stoi(m[2]);
-  return true;
+  for (const char* kind : {"forest", "rooms", "pedestrians", "open"}) {
+    const std::string prefix = std::string(kind) + "_d";
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::size_t d = prefix.size();
+    const std::size_t s = name.find("_s", d);
+    const std::size_t i = s == std::string::npos ? s : name.find('_', s + 2);
+    if (s != d + 3 || !DigitsAt(name, d, s, 3, 3) || i == std::string::npos || !DigitsAt(name, s + 2, i, 1, 20) ||
+        !DigitsAt(name, i + 1, name.size(), 3, 20)) {
+      return false;
+    }
+    e.family = kind;
+    e.difficulty_pct = std::stoi(name.substr(d, 3));
+    return true;
+  }
+  return false;
 }
 
 Result<bool> WriteIfChanged(const std::string& path, const std::string& text) {
@@ -144,10 +161,11 @@ Result<SweepPlan> PlanSweep(const SweepManifest& manifest, const fs::path& out_d
 }
 
 Result<std::pair<int, int>> ParseShard(const std::string& text) {
-  static const std::regex kShard("([0-9]{1,6})/([0-9]{1,6})");
-  std::smatch m;
-  if (!std::regex_match(text, m, kShard)) return MakeError("expected I/N (e.g. 3/8), got '" + text + "'");
-  const int i = std::stoi(m[1]), n = std::stoi(m[2]);
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos || !DigitsAt(text, 0, slash, 1, 6) || !DigitsAt(text, slash + 1, text.size(), 1, 6)) {
+    return MakeError("expected I/N (e.g. 3/8), got '" + text + "'");
+  }
+  const int i = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
   if (n < 1 || i < 1 || i > n) return MakeError("needs 1 <= I <= N, got '" + text + "'");
   return std::make_pair(i, n);
 }
