@@ -1,5 +1,6 @@
 // Which obstacles block a route for good (clearance_field.hpp's rules) and the field's values
-// against analytic distances.
+// against analytic distances. Obstacles are value-initialised ({}): copying a default-initialised
+// one makes GCC 12 warn (maybe-uninitialized, an error here) in the -O1 sanitizer build.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,7 @@ namespace bipednav::sim {
 namespace {
 
 Obstacle Mover(MotionMode mode, double vanish) {
-  Obstacle o;
+  Obstacle o{};
   o.shape = ObstacleShape::kCylinder;
   o.radius = 0.25;
   o.height = 1.7;
@@ -28,7 +29,7 @@ Scenario WithObstacles(std::vector<Obstacle> obstacles, double duration) {
 }
 
 TEST(BlockingObstacles, StaticOnesAndMoversThatRestForGood) {
-  Obstacle late_static;
+  Obstacle late_static{};
   late_static.shape = ObstacleShape::kBox;
   late_static.size = {1.0, 0.5};
   late_static.height = 1.0;
@@ -51,10 +52,10 @@ TEST(BlockingObstacles, AMoverArrivingAfterTheRunDoesNotBlock) {
 }
 
 TEST(ClearanceField, DistancesToWallsAndShapes) {
-  Obstacle c;
+  Obstacle c{};
   c.shape = ObstacleShape::kCylinder;
   c.radius = 0.5;
-  Obstacle b;
+  Obstacle b{};
   b.shape = ObstacleShape::kBox;
   b.size = {2.0, 1.0};
   b.yaw = M_PI / 2;  // 1 m along x, 2 m along y

@@ -17,7 +17,7 @@ namespace {
 constexpr double kR = 0.3;
 
 PlacedObstacle BoxAt(double x0, double y0, double x1, double y1) {
-  Obstacle o;
+  Obstacle o{};
   o.shape = ObstacleShape::kBox;
   o.size = {x1 - x0, y1 - y0};
   o.height = 1.0;
@@ -25,7 +25,7 @@ PlacedObstacle BoxAt(double x0, double y0, double x1, double y1) {
 }
 
 PlacedObstacle CylinderAt(double x, double y, double r) {
-  Obstacle o;
+  Obstacle o{};
   o.shape = ObstacleShape::kCylinder;
   o.radius = r;
   o.height = 1.0;
