@@ -12,6 +12,9 @@ bipednav_library(NAME bipednav_sim_render
     video_probe.cpp
     png_io.cpp
     figure_strip.cpp
+    figure_layout.cpp
+    figure_decor.cpp
+    image_decor.cpp
     frame_clock.cpp
     video_recorder.cpp
     figure_recorder.cpp

@@ -15,6 +15,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "nav/common/result.hpp"
 
@@ -64,10 +65,25 @@ struct WorldBounds {
   Eigen::Vector2d max = Eigen::Vector2d(1.0, 1.0);
 };
 
+/// The smallest rectangle holding `bounds` and every point of `points` (m).
+WorldBounds Including(WorldBounds bounds, const std::vector<Eigen::Vector2d>& points);
+
+/// Bands at the top and bottom of an image kept clear of the framed world (for labels and a
+/// scale bar), as fractions of the image height; top + bottom < 1.
+struct ImageInsets {
+  double top = 0.0;
+  double bottom = 0.0;
+};
+
 /// Straight-down view framing `bounds` (grown by `margin_m` on every side) at `ground_z`, for an
-/// image of the given aspect ratio (width / height) and vertical field of view (degrees). Because
-/// the projection is perspective, "framed" holds exactly for points at height ground_z.
+/// image of the given aspect ratio (width / height) and vertical field of view (degrees), inside
+/// the image minus `insets`. Because the projection is perspective, "framed" holds exactly for
+/// points at height ground_z (higher points appear slightly further from the image centre).
+/// Visible ground height V = max(By / (1 - top - bottom), Bx / aspect) with Bx, By the grown
+/// bounds' sides; distance = V / (2 tan(fovy / 2)); the lookat point sits (bottom - top) V / 2
+/// below the bounds' centre so the bounds fill the band between the insets.
 Result<CameraView> TopDownView(const WorldBounds& bounds, double aspect, double fovy_deg,
-                               double margin_m = 0.2, double ground_z = 0.0);
+                               double margin_m = 0.2, double ground_z = 0.0,
+                               const ImageInsets& insets = {});
 
 }  // namespace bipednav::sim::render

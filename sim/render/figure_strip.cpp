@@ -7,8 +7,20 @@
 
 namespace bipednav::sim::render {
 
+namespace {
+
+void Blit(const RgbImage& p, int x0, int y0, RgbImage* dst) {
+  for (int y = 0; y < p.height; ++y) {
+    std::memcpy(&dst->data[(static_cast<std::size_t>(y0 + y) * dst->width + x0) * 3],
+                &p.data[static_cast<std::size_t>(y) * p.width * 3],
+                static_cast<std::size_t>(p.width) * 3);
+  }
+}
+
+}  // namespace
+
 Result<RgbImage> ComposeFigureStrip(const std::vector<RgbImage>& panels,
-                                    const FigureStripConfig& config) {
+                                    const FigureStripConfig& config, const RgbImage& footer) {
   if (panels.empty()) return MakeError("FigureStrip: no panels");
   if (config.gap_px < 0 || config.columns < 0) {
     return MakeError("FigureStrip: gap_px and columns must be >= 0");
@@ -24,23 +36,25 @@ Result<RgbImage> ComposeFigureStrip(const std::vector<RgbImage>& panels,
   const int cols = config.columns == 0 ? n : std::min(config.columns, n);
   const int rows = (n + cols - 1) / cols;
   const int g = config.gap_px;
-  RgbImage strip(cols * cell_w + (cols + 1) * g, rows * cell_h + (rows + 1) * g, config.background);
+  if (!footer.empty() && footer.data.size() != footer.ByteSize()) {
+    return MakeError("FigureStrip: inconsistent footer image");
+  }
+  const int panels_h = rows * cell_h + (rows + 1) * g;
+  const int width = std::max(cols * cell_w + (cols + 1) * g, footer.empty() ? 0 : footer.width + 2 * g);
+  const int height = panels_h + (footer.empty() ? 0 : footer.height + g);
+  RgbImage strip(width, height, config.background);
   for (int k = 0; k < n; ++k) {
     const RgbImage& p = panels[static_cast<std::size_t>(k)];
-    const int x0 = g + (k % cols) * (cell_w + g) + (cell_w - p.width) / 2;
-    const int y0 = g + (k / cols) * (cell_h + g) + (cell_h - p.height) / 2;
-    for (int y = 0; y < p.height; ++y) {
-      std::memcpy(&strip.data[(static_cast<std::size_t>(y0 + y) * strip.width + x0) * 3],
-                  &p.data[static_cast<std::size_t>(y) * p.width * 3],
-                  static_cast<std::size_t>(p.width) * 3);
-    }
+    Blit(p, g + (k % cols) * (cell_w + g) + (cell_w - p.width) / 2,
+         g + (k / cols) * (cell_h + g) + (cell_h - p.height) / 2, &strip);
   }
+  if (!footer.empty()) Blit(footer, g, panels_h, &strip);
   return strip;
 }
 
 Result<bool> WriteFigureStrip(const std::string& path, const std::vector<RgbImage>& panels,
-                              const FigureStripConfig& config) {
-  Result<RgbImage> strip = ComposeFigureStrip(panels, config);
+                              const FigureStripConfig& config, const RgbImage& footer) {
+  Result<RgbImage> strip = ComposeFigureStrip(panels, config, footer);
   if (!strip.ok()) return MakeError(strip.error());
   return WritePng(path, strip.value());
 }

@@ -21,12 +21,15 @@ struct FigureStripConfig {
   std::array<std::uint8_t, 3> background = {255, 255, 255};  // gap colour (white)
 };
 
-/// Composes the strip. Errors on no panels, an empty panel or a negative gap/columns.
+/// Composes the strip; a non-empty `footer` (e.g. a legend) goes under the panels, left-aligned
+/// after one more gap (the strip widens if the footer is wider). Errors on no panels, an empty
+/// panel or a negative gap/columns.
 Result<RgbImage> ComposeFigureStrip(const std::vector<RgbImage>& panels,
-                                    const FigureStripConfig& config = {});
+                                    const FigureStripConfig& config = {},
+                                    const RgbImage& footer = {});
 
-/// ComposeFigureStrip() then WritePng().
+/// ComposeFigureStrip() then WritePng() (atomic).
 Result<bool> WriteFigureStrip(const std::string& path, const std::vector<RgbImage>& panels,
-                              const FigureStripConfig& config = {});
+                              const FigureStripConfig& config = {}, const RgbImage& footer = {});
 
 }  // namespace bipednav::sim::render

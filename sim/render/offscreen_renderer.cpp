@@ -90,7 +90,8 @@ Result<bool> OffscreenRenderer::SyncModel(const mjModel& model) {
 
 Result<const RgbImage*> OffscreenRenderer::Render(const mjData& data, const mjvCamera& camera,
                                                   const OverlayScene& overlay,
-                                                  const TextOverlay& text) {
+                                                  const TextOverlay& text,
+                                                  const ImageDecor& decor) {
   if (data.nbuffer != scratch_->nbuffer || data.nstack != scratch_->nstack) {
     return MakeError("OffscreenRenderer: mjData does not belong to the rendered model");
   }
@@ -109,9 +110,35 @@ Result<const RgbImage*> OffscreenRenderer::Render(const mjData& data, const mjvC
     const std::string values = text.ValueColumn();
     mjr_overlay(mjFONT_NORMAL, text.grid_position, viewport, keys.c_str(), values.c_str(), &gl_);
   }
+  if (!decor.empty()) DrawImageDecor(decor, config_.width, config_.height, gl_);
   mjr_readPixels(image_.data.data(), nullptr, viewport, &gl_);
   FlipRowsInPlace(image_.data.data(), image_.width, image_.height);
   return &image_;
+}
+
+Result<bool> OffscreenRenderer::SetClipRange(double near_m, double far_m) {
+  if (!(near_m > 0.0 && far_m > near_m)) return MakeError("OffscreenRenderer: clip range needs 0 < near < far");
+  // MuJoCo takes the clip planes as fractions of the model's extent.
+  const double extent = model_->stat.extent > 0.0 ? model_->stat.extent : 1.0;
+  model_->vis.map.znear = static_cast<float>(near_m / extent);
+  model_->vis.map.zfar = static_cast<float>(far_m / extent);
+  return true;
+}
+
+Result<RgbImage> OffscreenRenderer::RenderDecor(int width, int height, const Rgba& background,
+                                                const ImageDecor& decor) {
+  if (width <= 0 || height <= 0 || width > config_.width || height > config_.height) {
+    return MakeError("OffscreenRenderer: RenderDecor size must be within the renderer's frame");
+  }
+  if (!context_.MakeCurrent()) return MakeError("OffscreenRenderer: OSMesaMakeCurrent failed");
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+  const mjrRect viewport = {0, 0, width, height};
+  mjr_rectangle(viewport, background[0], background[1], background[2], 1.0F);
+  DrawImageDecor(decor, width, height, gl_);
+  RgbImage out(width, height);
+  mjr_readPixels(out.data.data(), nullptr, viewport, &gl_);
+  FlipRowsInPlace(out.data.data(), out.width, out.height);
+  return out;
 }
 
 }  // namespace bipednav::sim::render

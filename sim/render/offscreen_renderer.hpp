@@ -26,6 +26,7 @@
 
 #include "nav/common/result.hpp"
 #include "sim/render/camera_control.hpp"
+#include "sim/render/image_decor.hpp"
 #include "sim/render/offscreen_model.hpp"
 #include "sim/render/osmesa_context.hpp"
 #include "sim/render/overlay_scene.hpp"
@@ -57,12 +58,26 @@ class OffscreenRenderer {
 
   /// Renders one frame of `data` seen from `camera`. The returned image (width × height,
   /// top-down RGB) is owned by the renderer and overwritten by the next call.
+  /// `decor` (pixel marks: scale bar, legend…) is drawn last, over the text box.
   Result<const RgbImage*> Render(const mjData& data, const mjvCamera& camera,
-                                 const OverlayScene& overlay = {}, const TextOverlay& text = {});
+                                 const OverlayScene& overlay = {}, const TextOverlay& text = {},
+                                 const ImageDecor& decor = {});
   Result<const RgbImage*> Render(const mjData& data, const CameraView& view,
-                                 const OverlayScene& overlay = {}, const TextOverlay& text = {}) {
-    return Render(data, view.ToMjvCamera(), overlay, text);
+                                 const OverlayScene& overlay = {}, const TextOverlay& text = {},
+                                 const ImageDecor& decor = {}) {
+    return Render(data, view.ToMjvCamera(), overlay, text, decor);
   }
+  /// Only `decor` on a plain `background`, in an image of width x height px (each at most the
+  /// renderer's size), e.g. a legend band under a figure strip.
+  Result<RgbImage> RenderDecor(int width, int height, const Rgba& background, const ImageDecor& decor);
+  /// Clip planes of free cameras (m from the eye, 0 < near < far) for the next frames; a camera
+  /// far above a flat scene gets a tight range, so stacked overlay layers a few mm apart keep
+  /// their depth order (depth precision falls with distance² / near).
+  Result<bool> SetClipRange(double near_m, double far_m);
+  /// Size of the text drawn by TextOverlay and ImageDecor.
+  TextMetrics text_metrics() const { return TextMetrics::FromContext(gl_); }
+  /// The renderer's copy of the model (same sizes as the one given to Create()).
+  const mjModel& model() const { return *model_; }
 
   /// Re-copies `model` into the renderer's private copy, for simulations that change model fields
   /// that affect appearance at run time (geom_rgba, geom_pos, geom_size, body_pos, …). Static

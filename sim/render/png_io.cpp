@@ -1,8 +1,10 @@
 #include "sim/render/png_io.hpp"
 
 #include <png.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace bipednav::sim::render {
@@ -80,11 +82,21 @@ Result<bool> WritePng(const std::string& path, const RgbImage& image) {
     rows[static_cast<std::size_t>(y)] =
         const_cast<png_bytep>(image.data.data() + static_cast<std::size_t>(y) * image.width * 3);
   }
-  std::FILE* file = std::fopen(path.c_str(), "wb");
+  // Atomic: written next to the target, then renamed over it, so a reader never sees half a file
+  // and a failed write leaves any previous file untouched.
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  std::FILE* file = std::fopen(tmp.c_str(), "wb");
   if (file == nullptr) return MakeError("WritePng: cannot open " + path + " for writing");
   const bool ok = WriteRows(file, image.width, image.height, rows.data());
   const bool closed = std::fclose(file) == 0;
-  if (!ok || !closed) return MakeError("WritePng: libpng failed writing " + path);
+  if (!ok || !closed) {
+    std::remove(tmp.c_str());
+    return MakeError("WritePng: libpng failed writing " + path);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return MakeError("WritePng: cannot move the image into place at " + path);
+  }
   return true;
 }
 

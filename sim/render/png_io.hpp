@@ -8,7 +8,8 @@
 
 namespace bipednav::sim::render {
 
-/// Writes `image` as an 8-bit RGB, non-interlaced PNG. Returns true, or an error naming the file.
+/// Writes `image` as an 8-bit RGB, non-interlaced PNG, atomically (temp file + rename). Returns
+/// true, or an error naming the file.
 Result<bool> WritePng(const std::string& path, const RgbImage& image);
 
 /// Reads a PNG of any colour type/bit depth, converted to 8-bit RGB (alpha dropped, palette and

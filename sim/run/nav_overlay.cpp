@@ -1,6 +1,9 @@
 #include "sim/run/nav_overlay.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "sim/world/world_xml.hpp"
 
 namespace bipednav::sim {
 namespace {
@@ -19,7 +22,63 @@ render::CellLayer Cells(const CostGrid& grid, std::uint8_t lo, std::uint8_t hi, 
   return layer;
 }
 
+render::Rgba Color(const float (&c)[4]) { return {c[0], c[1], c[2], c[3]}; }
+
+// Dashes of `dash` m every `period` m along the polyline.
+void AddDashes(const std::vector<Eigen::Vector2d>& points, double dash, double period, std::vector<render::Polyline>* out) {
+  double phase = 0.0;  // distance along the current period
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    const Eigen::Vector2d a = points[k - 1], d = points[k] - a;
+    const double length = d.norm();
+    if (length <= 0.0) continue;
+    for (double s = 0.0; s < length;) {
+      const double step = std::min(length - s, phase < dash ? dash - phase : period - phase);
+      if (phase < dash) {
+        render::Polyline p;
+        p.points = {a + d * (s / length), a + d * ((s + step) / length)};
+        p.color = kColorMoverPath;
+        p.width = 0.035;
+        p.z = 0.015;
+        out->push_back(std::move(p));
+      }
+      s += step;
+      phase = std::fmod(phase + step, period);
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<render::Polyline> MoverPaths(const Scenario& scenario) {
+  std::vector<render::Polyline> out;
+  for (const Obstacle& o : scenario.obstacles) {
+    if (!o.motion || o.motion->waypoints.size() < 2) continue;
+    std::vector<Eigen::Vector2d> points = o.motion->waypoints;
+    if (o.motion->mode == MotionMode::kLoop) points.push_back(points.front());
+    AddDashes(points, 0.2, 0.35, &out);
+  }
+  return out;
+}
+
+std::vector<render::LegendEntry> NavOverlayLegend() {
+  using render::LegendMark;
+  return {
+      {LegendMark::kSquare, render::kColorGlobalMap, "global map"},
+      {LegendMark::kSquare, render::kColorLocalObstacle, "local obstacles"},
+      {LegendMark::kSquare, {0.1F, 0.3F, 1.0F, 1.0F}, "inflated"},
+      {LegendMark::kLine, render::kColorGlobalPath, "global path"},
+      {LegendMark::kLine, render::kColorTebTrajectory, "TEB trajectory"},
+      {LegendMark::kLine, render::kColorTravelled, "route walked"},
+      {LegendMark::kRing, render::kColorGoalRed, "current goal"},
+      {LegendMark::kRing, render::kColorGoalBlue, "other goals"},
+      {LegendMark::kArrow, render::kColorOdometry, "estimate"},
+      {LegendMark::kArrow, kColorStart, "start"},
+      {LegendMark::kDashed, kColorMoverPath, "mover path"},
+      {LegendMark::kSquare, Color(kCylinderRgba), "cylinder"},
+      {LegendMark::kSquare, Color(kBoxRgba), "box"},
+      {LegendMark::kSquare, Color(kWallRgba), "wall"},
+  };
+}
 
 render::OverlayScene BuildNavOverlay(const OverlayInputs& in) {
   render::OverlayScene o;
@@ -44,6 +103,7 @@ render::OverlayScene BuildNavOverlay(const OverlayInputs& in) {
   travelled.z = 0.025;
   travelled.width = 0.03;
   o.polylines.push_back(travelled);
+  for (render::Polyline& dash : MoverPaths(in.scenario)) o.polylines.push_back(std::move(dash));
   for (int i = 0; i < static_cast<int>(in.scenario.goals.size()); ++i) {
     render::Circle c;
     c.center = Eigen::Vector2d(in.scenario.goals[i].pose.x, in.scenario.goals[i].pose.y);
@@ -51,6 +111,14 @@ render::OverlayScene BuildNavOverlay(const OverlayInputs& in) {
     c.color = i == in.goal_index ? render::kColorGoalRed : render::kColorGoalBlue;
     o.circles.push_back(c);
   }
+  render::Arrow start;
+  start.origin = Eigen::Vector2d(in.scenario.robot.start.x, in.scenario.robot.start.y);
+  start.yaw = in.scenario.robot.start.yaw;
+  start.length = 0.35;
+  start.width = 0.06;
+  start.z = 0.018;
+  start.color = kColorStart;
+  o.arrows.push_back(start);
   render::Arrow estimate;
   const Pose2D p = n.EstimatedPose();
   estimate.origin = Eigen::Vector2d(p.x, p.y);

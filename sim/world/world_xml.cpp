@@ -9,6 +9,12 @@ namespace {
 
 constexpr const char* kObstacleClass = R"(group="0" contype="2" conaffinity="1")";
 
+std::string Rgba(const float (&c)[4]) {
+  std::ostringstream s;
+  s << " rgba=\"" << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << "\"";
+  return s.str();
+}
+
 std::string ObstacleGeom(const Obstacle& o, int index, bool local) {
   std::ostringstream g;
   g << std::setprecision(9);
@@ -16,10 +22,10 @@ std::string ObstacleGeom(const Obstacle& o, int index, bool local) {
   g << "<geom name=\"obstacle_" << index << "\" " << kObstacleClass;
   if (o.shape == ObstacleShape::kCylinder) {
     g << " type=\"cylinder\" size=\"" << o.radius << ' ' << 0.5 * o.height << "\"";
-    g << " rgba=\"0.85 0.45 0.15 1\"";
+    g << Rgba(kCylinderRgba);
   } else {
     g << " type=\"box\" size=\"" << 0.5 * o.size.x() << ' ' << 0.5 * o.size.y() << ' ' << 0.5 * o.height << "\"";
-    g << " euler=\"0 0 " << (local ? 0.0 : o.yaw) << "\" rgba=\"0.35 0.55 0.85 1\"";
+    g << " euler=\"0 0 " << (local ? 0.0 : o.yaw) << "\"" << Rgba(kBoxRgba);
   }
   g << " pos=\"" << cx << ' ' << cy << ' ' << 0.5 * o.height << "\"/>";
   return g.str();
@@ -40,7 +46,7 @@ std::string WallGeoms(const Walls& w) {
   };
   for (const Box& b : boxes) {
     g << "    <geom name=\"" << b.name << "\" " << kObstacleClass << " type=\"box\" size=\"" << b.hx << ' ' << b.hy
-      << ' ' << 0.5 * h << "\" pos=\"" << b.x << ' ' << b.y << ' ' << 0.5 * h << "\" rgba=\"0.75 0.75 0.72 1\"/>\n";
+      << ' ' << 0.5 * h << "\" pos=\"" << b.x << ' ' << b.y << ' ' << 0.5 * h << "\"" << Rgba(kWallRgba) << "/>\n";
   }
   return g.str();
 }

@@ -15,6 +15,11 @@ namespace bipednav::sim {
 constexpr double kWallThickness = 0.1;  // m
 constexpr double kWallHeight = 1.5;     // m
 
+/// Colours (linear RGBA) of the world's geoms, for pictures and their legends.
+inline constexpr float kCylinderRgba[4] = {0.85F, 0.45F, 0.15F, 1.0F};
+inline constexpr float kBoxRgba[4] = {0.35F, 0.55F, 0.85F, 1.0F};
+inline constexpr float kWallRgba[4] = {0.75F, 0.75F, 0.72F, 1.0F};
+
 /// Whether an obstacle needs a mocap body (it moves, appears late or vanishes).
 bool NeedsMocap(const Obstacle& obstacle);
 

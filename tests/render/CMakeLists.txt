@@ -23,3 +23,7 @@ bipednav_test(NAME bipednav_render_recorder_test
   SOURCES recorder_test.cpp
   DEPS bipednav_sim_render bipednav_render_test_support
   LABELS sim)
+bipednav_test(NAME bipednav_render_framing_test
+  SOURCES figure_framing_test.cpp
+  DEPS bipednav_sim_run bipednav_render_test_support
+  LABELS sim)

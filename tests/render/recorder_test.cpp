@@ -137,10 +137,10 @@ TEST(RenderFigureRecorderTest, PanelsAtRequestedTimesPlusFinalStateWhenTheRunEnd
   FigureRecorderConfig config;
   config.path = path;
   config.times_s = {0.5, 0.0, 5.0};  // 5.0 s is never reached
-  config.panel_width = 160;
-  config.panel_height = 120;
+  config.panel = {160 * 120, 64, 400};
   config.bounds = {{-2.0, -2.0}, {3.0, 2.0}};
   config.strip.gap_px = 4;
+  config.strip.columns = 3;
   auto fig = FigureRecorder::Create(*sim.model, config);
   ASSERT_TRUE(fig.ok()) << fig.error();
   for (int step = 0; step < 500; ++step) {
@@ -154,13 +154,17 @@ TEST(RenderFigureRecorderTest, PanelsAtRequestedTimesPlusFinalStateWhenTheRunEnd
   EXPECT_EQ((*fig)->panels(), 3);
   auto png = ReadPng(path);
   ASSERT_TRUE(png.ok()) << png.error();
-  EXPECT_EQ(png->width, 3 * 160 + 4 * 4);
-  EXPECT_EQ(png->height, 120 + 2 * 4);
+  const int w = (*fig)->panel_width(), h = (*fig)->panel_height();
+  // The world area follows the framed world's aspect (5.6 m x 4.6 m with the margins); the
+  // label and scale-bar bands come on top.
+  EXPECT_NEAR(static_cast<double>(w) / (h - (*fig)->top_band_px() - (*fig)->bottom_band_px()), 5.6 / 4.6, 0.03);
+  EXPECT_EQ(png->width, 3 * w + 4 * 4);
+  EXPECT_EQ(png->height, h + 2 * 4);
   // The ball moved between the first and the last panel: the panels differ.
   int differing = 0;
-  for (int y = 0; y < 120; ++y) {
-    for (int x = 0; x < 160; ++x) {
-      differing += png->At(4 + x, 4 + y) != png->At(4 + 2 * (160 + 4) + x, 4 + y);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      differing += png->At(4 + x, 4 + y) != png->At(4 + 2 * (w + 4) + x, 4 + y);
     }
   }
   EXPECT_GT(differing, 50);

@@ -5,6 +5,7 @@
 
 #include "sim/render/text_overlay.hpp"
 #include "sim/run/nav_overlay.hpp"
+#include "sim/run/scenario_extent.hpp"
 
 namespace bipednav::cli {
 
@@ -40,13 +41,8 @@ Result<std::unique_ptr<RunObservers>> RunObservers::Create(const sim::RunOptions
     sim::render::FigureRecorderConfig f;
     f.path = options.figure_path;
     f.times_s = options.figure_times;
-    if (scenario.walls) {
-      f.bounds.min = scenario.walls->min;
-      f.bounds.max = scenario.walls->max;
-    } else {
-      f.bounds.min = Eigen::Vector2d(scenario.robot.start.x - 5, scenario.robot.start.y - 5);
-      f.bounds.max = Eigen::Vector2d(scenario.robot.start.x + 5, scenario.robot.start.y + 5);
-    }
+    f.bounds = sim::ScenarioExtent(scenario);  // plus the route walked, at the end
+    f.legend = sim::NavOverlayLegend();
     try {
       auto rec = sim::render::FigureRecorder::Create(*sim.world().model(), f);
       if (!rec) return MakeError("--figure " + options.figure_path + ": " + rec.error());
@@ -123,7 +119,7 @@ void RunObservers::Finish(const sim::Simulation& sim, const sim::RunMetrics& /*m
   if (figure_ && figure_error_.empty()) {
     sim::render::OverlayScene overlay;
     if (navigator_) overlay = sim::BuildNavOverlay(sim::OverlayInputs{*navigator_, scenario_, goal_index_, travelled_});
-    auto done = figure_->Finish(*sim.world().data(), overlay);
+    auto done = figure_->Finish(*sim.world().data(), overlay, travelled_);
     if (!done) figure_error_ = done.error();
   }
   if (!figure_error_.empty()) io_.err << "bipednav run: figure: " << figure_error_ << "\n";
