@@ -5,6 +5,8 @@ bipednav_library(NAME bipednav_sim_render
     osmesa_context.cpp
     offscreen_model.cpp
     camera_control.cpp
+    chase_camera.cpp
+    ray_clearance.cpp
     overlay_scene.cpp
     text_overlay.cpp
     offscreen_renderer.cpp
@@ -18,5 +20,5 @@ bipednav_library(NAME bipednav_sim_render
     frame_clock.cpp
     video_recorder.cpp
     figure_recorder.cpp
-  DEPS bipednav_nav_common bipednav_mujoco Eigen3::Eigen
+  DEPS bipednav_nav_common bipednav_mujoco bipednav_sim_sensors Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG)

@@ -10,12 +10,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 
-double WrapDeg(double a) {
-  a = std::fmod(a + 180.0, 360.0);
-  if (a < 0.0) a += 360.0;
-  return a - 180.0;
-}
-
 }  // namespace
 
 mjvCamera CameraView::ToMjvCamera() const {
@@ -27,39 +21,6 @@ mjvCamera CameraView::ToMjvCamera() const {
   cam.azimuth = azimuth_deg;
   cam.elevation = elevation_deg;
   return cam;
-}
-
-Result<ChaseCamera> ChaseCamera::Create(const ChaseCameraConfig& config) {
-  if (!(config.distance > 0.0)) return MakeError("ChaseCamera: distance must be > 0");
-  if (!(config.elevation_deg > -90.0 && config.elevation_deg <= 0.0)) {
-    return MakeError("ChaseCamera: elevation_deg must be in (-90, 0], got " +
-                     std::to_string(config.elevation_deg));
-  }
-  if (!(config.smoothing_time_s >= 0.0)) {
-    return MakeError("ChaseCamera: smoothing_time_s must be >= 0");
-  }
-  if (!std::isfinite(config.lookat_height) || !std::isfinite(config.azimuth_offset_deg)) {
-    return MakeError("ChaseCamera: lookat_height and azimuth_offset_deg must be finite");
-  }
-  return ChaseCamera(config);
-}
-
-CameraView ChaseCamera::Update(const Eigen::Vector3d& target_position, double heading_rad,
-                               double dt) {
-  const Eigen::Vector3d lookat(target_position.x(), target_position.y(), config_.lookat_height);
-  const double azimuth = WrapDeg(heading_rad * kRadToDeg + config_.azimuth_offset_deg);
-  view_.distance = config_.distance;
-  view_.elevation_deg = config_.elevation_deg;
-  if (!initialised_ || config_.smoothing_time_s <= 0.0) {
-    view_.lookat = lookat;
-    view_.azimuth_deg = azimuth;
-    initialised_ = true;
-    return view_;
-  }
-  const double alpha = 1.0 - std::exp(-std::max(0.0, dt) / config_.smoothing_time_s);
-  view_.lookat += alpha * (lookat - view_.lookat);
-  view_.azimuth_deg = WrapDeg(view_.azimuth_deg + alpha * WrapDeg(azimuth - view_.azimuth_deg));
-  return view_;
 }
 
 WorldBounds Including(WorldBounds bounds, const std::vector<Eigen::Vector2d>& points) {

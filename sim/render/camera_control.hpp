@@ -5,9 +5,7 @@
 // is (cos el·cos az, cos el·sin az, sin el) with az/el in DEGREES; the eye sits at
 // lookat − distance · direction. Vertical field of view is m->vis.global.fovy.
 //
-// - ChaseCamera: follows a target body from behind its heading (azimuth = heading + offset),
-//   looking down by `elevation_deg`; lookat point and azimuth are low-pass filtered with time
-//   constant `smoothing_time_s` so walking sway does not shake the video. The first Update() snaps.
+// - ChaseCamera (chase_camera.hpp): follows the robot from behind, keeping its line of sight.
 // - TopDownView(): a fixed view straight down (elevation −90°) framing given world bounds, with +x
 //   to the right and +y up in the image (azimuth 90°), as in the paper's figure strips.
 #pragma once
@@ -30,33 +28,6 @@ struct CameraView {
 
   /// The equivalent mjvCamera (mjCAMERA_FREE).
   mjvCamera ToMjvCamera() const;
-};
-
-struct ChaseCameraConfig {
-  double distance = 3.5;            // m, eye to lookat, > 0
-  double elevation_deg = -25.0;     // degrees, (−90, 0]: negative looks down
-  double azimuth_offset_deg = 0.0;  // degrees added to the heading; 0 = straight behind
-  double lookat_height = 0.8;       // m, height of the lookat point (see below)
-  double smoothing_time_s = 0.4;    // s, first-order low-pass time constant; 0 = no smoothing
-};
-// lookat = (target.x, target.y, lookat_height): the camera aims at a fixed height so the robot's
-// vertical bobbing is not followed.
-
-class ChaseCamera {
- public:
-  static Result<ChaseCamera> Create(const ChaseCameraConfig& config);
-
-  /// Advances the filter by dt (s, ≥ 0) towards the target position (world, m) and heading
-  /// (yaw, rad) and returns the resulting view.
-  CameraView Update(const Eigen::Vector3d& target_position, double heading_rad, double dt);
-
-  const CameraView& view() const { return view_; }
-
- private:
-  explicit ChaseCamera(const ChaseCameraConfig& config) : config_(config) {}
-  ChaseCameraConfig config_;
-  CameraView view_;
-  bool initialised_ = false;
 };
 
 /// Axis-aligned world rectangle (m).

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "sim/render/ray_clearance.hpp"
+
 namespace bipednav::sim::render {
 
 Result<std::unique_ptr<VideoRecorder>> VideoRecorder::Create(const mjModel& model,
@@ -70,7 +72,9 @@ CameraView VideoRecorder::ViewFor(const mjData& data,
     return chase_.view();  // nothing to follow: keep the last view
   }
   const double dt = last_capture_time_ ? data.time - *last_capture_time_ : 0.0;
-  return chase_.Update(position, heading, dt);
+  if (!config_.keep_line_of_sight) return chase_.Update(position, heading, dt);
+  // The renderer's model copy has the caller's geoms; `data` poses them.
+  return chase_.Update(position, heading, dt, RayCastClearance(&renderer_->model(), &data));
 }
 
 Result<int> VideoRecorder::Capture(const mjData& data, const OverlayScene& overlay,

@@ -24,6 +24,7 @@
 
 #include "nav/common/result.hpp"
 #include "sim/render/camera_control.hpp"
+#include "sim/render/chase_camera.hpp"
 #include "sim/render/frame_clock.hpp"
 #include "sim/render/offscreen_renderer.hpp"
 #include "sim/render/video_encoder.hpp"
@@ -39,6 +40,9 @@ struct VideoRecorderConfig {
   int fps = 30;      // frames per second of SIM time
   CameraMode camera = CameraMode::kChase;
   ChaseCameraConfig chase;         // kChase: follows `target_body` or the pose given to Capture()
+  // kChase: keep the robot in sight, casting rays against the world's group-0 geoms (floor,
+  // walls, obstacles: what the sensors see) as chase_camera.hpp describes.
+  bool keep_line_of_sight = true;
   std::string target_body;         // body name to follow; empty: use Capture()'s target argument
   WorldBounds top_down_bounds;     // kTopDown: world rectangle to frame
   double top_down_margin_m = 0.3;  // kTopDown: margin around the bounds
@@ -67,6 +71,7 @@ class VideoRecorder {
   std::int64_t frames_written() const { return encoder_->frames_written(); }
   double next_frame_time() const { return clock_.next_time(); }
   const VideoEncoder& encoder() const { return *encoder_; }
+  const ChaseCamera& chase_camera() const { return chase_; }
   OffscreenRenderer& renderer() { return *renderer_; }
 
  private:

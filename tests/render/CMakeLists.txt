@@ -27,3 +27,7 @@ bipednav_test(NAME bipednav_render_framing_test
   SOURCES figure_framing_test.cpp
   DEPS bipednav_sim_run bipednav_render_test_support
   LABELS sim)
+bipednav_test(NAME bipednav_render_chase_camera_test
+  SOURCES chase_camera_test.cpp
+  DEPS bipednav_sim_render bipednav_sim_world bipednav_sim_scenario
+  LABELS sim)

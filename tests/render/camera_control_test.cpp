@@ -1,6 +1,7 @@
 // Camera control: chase camera geometry and smoothing, top-down framing against an independent
 // pinhole projection.
 #include "sim/render/camera_control.hpp"
+#include "sim/render/chase_camera.hpp"
 
 #include <gtest/gtest.h>
 
