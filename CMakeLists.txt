@@ -21,7 +21,7 @@ add_subdirectory(nav)
 add_subdirectory(sim)
 add_subdirectory(tools)
 
-bipednav_install_data(models scenarios)
+bipednav_install_data(models scenarios tools/card)
 install(FILES README.md CONTRIBUTING.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
 include(BipednavPackage)

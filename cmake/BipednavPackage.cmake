@@ -1,7 +1,7 @@
 # The Debian package (CPack DEB): `cpack -G DEB` in the build folder, or scripts/package.sh,
 # writes bipednav_VERSION_ARCH.deb holding what `cmake --install` installs, under /usr. Its
 # Depends field comes from dpkg-shlibdeps on the program (the Debian 12 runtime libraries it
-# links: MuJoCo, PCL, NLopt, OSMesa, FFmpeg, ...).
+# links: MuJoCo, PCL, NLopt, OSMesa, FFmpeg, ...); Recommends names python3-matplotlib.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME bipednav)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -19,6 +19,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# `bipednav run --card` draws with matplotlib (share/bipednav/tools/card/run_card.py); only then.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS python3-matplotlib)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

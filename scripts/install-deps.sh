@@ -20,6 +20,7 @@ PACKAGES=(
   libpng-dev               # figures
   libwebsocketpp-dev libboost-system-dev libasio-dev  # Digit JSON API over WebSocket
   ffmpeg                   # ffprobe, for video tests only
+  python3-matplotlib       # run cards (bipednav run --card): tools/card/run_card.py
   libzstd-dev zlib1g-dev   # MCAP recordings: zstd chunks, CRC-32
   dpkg-dev file            # the Debian package: cpack's dpkg-shlibdeps needs both
 )

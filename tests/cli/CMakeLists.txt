@@ -16,3 +16,8 @@ bipednav_program_test(NAME bipednav_run_video_tests
 bipednav_program_test(NAME bipednav_run_record_tests
   SOURCES test_run_record.cpp
   LABELS unit TIMEOUT 120)
+
+bipednav_program_test(NAME bipednav_run_card_tests
+  SOURCES test_run_card.cpp
+  DEPS bipednav_sim_render nlohmann_json::nlohmann_json
+  LABELS sim TIMEOUT 300)

@@ -60,10 +60,10 @@ TEST(InstalledTree, HoldsTheProgramTheDataAsInTheSourceTreeAndTheDocs) {
   EXPECT_NE(fs::status(program).permissions() & fs::perms::owner_exec, fs::perms::none);
   EXPECT_EQ(FilesUnder(kInstalled / "bin"), std::set<std::string>{"bipednav"}) << "no build-tree pointer file installed";
 
-  // The data folder mirrors models/ and scenarios/ of the source tree, byte for byte.
+  // The data folder mirrors models/, scenarios/ and tools/card/ of the source tree, byte for byte.
   const fs::path data = kInstalled / "share" / "bipednav";
   std::set<std::string> expected;
-  for (const char* folder : {"models", "scenarios"}) {
+  for (const char* folder : {"models", "scenarios", "tools/card"}) {
     for (const std::string& f : FilesUnder(kSource / folder)) expected.insert((fs::path(folder) / f).string());
   }
   EXPECT_EQ(FilesUnder(data), expected);
@@ -119,9 +119,10 @@ TEST_F(InstalledProgram, VersionNamesTheVersionAndARevisionOfThisRepository) {
 
 TEST_F(InstalledProgram, RunsAShortScenarioFromAnotherFolderAndWritesMetrics) {
   WriteFileBytes(work() / "short.yaml", ShortScenario(data_dir(), "paper_sim_dynamic.yaml", 4.0));
-  const Outcome o = Run("run short.yaml --metrics metrics.json --no-progress");
+  const Outcome o = Run("run short.yaml --metrics metrics.json --card card.png --no-progress");
   ASSERT_TRUE(o.exit_code == 0 || o.exit_code == 1) << o.exit_code << "\n" << o.err;
   ASSERT_TRUE(fs::exists(work() / "metrics.json")) << o.err;
+  EXPECT_TRUE(fs::exists(work() / "card.png")) << "the installed plotting script drew no card: " << o.err;
   const auto m = nlohmann::json::parse(ReadFileBytes(work() / "metrics.json"));
   EXPECT_EQ(m["scenario"], "paper_sim_dynamic");
   EXPECT_EQ(m["outcome"], "timeout") << m.dump(2);  // 4 s is too short to cross the room

@@ -106,11 +106,15 @@ TEST_F(Package, HoldsTheProgramTheDataAndTheDocsUnderUsr) {
   }
   std::set<std::string> expected = {"./usr/bin/bipednav", "./usr/share/doc/bipednav/README.md",
                                     "./usr/share/doc/bipednav/CONTRIBUTING.md"};
-  for (const char* folder : {"models", "scenarios"}) {
+  for (const char* folder : {"models", "scenarios", "tools/card"}) {
     for (const std::string& f : FilesUnder(kSource / folder)) expected.insert("./usr/share/bipednav/" + std::string(folder) + "/" + f);
   }
   for (const std::string& f : FilesUnder(kSource / "docs")) expected.insert("./usr/share/doc/bipednav/docs/" + f);
   EXPECT_EQ(files, expected);
+}
+
+TEST_F(Package, RecommendsMatplotlibForRunCards) {
+  EXPECT_EQ(Field("Recommends"), "python3-matplotlib");
 }
 
 TEST_F(Package, DependsOnThePackageOfEveryLibraryTheProgramLinks) {

@@ -23,6 +23,7 @@ bipednav_library(NAME bipednav_cli
     parameters.cpp
     run_observers.cpp
     run_recording.cpp
+    run_card.cpp
   DEPS bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot bipednav_sim_digit_link
        bipednav_sim_run_record bipednav_sim_foxglove_ws bipednav_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where the data folder is (tools/cli/data_dir.hpp): names and relative paths only, no absolute

@@ -1,4 +1,5 @@
-// `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--record RUN.mcap] [--foxglove [PORT]] ...`
+// `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--record RUN.mcap] [--foxglove [PORT]]
+// [--card F.png] ...`
 // (DESIGN.md §3.2): builds the world, runs sensors, navigator and walking controller in one
 // process and reports. Exit 0 success; 1 collision, timeout or navigation failure; 2 bad input.
 // The metrics file is written on every path that got as far as running (also on failures).
@@ -44,6 +45,7 @@ struct RunCliOptions {
   std::string robot_urdf;  // empty: DATA_DIR/models/digit.urdf
   std::string record;
   int record_lidar_every = 5;
+  std::string card;
   std::string foxglove;                   // the port text; empty with the flag alone
   CLI::Option* foxglove_flag = nullptr;   // count() > 0: --foxglove was given
   std::string foxglove_bind = "127.0.0.1";
@@ -55,6 +57,7 @@ bool ParseRecording(const RunCliOptions& o, RecordingOptions& r, const CommandIo
   r.mcap_path = o.record;
   r.lidar_every = o.record_lidar_every;
   r.foxglove_bind = o.foxglove_bind;
+  r.card_path = o.card;
   if (o.foxglove_flag == nullptr || o.foxglove_flag->count() == 0) {
     if (o.foxglove_bind_flag != nullptr && o.foxglove_bind_flag->count() > 0) {
       io.err << "bipednav run: --foxglove-bind needs --foxglove\n";
@@ -267,6 +270,9 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_option("--record", o->record, "Record the run into this MCAP file for Foxglove: clouds, both costmaps, paths, "
                                        "TEB trajectory, tracked movers, estimate and truth, executive log, velocities "
                                        "(README 'Recording and live view')")->type_name("RUN.mcap");
+  app->add_option("--card", o->card, "Draw a run card into this PNG: the route over the final global map and time plots "
+                                   "of commanded and measured speed, clearance, localisation error, executive state and "
+                                   "per-stage compute time (needs python3-matplotlib)")->type_name("FILE.png");
   app->add_option("--record-lidar-every", o->record_lidar_every, "Record (and serve) every N-th LiDAR sweep "
                                                                  "(default 5: 2 Hz of the 10 Hz LiDAR; 0: none)")
       ->check(CLI::Range(0, 1000))->type_name("N");

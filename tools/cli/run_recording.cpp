@@ -25,7 +25,7 @@ std::string BaseName(const std::string& path) {
 
 Result<std::unique_ptr<RunRecording>> RunRecording::Create(const RecordingOptions& o, const sim::Scenario& scenario,
                                                            const CommandIo& io) {
-  if (o.mcap_path.empty() && !o.foxglove_port) return std::unique_ptr<RunRecording>();
+  if (o.mcap_path.empty() && !o.foxglove_port && o.card_path.empty()) return std::unique_ptr<RunRecording>();
   std::unique_ptr<RunRecording> r(new RunRecording(io));
   std::vector<sim::record::MessageSink*> sinks;
   if (!o.mcap_path.empty()) {
@@ -55,6 +55,12 @@ Result<std::unique_ptr<RunRecording>> RunRecording::Create(const RecordingOption
            << ":" << r->server_->port() << std::endl;
     sinks.push_back(r->server_.get());
   }
+  if (!o.card_path.empty()) {
+    auto card = RunCard::Create(o.card_path, scenario);
+    if (!card) return MakeError(card.error());
+    r->card_ = std::move(*card);
+    sinks.push_back(r->card_.get());
+  }
   sim::RunRecorderConfig rc;
   rc.lidar_every = o.lidar_every;
   auto recorder = sim::RunRecorder::Create(rc, scenario, sinks);
@@ -78,6 +84,10 @@ void RunRecording::Finish(const sim::RunMetrics& metrics, double end_time) {
     if (!closed) io_.err << "bipednav run: --record " << mcap_path_ << ": " << closed.error() << "\n";
   }
   if (server_) server_->Stop();
+  if (card_) {
+    auto drawn = card_->Write(metrics);
+    if (!drawn) io_.err << "bipednav run: " << drawn.error() << "\n";
+  }
 }
 
 }  // namespace bipednav::cli
