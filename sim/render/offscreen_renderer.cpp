@@ -63,6 +63,7 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjMod
     return MakeError("OffscreenRenderer: offscreen buffer " + std::to_string(r->gl_.offWidth) +
                      "x" + std::to_string(r->gl_.offHeight) + " is smaller than the frame");
   }
+  r->option_.geomgroup[1] = config.show_collision_geoms ? 1 : 0;
   r->image_ = RgbImage(config.width, config.height);
   return Result<std::unique_ptr<OffscreenRenderer>>(std::move(r));
 }

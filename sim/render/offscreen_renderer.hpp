@@ -44,6 +44,9 @@ struct RendererConfig {
   int font_scale = mjFONTSCALE_150;  // mjtFontScale: 50, 100, 150, 200, 250 or 300
   double fovy_deg = 0.0;  // vertical field of view of free cameras (deg, (0, 180)); 0 = model's
   int max_overlay_geoms = 20000;  // cap on overlay geoms per frame (beyond: dropped, counted)
+  // Geom group 1 holds the robot's collision geoms (models/digit.xml); its look comes from the
+  // visual geoms of group 2, so group 1 is hidden unless asked for (e.g. to debug collisions).
+  bool show_collision_geoms = false;
   OverlayStyle overlay_style;
 };
 

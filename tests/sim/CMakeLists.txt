@@ -1,5 +1,5 @@
 bipednav_test(NAME sim_model_test SOURCES model_test.cpp
-  DEPS bipednav_sim_core bipednav_sim_robot LABELS sim)
+  DEPS bipednav_sim_core bipednav_sim_robot bipednav_urdfdom LABELS sim)
 bipednav_test(NAME sim_sensors_test SOURCES sensors_test.cpp
   DEPS bipednav_sim_core LABELS sim)
 bipednav_test(NAME sim_walker_test SOURCES walker_test.cpp
@@ -8,3 +8,5 @@ bipednav_test(NAME sim_world_test SOURCES world_test.cpp
   DEPS bipednav_sim_core LABELS sim)
 bipednav_test(NAME sim_proprioceptive_odometry_test SOURCES proprioceptive_odometry_test.cpp
   DEPS bipednav_sim_sensors LABELS unit)
+bipednav_test(NAME sim_model_look_test SOURCES model_look_test.cpp
+  DEPS bipednav_sim_world bipednav_sim_sensors bipednav_sim_render LABELS sim)

@@ -1,8 +1,13 @@
-// The Digit model: MJCF and URDF agree on every sensor frame (1 mm, 0.1 deg); masses, base
-// height and feet on the ground match DESIGN.md §2.
+// The Digit model: MJCF and URDF agree on every sensor frame (1 mm, 0.1 deg) and on every visual
+// shape (scripts/digit-visuals.py writes both); masses, base height and feet on the ground match
+// the facts in the model's header; the visual geoms are massless, collide with nothing and stay
+// out of the sensors' ray group.
 #include <mujoco/mujoco.h>
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <cmath>
+#include <map>
 
 #include "sim/core/simulation.hpp"
 #include "sim/robot/urdf_robot_description.hpp"
@@ -73,6 +78,65 @@ TEST_F(ModelTest, MassBaseHeightAndFeet) {
     ASSERT_GE(g, 0);
     const double bottom = data_->geom_xpos[3 * g + 2] - model_->geom_size[3 * g + 2];
     EXPECT_NEAR(bottom, 0.0, 0.01) << foot;
+  }
+}
+
+TEST_F(ModelTest, VisualShapesAgreeWithUrdfAndStayOutOfEverythingButTheRenderer) {
+  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(kUrdfPath);
+  ASSERT_TRUE(urdf != nullptr);
+  std::map<int, int> seen_per_body;  // MJCF body -> visual geoms matched so far (in file order)
+  int visuals = 0;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (model_->geom_group[g] != 2 || mj_id2name(model_, mjOBJ_GEOM, g) != nullptr) continue;  // named: sensor housings
+    ++visuals;
+    EXPECT_EQ(model_->geom_contype[g], 0);
+    EXPECT_EQ(model_->geom_conaffinity[g], 0);
+    const int body = model_->geom_bodyid[g];
+    const char* name = mj_id2name(model_, mjOBJ_BODY, body);
+    urdf::LinkConstSharedPtr link = urdf->getLink(name);
+    ASSERT_TRUE(link != nullptr) << name;
+    const int k = seen_per_body[body]++;
+    ASSERT_LT(k, static_cast<int>(link->visual_array.size())) << name << ": the URDF has fewer visuals";
+    const urdf::Visual& v = *link->visual_array[static_cast<std::size_t>(k)];
+    const urdf::Pose& o = v.origin;
+    const Eigen::Vector3d urdf_pos(o.position.x, o.position.y, o.position.z);
+    const Eigen::Quaterniond urdf_rot(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z);
+    const mjtNum* p = model_->geom_pos + 3 * g;
+    const mjtNum* q = model_->geom_quat + 4 * g;
+    const mjtNum* size = model_->geom_size + 3 * g;
+    EXPECT_LT((Eigen::Vector3d(p[0], p[1], p[2]) - urdf_pos).norm(), 1e-3) << name << " visual " << k;
+    Eigen::Vector3d expected_size;
+    switch (model_->geom_type[g]) {
+      case mjGEOM_BOX: {
+        ASSERT_EQ(v.geometry->type, urdf::Geometry::BOX) << name << " visual " << k;
+        const auto& b = static_cast<const urdf::Box&>(*v.geometry).dim;
+        expected_size = Eigen::Vector3d(b.x / 2, b.y / 2, b.z / 2);
+        break;
+      }
+      case mjGEOM_CYLINDER: {
+        ASSERT_EQ(v.geometry->type, urdf::Geometry::CYLINDER) << name << " visual " << k;
+        const auto& c = static_cast<const urdf::Cylinder&>(*v.geometry);
+        expected_size = Eigen::Vector3d(c.radius, c.length / 2, size[2]);
+        break;
+      }
+      case mjGEOM_SPHERE:
+        ASSERT_EQ(v.geometry->type, urdf::Geometry::SPHERE) << name << " visual " << k;
+        expected_size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(*v.geometry).radius, size[1], size[2]);
+        break;
+      default:
+        ADD_FAILURE() << name << " visual " << k << ": only boxes, cylinders and spheres (URDF has no other)";
+        continue;
+    }
+    EXPECT_LT((Eigen::Vector3d(size[0], size[1], size[2]) - expected_size).norm(), 1e-3) << name << " visual " << k;
+    if (model_->geom_type[g] != mjGEOM_SPHERE) {
+      const Eigen::Quaterniond mj_rot(q[0], q[1], q[2], q[3]);
+      EXPECT_LT(mj_rot.angularDistance(urdf_rot), 0.1 * M_PI / 180.0) << name << " visual " << k;
+    }
+  }
+  EXPECT_GT(visuals, 50);
+  for (const auto& [body, count] : seen_per_body) {
+    EXPECT_EQ(count, static_cast<int>(urdf->getLink(mj_id2name(model_, mjOBJ_BODY, body))->visual_array.size()))
+        << mj_id2name(model_, mjOBJ_BODY, body) << ": the URDF has more visuals";
   }
 }
 
