@@ -9,6 +9,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only parts (Boost.Random's ziggurat normal)
 
 # PCL: one interface target with its include dirs and libraries, as SYSTEM headers.
 add_library(bipednav_pcl INTERFACE)
@@ -22,6 +23,12 @@ find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
 add_library(bipednav_mujoco INTERFACE)
 target_include_directories(bipednav_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(bipednav_mujoco INTERFACE ${MUJOCO_LIBRARY})
+
+# Embree 3 (Debian libembree-dev): the default sensor ray-casting backend.
+find_package(embree 3.13 REQUIRED)
+add_library(bipednav_embree INTERFACE)
+target_include_directories(bipednav_embree SYSTEM INTERFACE ${EMBREE_INCLUDE_DIRS})
+target_link_libraries(bipednav_embree INTERFACE ${EMBREE_LIBRARY})
 
 # OSMesa for headless rendering.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

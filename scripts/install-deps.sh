@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package bipednav needs to build, test, benchmark and render.
 # Idempotent: packages already present are skipped by apt; safe to run again.
+# `--fuzz` adds Debian's clang 14 and libFuzzer for the fuzz targets (scripts/fuzz.sh).
 set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libmujoco-dev            # MuJoCo 2.2.2: world, mj_ray, rendering
+  libembree-dev            # Embree 3: the default sensor ray-casting backend
   libeigen3-dev            # linear algebra everywhere in nav/
   libpcl-dev               # voxel grid, KD-trees, cloud containers
   libnlopt-cxx-dev         # TEB optimisation
   libosmesa6-dev           # headless OpenGL context for rendering
   liburdfdom-dev           # robot description for the nav side
   libyaml-cpp-dev          # scenario files
+  libboost-dev             # Boost.Random (ziggurat normal) for sensor noise, header-only
   nlohmann-json3-dev       # metrics and the Digit JSON API
   libcli11-dev             # command line
   libgtest-dev libgmock-dev googletest
@@ -29,6 +32,9 @@ PACKAGES=(
 # and conflicts with Debian's npm package).
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   PACKAGES+=(nodejs npm)
+fi
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang-14 libfuzzer-14-dev)  # scripts/fuzz.sh: libFuzzer targets under fuzz/
 fi
 
 missing=()

@@ -63,21 +63,72 @@ SafetyMonitor::SafetyMonitor(const World& world) {
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_group[g] == kRobotCollisionGroup && m->geom_contype[g] != 0) robot_geoms_.push_back(g);
   }
+  const Scenario& s = world.scenario();
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const Obstacle& o = s.obstacles[i];
+    const bool fixed = !o.is_dynamic() && o.appear <= 0.0 && !std::isfinite(o.vanish);
+    const double bound = o.shape == ObstacleShape::kCylinder ? o.radius : 0.5 * o.size.norm();
+    (fixed ? fixed_ : scheduled_).push_back(Candidate{i, bound, o.height, StateAt(o, 0.0), 0.0});
+  }
 }
 
-double SafetyMonitor::Clearance(const World& world, double t) const {
+// Exact minimum over (robot geom, obstacle) pairs, evaluated only for obstacles that can hold it:
+// with c and R the circle around the robot's footprints, an obstacle (centre c_o, bounding radius
+// r_o) is at least |c_o - c| - R - r_o away and, when some robot geom spans its height, at most
+// |c_o - c| + R (a geom's centre lies within R of c). Obstacles whose lower bound exceeds the
+// smallest upper bound are skipped: the result is the same as over all pairs, at a cost that does
+// not grow with far obstacles.
+double SafetyMonitor::Clearance(const World& world, double t) {
   const mjModel* m = world.model();
   const mjData* d = world.data();
   const Scenario& s = world.scenario();
   double best = std::numeric_limits<double>::infinity();
+  if (robot_geoms_.empty()) return best;
+  std::vector<GeomFootprint> feet;
+  feet.reserve(robot_geoms_.size());
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+  double z_min = INFINITY;
   for (int g : robot_geoms_) {
-    const GeomFootprint f = Footprint(m, d, g);
-    for (const Obstacle& o : s.obstacles) {
+    feet.push_back(Footprint(m, d, g));
+    const Stadium& st = feet.back().stadium;
+    for (const Eigen::Vector2d& p : {st.a, st.b}) {
+      lo = lo.cwiseMin(p - Eigen::Vector2d::Constant(st.radius));
+      hi = hi.cwiseMax(p + Eigen::Vector2d::Constant(st.radius));
+    }
+    z_min = std::min(z_min, feet.back().z_min);
+  }
+  const Eigen::Vector2d centre = 0.5 * (lo + hi);
+  const double reach = 0.5 * (hi - lo).norm();
+  // Pass 1: squared centre distances, and the smallest.
+  double nearest_sq = INFINITY;
+  auto gap_sq = [&](Candidate& c) {
+    c.gap_sq = z_min > c.height ? INFINITY : (Eigen::Vector2d(c.state.x, c.state.y) - centre).squaredNorm();
+    nearest_sq = std::min(nearest_sq, c.gap_sq);
+  };
+  for (Candidate& c : fixed_) gap_sq(c);
+  for (Candidate& c : scheduled_) {
+    c.state = StateAt(s.obstacles[c.index], t);
+    if (c.state.present) {
+      gap_sq(c);
+    } else {
+      c.gap_sq = INFINITY;
+    }
+  }
+  // Pass 2: exact distances where the lower bound gap - reach - r_o can reach the upper bound.
+  const double upper = std::sqrt(nearest_sq) + reach;
+  candidates_.clear();
+  for (const std::vector<Candidate>* list : {&fixed_, &scheduled_}) {
+    for (const Candidate& c : *list) {
+      const double within = upper + reach + c.bound;
+      if (c.gap_sq <= within * within) candidates_.push_back(c);
+    }
+  }
+  for (const Candidate& cand : candidates_) {
+    const Obstacle& o = s.obstacles[cand.index];
+    const Eigen::Vector2d center(cand.state.x, cand.state.y);
+    const OrientedRect obstacle_rect{center, 0.5 * o.size, cand.state.yaw};
+    for (const GeomFootprint& f : feet) {
       if (f.z_min > o.height) continue;
-      const ObstacleState st = StateAt(o, t);
-      if (!st.present) continue;
-      const Eigen::Vector2d center(st.x, st.y);
-      const OrientedRect obstacle_rect{center, 0.5 * o.size, st.yaw};
       double dist = 0.0;
       if (f.rect) {
         dist = o.shape == ObstacleShape::kCylinder ? StadiumRectDistance(Stadium{center, center, o.radius}, *f.rect)
@@ -88,19 +139,21 @@ double SafetyMonitor::Clearance(const World& world, double t) const {
       }
       best = std::min(best, dist);
     }
-    if (s.walls && f.z_min <= kWallHeight) {
-      // Inside the room the nearest wall is the nearest room edge.
-      const Walls& w = *s.walls;
-      std::vector<Eigen::Vector2d> points = {f.stadium.a, f.stadium.b};
-      double radius = f.stadium.radius;
-      if (f.rect) {
-        points = Corners(*f.rect);
-        radius = 0.0;
-      }
-      for (const Eigen::Vector2d& p : points) {
-        const double edge = std::min({p.x() - w.min.x(), w.max.x() - p.x(), p.y() - w.min.y(), w.max.y() - p.y()});
-        best = std::min(best, std::max(0.0, edge - radius));
-      }
+  }
+  if (!s.walls) return best;
+  for (const GeomFootprint& f : feet) {
+    if (f.z_min > kWallHeight) continue;
+    // Inside the room the nearest wall is the nearest room edge.
+    const Walls& w = *s.walls;
+    std::vector<Eigen::Vector2d> points = {f.stadium.a, f.stadium.b};
+    double radius = f.stadium.radius;
+    if (f.rect) {
+      points = Corners(*f.rect);
+      radius = 0.0;
+    }
+    for (const Eigen::Vector2d& p : points) {
+      const double edge = std::min({p.x() - w.min.x(), w.max.x() - p.x(), p.y() - w.min.y(), w.max.y() - p.y()});
+      best = std::min(best, std::max(0.0, edge - radius));
     }
   }
   return best;

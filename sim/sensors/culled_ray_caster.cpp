@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "sim/sensors/mujoco_ray_caster.hpp"
+#include "sim/sensors/sensor_geoms.hpp"
 
 namespace bipednav::sim {
 
 CulledRayCaster::CulledRayCaster(const mjModel* model, const mjData* data, int num_threads)
-    : model_(model), data_(data), pool_(std::make_unique<ParallelFor>(num_threads)) {}
+    : RayCaster(num_threads), model_(model), data_(data) {}
 
 double CulledRayCaster::CastOne(const Ray& ray, double max_range) const {
   double best = max_range;
@@ -36,7 +36,7 @@ void CulledRayCaster::Cast(const std::vector<Ray>& rays, double max_range, std::
   candidates_.clear();
   const Eigen::Vector3d origin = rays.front().origin;
   for (int g = 0; g < model_->ngeom; ++g) {
-    if (model_->geom_group[g] != kSensorGeomGroup) continue;
+    if (!SensorVisible(model_, g)) continue;
     Candidate c{g, Eigen::Vector3d(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]),
                 model_->geom_type[g] == mjGEOM_PLANE ? -1.0 : model_->geom_rbound[g], 0.0};
     c.order = c.radius < 0.0 ? -1e18 : (c.center - origin).norm() - c.radius;  // planes first: cheap, and the floor bounds most rays
@@ -45,7 +45,7 @@ void CulledRayCaster::Cast(const std::vector<Ray>& rays, double max_range, std::
   std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
     return a.order != b.order ? a.order < b.order : a.geom < b.geom;
   });
-  pool_->Run(static_cast<int>(rays.size()), [&](int begin, int end) {
+  pool().Run(static_cast<int>(rays.size()), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) ranges[i] = CastOne(rays[i], max_range);
   });
 }

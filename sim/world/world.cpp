@@ -1,9 +1,12 @@
 #include "sim/world/world.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "sim/scenario/obstacle_motion.hpp"
+#include "sim/world/collision_bits.hpp"
 #include "sim/world/mujoco_messages.hpp"
 #include "sim/world/world_xml.hpp"
 
@@ -51,9 +54,22 @@ Result<std::unique_ptr<World>> World::Create(const Scenario& scenario, const std
 
 World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m), data_(d) {
   obstacle_mocap_.assign(s.obstacles.size(), -1);
+  obstacle_body_.assign(s.obstacles.size(), -1);
+  body_absent_.assign(m->nbody, 0);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const int body = mj_name2id(m, mjOBJ_BODY, ("obstacle_" + std::to_string(i)).c_str());
-    if (body >= 0) obstacle_mocap_[i] = m->body_mocapid[body];
+    if (body >= 0) {
+      obstacle_mocap_[i] = m->body_mocapid[body];
+      obstacle_body_[i] = body;
+    }
+  }
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    if (m->geom_group[g] != kWorldGeomGroup) {
+      robot_colliders_.push_back(g);
+    } else if (m->geom_type[g] != mjGEOM_PLANE) {
+      world_colliders_.push_back(Collider{g, m->geom_contype[g], m->geom_conaffinity[g]});
+    }
   }
   const int joint = mj_name2id(m, mjOBJ_JOINT, "base_free");
   base_qpos_ = joint >= 0 ? m->jnt_qposadr[joint] : 0;
@@ -70,6 +86,7 @@ void World::SetObstacleTime(double t) {
     const int mocap = obstacle_mocap_[i];
     if (mocap < 0) continue;
     const ObstacleState st = StateAt(scenario_.obstacles[i], t);
+    body_absent_[obstacle_body_[i]] = st.present ? 0 : 1;
     double* pos = data_->mocap_pos + 3 * mocap;
     pos[0] = st.x;
     pos[1] = st.y;
@@ -100,7 +117,34 @@ void World::SetRobotPose(const Eigen::Isometry3d& base, const std::vector<std::p
 
 void World::Forward() {
   mj_kinematics(model_, data_);
+  EnableNearColliders();
   mj_collision(model_, data_);
+}
+
+void World::EnableNearColliders() {
+  if (robot_colliders_.empty()) return;
+  // Box around the robot geoms' bounding spheres (with margins), then the sphere around the box.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  double margin = 0.0;
+  for (int g : robot_colliders_) {
+    const Eigen::Map<const Eigen::Vector3d> c(data_->geom_xpos + 3 * g);
+    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(model_->geom_rbound[g]));
+    hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(model_->geom_rbound[g]));
+    margin = std::max(margin, model_->geom_margin[g]);
+  }
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const double radius = 0.5 * (hi - lo).norm() + margin;
+  for (const Collider& c : world_colliders_) {
+    const Eigen::Map<const Eigen::Vector3d> p(data_->geom_xpos + 3 * c.geom);
+    const double reach = radius + model_->geom_rbound[c.geom] + model_->geom_margin[c.geom];
+    const bool near = (p - centre).squaredNorm() <= reach * reach;
+    model_->geom_contype[c.geom] = near ? c.contype : 0;
+    model_->geom_conaffinity[c.geom] = near ? c.conaffinity : 0;
+  }
+}
+
+bool World::BodyPresent(int body) const {
+  return body < 0 || body >= static_cast<int>(body_absent_.size()) || !body_absent_[body];
 }
 
 int World::SiteId(const std::string& name) const { return mj_name2id(model_, mjOBJ_SITE, name.c_str()); }

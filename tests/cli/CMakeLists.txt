@@ -21,3 +21,9 @@ bipednav_program_test(NAME bipednav_run_card_tests
   SOURCES test_run_card.cpp
   DEPS bipednav_sim_render nlohmann_json::nlohmann_json
   LABELS sim TIMEOUT 300)
+
+# Signals and output paths: runs a scenario and ends it from outside.
+bipednav_program_test(NAME bipednav_run_robustness_tests
+  SOURCES test_run_robustness.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS sim TIMEOUT 300)

@@ -54,7 +54,8 @@ TEST(RunCard, BadPathOrNoMatplotlibIsBadInputBeforeTheRun) {
   const Outcome bad = RunBipednav("run " + Scenario("paper_hw_static.yaml") + " --no-progress --metrics " +
                                   ShellQuote(metrics) + " --card /nonexistent_bipednav_dir/c.png");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_TRUE(Contains(bad.err, "/nonexistent_bipednav_dir/c.png")) << bad.err;
+  EXPECT_TRUE(Contains(bad.err, "--card /nonexistent_bipednav_dir/c.png: cannot create it: the directory "
+                                "/nonexistent_bipednav_dir does not exist")) << bad.err;
   EXPECT_FALSE(fs::exists(metrics)) << "the run started";
   const std::string card = dir + "/c.png";
   std::ofstream(card) << "older card";

@@ -1,7 +1,7 @@
 // The Digit model's outside (issue 19): its visual geoms are out of the sensors' ray group, so a
-// LiDAR sweep and both depth cameras standing in an empty field see nothing of the robot (no
-// LiDAR return within 0.4 m even with the minimum range set to 0, no depth point nearer than the
-// floor can be); casting the same rays against every geom group does hit the robot (so the check
+// LiDAR sweep and both depth cameras standing in an empty field see nothing of the robot, with
+// every ray backend (no LiDAR return within 0.4 m even with the minimum range set to 0, no depth
+// point nearer than the floor can be); casting the same rays against every geom group does hit the robot (so the check
 // can fail). And the rendered robot is as tall and as wide as the model says: its silhouette in
 // a straight side and front view, measured in metres through the camera, matches the top of the
 // LiDAR housing and the span of the shoulders. With BIPEDNAV_MODEL_SNAPSHOTS=DIR the views are
@@ -16,7 +16,7 @@
 #include "sim/render/png_io.hpp"
 #include "sim/sensors/depth_camera_sim.hpp"
 #include "sim/sensors/lidar_sim.hpp"
-#include "sim/sensors/mujoco_ray_caster.hpp"
+#include "sim/sensors/ray_caster_factory.hpp"
 #include "sim/world/world.hpp"
 #include "sim_test_util.hpp"
 
@@ -28,7 +28,7 @@ using testing::kModelPath;
 // Every geom group, nothing excluded: what a sensor would see if the robot were visible to it.
 class AllGroupsCaster final : public RayCaster {
  public:
-  AllGroupsCaster(const mjModel* m, const mjData* d) : m_(m), d_(d) {}
+  AllGroupsCaster(const mjModel* m, const mjData* d) : RayCaster(1), m_(m), d_(d) {}
   void Cast(const std::vector<Ray>& rays, double max_range, std::vector<double>& ranges) override {
     ranges.assign(rays.size(), kNoHit);
     for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -85,15 +85,18 @@ double NearestDepthPoint(RayCaster& caster, const Eigen::Isometry3d& pose) {
 }
 
 TEST_F(ModelLookTest, TheSensorsNeverSeeTheRobot) {
-  MujocoRayCaster sensors(world_->model(), world_->data(), 1);
   AllGroupsCaster everything(world_->model(), world_->data());
   const Eigen::Isometry3d lidar = Site("lidar");
-  EXPECT_GT(NearestLidarReturn(sensors, lidar), 0.4) << "the LiDAR sees the robot";
-  EXPECT_LT(NearestLidarReturn(everything, lidar), 0.4) << "control: the robot is in the beams' way";
-  // The pelvis cameras look 45 deg down from 0.975 m: the floor is at least 1.0 m away.
-  for (const char* name : {"depth_front", "depth_rear"}) {
-    EXPECT_GT(NearestDepthPoint(sensors, Site(name)), 0.95) << name << " sees the robot";
+  for (const RayBackend backend : {RayBackend::kEmbree, RayBackend::kCulled, RayBackend::kMujoco}) {
+    auto sensors = MakeRayCaster(backend, *world_, 1);
+    ASSERT_TRUE(sensors.ok()) << sensors.error();
+    EXPECT_GT(NearestLidarReturn(**sensors, lidar), 0.4) << ToString(backend) << ": the LiDAR sees the robot";
+    // The pelvis cameras look 45 deg down from 0.975 m: the floor is at least 1.0 m away.
+    for (const char* name : {"depth_front", "depth_rear"}) {
+      EXPECT_GT(NearestDepthPoint(**sensors, Site(name)), 0.95) << ToString(backend) << ": " << name << " sees the robot";
+    }
   }
+  EXPECT_LT(NearestLidarReturn(everything, lidar), 0.4) << "control: the robot is in the beams' way";
   EXPECT_LT(NearestDepthPoint(everything, Site("depth_front")), 0.6) << "control: the legs are in view";
 }
 

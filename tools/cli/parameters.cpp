@@ -1,12 +1,17 @@
 #include "tools/cli/parameters.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <functional>
 #include <sstream>
 #include <vector>
 
+#include "sim/input/yaml_reader.hpp"
+
 namespace bipednav::cli {
 namespace {
+
+using sim::yaml::Diagnostics;
+using sim::yaml::Field;
 
 enum class Kind { kNumber, kInteger, kBool, kText };
 
@@ -15,7 +20,8 @@ struct Parameter {
   Kind kind;
   const char* help;  // unit and meaning
   std::function<std::string(const sim::RunOptions&)> get;
-  std::function<std::string(const YAML::Node&, sim::RunOptions&)> set;  // "" or what is wrong
+  /// Reads the value into the options; problems go to `diag` (naming the key and line).
+  std::function<void(const Field&, Diagnostics&, sim::RunOptions&)> set;
 };
 
 std::string Show(double v) {
@@ -27,45 +33,24 @@ std::string Show(double v) {
 Parameter Number(const char* key, const char* help, std::function<double&(sim::RunOptions&)> field, double lo, double hi) {
   return Parameter{key, Kind::kNumber, help,
                    [field](const sim::RunOptions& o) { return Show(field(const_cast<sim::RunOptions&>(o))); },
-                   [field, lo, hi](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                     double v = 0.0;
-                     try {
-                       v = n.as<double>();
-                     } catch (const YAML::Exception&) {
-                       return "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
-                     }
-                     if (!std::isfinite(v) || v < lo || v > hi) return "must be in [" + Show(lo) + ", " + Show(hi) + "], got " + Show(v);
-                     field(o) = v;
-                     return "";
+                   [field, lo, hi](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                     if (const auto v = sim::yaml::ReadNumberIn(f, lo, hi, "", diag)) field(o) = *v;
                    }};
 }
 
 Parameter Integer(const char* key, const char* help, std::function<int&(sim::RunOptions&)> field, int lo, int hi) {
   return Parameter{key, Kind::kInteger, help,
                    [field](const sim::RunOptions& o) { return std::to_string(field(const_cast<sim::RunOptions&>(o))); },
-                   [field, lo, hi](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                     int v = 0;
-                     try {
-                       v = n.as<int>();
-                     } catch (const YAML::Exception&) {
-                       return "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
-                     }
-                     if (v < lo || v > hi) return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v);
-                     field(o) = v;
-                     return "";
+                   [field, lo, hi](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                     if (const auto v = sim::yaml::ReadInteger(f, lo, hi, diag)) field(o) = static_cast<int>(*v);
                    }};
 }
 
 Parameter Flag(const char* key, const char* help, std::function<bool&(sim::RunOptions&)> field) {
   return Parameter{key, Kind::kBool, help,
                    [field](const sim::RunOptions& o) { return field(const_cast<sim::RunOptions&>(o)) ? "true" : "false"; },
-                   [field](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                     try {
-                       field(o) = n.as<bool>();
-                     } catch (const YAML::Exception&) {
-                       return "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'";
-                     }
-                     return "";
+                   [field](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                     if (const auto v = sim::yaml::ReadBool(f, diag)) field(o) = *v;
                    }};
 }
 
@@ -75,11 +60,11 @@ const std::vector<Parameter>& Registry() {
   static const std::vector<Parameter> kParameters = {
       Parameter{"nav.localization", Kind::kText, "loam (paper) | ground_truth",
                 [](const sim::RunOptions& o) { return std::string(odometry::ToString(o.nav.localization)); },
-                [](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                  auto s = odometry::ParseLocalizationSource(n.IsScalar() ? n.Scalar() : "");
-                  if (!s) return s.error();
-                  o.nav.localization = *s;
-                  return "";
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  static const std::vector<std::string> kChoices = {"loam", "ground_truth"};
+                  if (const auto i = sim::yaml::ReadChoice(f, kChoices, diag)) {
+                    o.nav.localization = *odometry::ParseLocalizationSource(kChoices[*i]);
+                  }
                 }},
       Number("nav.max_vel_x", "m/s, TEB forward limit", F(nav.local_planner.max_vel_x), 0.01, 2.0),
       Number("nav.max_vel_x_backwards", "m/s, TEB backward limit", F(nav.local_planner.max_vel_x_backwards), 0.0, 1.0),
@@ -133,15 +118,25 @@ const std::vector<Parameter>& Registry() {
       Number("nav.localizer.residual_stddev", "m, LOAM residual stddev turning the normal matrix into the fix's information", F(nav.localizer.loam.residual_stddev), 0.001, 1.0),
       Flag("nav.localizer.use_edges", "LOAM: point-to-line correspondences for edge features", F(nav.localizer.loam.matching.use_edges)),
       Number("nav.localizer.mover_margin", "m around tracked movers whose LiDAR returns LOAM ignores", F(nav.localizer.mover_margin), 0.0, 2.0),
+      Parameter{"sensors.ray_backend", Kind::kText,
+                "embree (BVH, exact primitives; default) | culled (sphere culling + mju_rayGeom) | mujoco (mj_ray per ray)",
+                [](const sim::RunOptions& o) { return std::string(sim::ToString(o.simulation.sensors.ray_backend)); },
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  static const std::vector<std::string> kChoices = {"embree", "culled", "mujoco"};
+                  if (const auto i = sim::yaml::ReadChoice(f, kChoices, diag)) {
+                    o.simulation.sensors.ray_backend = *sim::ParseRayBackend(kChoices[*i]);
+                  }
+                }},
       Flag("sensors.lidar.enabled", "simulate the VLP-16", F(simulation.sensors.lidar.enabled)),
       Number("sensors.lidar.azimuth_resolution_deg", "deg between columns (0.2: 1800 per sweep)", F(simulation.sensors.lidar.azimuth_resolution_deg), 0.05, 30.0),
       Number("sensors.lidar.rate_hz", "sweeps per second", F(simulation.sensors.lidar.rate_hz), 1.0, 50.0),
       Number("sensors.lidar.range_noise_stddev", "m, range noise", F(simulation.sensors.lidar.range_noise_stddev), 0.0, 0.5),
       Number("sensors.lidar.max_range", "m", F(simulation.sensors.lidar.max_range), 1.0, 200.0),
       Flag("sensors.depth.enabled", "simulate both D430s", F(simulation.sensors.depth_front.enabled)),
-      Integer("sensors.depth.width", "px (native 848)", F(simulation.sensors.depth_front.width), 2, 4096),
-      Integer("sensors.depth.height", "px (native 480)", F(simulation.sensors.depth_front.height), 2, 4096),
-      Number("sensors.depth.rate_hz", "frames per second (native 30)", F(simulation.sensors.depth_front.rate_hz), 0.5, 120.0),
+      // At most the D430's largest depth mode (1280 x 720, 90 fps): beyond it a run only crawls.
+      Integer("sensors.depth.width", "px (native 848, at most 1280)", F(simulation.sensors.depth_front.width), 2, 1280),
+      Integer("sensors.depth.height", "px (native 480, at most 720)", F(simulation.sensors.depth_front.height), 2, 720),
+      Number("sensors.depth.rate_hz", "frames per second (native 30, at most 90)", F(simulation.sensors.depth_front.rate_hz), 0.5, 90.0),
       Number("sensors.depth.depth_noise_coeff", "1/m, noise stddev = coeff * depth^2", F(simulation.sensors.depth_front.depth_noise_coeff), 0.0, 0.5),
       Number("sensors.depth.max_range", "m", F(simulation.sensors.depth_front.max_range), 0.5, 50.0),
       Number("sensors.odometry.scale_error_stddev", "per-run factor error of vx and vy, 1 sigma", F(simulation.sensors.odometry.scale_error_stddev), 0.0, 0.49),
@@ -162,26 +157,32 @@ const std::vector<Parameter>& Registry() {
 
 #undef F
 
-// Walks a section map, applying every leaf; nested maps extend the key ("sensors.lidar.rate_hz").
-void ApplySection(const YAML::Node& node, const std::string& prefix, const std::string& source, sim::RunOptions& o,
-                  std::vector<std::string>& errors) {
-  for (const auto& kv : node) {
-    const std::string key = prefix + "." + kv.first.as<std::string>();
-    const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + key + ": ";
-    if (kv.second.IsMap()) {
-      ApplySection(kv.second, key, source, o, errors);
+/// True when some parameter's key starts with `prefix.` (a section such as "sensors.lidar").
+bool IsSection(const std::string& prefix) {
+  const auto& all = Registry();
+  return std::any_of(all.begin(), all.end(), [&](const Parameter& p) {
+    return std::string(p.key).rfind(prefix + ".", 0) == 0;
+  });
+}
+
+/// Applies every leaf of a section map; nested maps extend the key ("sensors.lidar.rate_hz").
+/// Depth is bounded by the YAML limits the scenario was loaded under.
+void ApplySection(const Field& section, Diagnostics& diag, sim::RunOptions& o) {
+  for (const auto& entry : sim::yaml::ReadEntries(section, diag)) {
+    const Field& field = entry.second;
+    if (field.node.IsMap() && IsSection(field.path)) {
+      ApplySection(field, diag, o);
       continue;
     }
-    const Parameter* found = nullptr;
-    for (const Parameter& p : Registry()) {
-      if (key == p.key) found = &p;
-    }
-    if (!found) {
-      errors.push_back(where + "unknown parameter (bipednav config lists them)");
+    const auto& all = Registry();
+    const auto found = std::find_if(all.begin(), all.end(), [&](const Parameter& p) { return field.path == p.key; });
+    if (found == all.end()) {
+      diag.Add(field.line, field.path,
+               IsSection(field.path) ? "expected a map of parameters, got " + sim::yaml::Describe(field.node)
+                                     : "unknown parameter (bipednav config lists them)");
       continue;
     }
-    const std::string problem = found->set(kv.second, o);
-    if (!problem.empty()) errors.push_back(where + problem);
+    found->set(field, diag, o);
   }
 }
 
@@ -189,17 +190,16 @@ void ApplySection(const YAML::Node& node, const std::string& prefix, const std::
 
 Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& sensors, const std::string& source,
                                      sim::RunOptions& options) {
-  std::vector<std::string> errors;
-  if (nav && nav.IsMap()) ApplySection(nav, "nav", source, options, errors);
-  if (sensors && sensors.IsMap()) ApplySection(sensors, "sensors", source, options, errors);
+  Diagnostics diag(source);
+  for (const auto& [name, node] : {std::pair<const char*, const YAML::Node&>{"nav", nav}, {"sensors", sensors}}) {
+    if (node && node.IsMap()) ApplySection(Field{node, name, sim::yaml::LineOf(node)}, diag, options);
+  }
   // One depth setting serves both cameras.
   const bool enabled = options.simulation.sensors.depth_front.enabled;
   options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
   options.simulation.sensors.depth_rear.enabled = enabled;
-  if (errors.empty()) return true;
-  std::string all;
-  for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
-  return MakeError(all);
+  if (diag.empty()) return true;
+  return MakeError(diag.Joined());
 }
 
 std::string FormatParameters(const sim::RunOptions& options) {

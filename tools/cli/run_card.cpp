@@ -87,14 +87,6 @@ std::string CardPython() {
 }
 
 Result<std::unique_ptr<RunCard>> RunCard::Create(const std::string& path, const sim::Scenario& scenario) {
-  if (path.empty()) return MakeError("--card needs a file name");
-  // The folder must take the temp file the card is written to.
-  const std::string probe = Temp(path, "tmp");
-  {
-    std::ofstream out(probe);
-    if (!out) return MakeError("--card " + path + ": cannot write there (no such folder, or no permission)");
-  }
-  std::remove(probe.c_str());
   auto data = FindDataDir(ThisProcessDataDirInputs());
   if (!data) return MakeError("--card: " + data.error());
   const std::string script = (data->root / "tools" / "card" / "run_card.py").string();

@@ -11,8 +11,9 @@
 // leaves half a file or clobbers an older one). Read-only: the card changes no metric.
 //
 // Python: $BIPEDNAV_PYTHON if set, else /usr/bin/python3 (Debian's, where python3-matplotlib
-// lives) if present, else python3 on PATH. Create() checks that the card's folder is writable,
-// the script exists and matplotlib imports, so a bad --card fails before the run starts.
+// lives) if present, else python3 on PATH. Create() checks that the script exists and matplotlib
+// imports, so a bad --card fails before the run starts; the card's path itself is checked with
+// every other output path (CheckOutputPath, tools/cli/output_paths.hpp, from run_command.cpp).
 #pragma once
 
 #include <memory>
