@@ -86,23 +86,27 @@ ImageDecor ScaleBar(double px_per_m, int width, int height, const TextMetrics& m
   return d;
 }
 
-ImageDecor Legend(const std::vector<LegendEntry>& entries, int width, const TextMetrics& metrics,
-                  int* height) {
-  ImageDecor d;
+std::vector<ImageDecor> Legend(const std::vector<LegendEntry>& entries, int area_width, int areas,
+                               const TextMetrics& metrics, int* height) {
+  std::vector<ImageDecor> out(static_cast<std::size_t>(std::max(1, areas)));
   const int line = std::max(metrics.line_height, 16);
+  std::size_t area = 0;
   int x = kPad, y = kPad;
   for (const LegendEntry& e : entries) {
     const int w = kSwatch + kPad + metrics.Width(e.label) + 3 * kPad;
-    if (x > kPad && x + w > width) {  // wrap
+    if (x > kPad && x + w > area_width) {  // on in the next area, or the next row of the first
       x = kPad;
-      y += line + kPad;
+      if (++area == out.size()) {
+        area = 0;
+        y += line + kPad;
+      }
     }
-    Swatch(e, x, y, line, &d);
-    d.texts.push_back({x + kSwatch + kPad, y + (line - metrics.line_height) / 2, e.label, kInk});
+    Swatch(e, x, y, line, &out[area]);
+    out[area].texts.push_back({x + kSwatch + kPad, y + (line - metrics.line_height) / 2, e.label, kInk});
     x += w;
   }
   if (height != nullptr) *height = entries.empty() ? 0 : y + line + kPad;
-  return d;
+  return out;
 }
 
 }  // namespace bipednav::sim::render

@@ -34,9 +34,12 @@ double NiceScaleLength(double max_m);
 ImageDecor ScaleBar(double px_per_m, int width, int height, const TextMetrics& metrics);
 int ScaleBarHeight(const TextMetrics& metrics);
 
-/// The legend laid out in rows within `width` px (entries flow left to right, wrapping); returns
-/// the marks and sets `*height` to the band's height (px).
-ImageDecor Legend(const std::vector<LegendEntry>& entries, int width, const TextMetrics& metrics,
-                  int* height);
+/// The legend over `areas` side-by-side areas, each `area_width` px wide (one under each column
+/// of panels, split by the strip's gaps): entries flow left to right through the first row of
+/// every area, then the next row, never across an area's edge (an entry that does not fit in
+/// the rest of one goes on in the next). Returns one set of marks per area, in that area's own
+/// pixels, and sets `*height` to the band's height (px).
+std::vector<ImageDecor> Legend(const std::vector<LegendEntry>& entries, int area_width, int areas,
+                               const TextMetrics& metrics, int* height);
 
 }  // namespace bipednav::sim::render

@@ -6,7 +6,7 @@ namespace bipednav::sim::render {
 
 struct PanelSizing {
   int area_px = 640 * 640;  // panel width x height is about this many pixels
-  int min_side_px = 320;    // neither side smaller (very long worlds get a wider margin)
+  int min_side_px = 160;    // neither side smaller (very long worlds get a wider margin)
   int max_side_px = 1280;   // nor larger
 };
 

@@ -79,7 +79,7 @@ Result<bool> FigureRecorder::Keep(const mjData& data, double label_time, const O
   if (p.text.empty()) {
     char buf[32];
     std::snprintf(buf, sizeof(buf), "%.1f s", label_time);
-    p.text.lines = {{"t", buf}};
+    p.text.lines = {{"Time", buf}};
   }
   pending_.push_back(std::move(p));
   return true;
@@ -144,29 +144,22 @@ Result<bool> FigureRecorder::RenderAndWrite(const std::vector<Eigen::Vector2d>& 
 }
 
 Result<RgbImage> FigureRecorder::LegendBand(int columns) {
-  // One legend block per panel column, each laid out within a panel's width, side by side.
+  // The legend under the panels, one area per panel column (Legend() never lets an entry cross
+  // the gap between two), each rendered on its own with the panels' renderer.
   OffscreenRenderer& r = *renderer_;
   const std::vector<LegendEntry>& entries = config_.legend;
   if (entries.empty()) return RgbImage();
-  const int blocks = std::max(1, std::min(columns, static_cast<int>(entries.size())));
   const int gap = config_.strip.gap_px;
-  std::vector<RgbImage> parts;
   int height = 0;
-  for (int k = 0; k < blocks; ++k) {
-    const std::size_t from = entries.size() * k / blocks, to = entries.size() * (k + 1) / blocks;
-    const std::vector<LegendEntry> part(entries.begin() + from, entries.begin() + to);
-    int h = 0;
-    const ImageDecor decor = Legend(part, r.width(), r.text_metrics(), &h);
-    Result<RgbImage> band = r.RenderDecor(r.width(), std::min(h, r.height()), kLegendBackground, decor);
-    if (!band.ok()) return MakeError("FigureRecorder: " + band.error());
-    height = std::max(height, band->height);
-    parts.push_back(std::move(band).value());
-  }
+  const std::vector<ImageDecor> areas = Legend(entries, r.width(), std::max(1, columns), r.text_metrics(), &height);
+  height = std::min(height, r.height());
+  const int blocks = static_cast<int>(areas.size());
   RgbImage out(blocks * r.width() + (blocks - 1) * gap, height, config_.strip.background);
   for (int k = 0; k < blocks; ++k) {
-    const RgbImage& p = parts[static_cast<std::size_t>(k)];
-    for (int y = 0; y < p.height; ++y) {
-      for (int x = 0; x < p.width; ++x) out.Set(k * (r.width() + gap) + x, y, p.At(x, y));
+    Result<RgbImage> band = r.RenderDecor(r.width(), height, kLegendBackground, areas[static_cast<std::size_t>(k)]);
+    if (!band.ok()) return MakeError("FigureRecorder: " + band.error());
+    for (int y = 0; y < band->height; ++y) {
+      for (int x = 0; x < band->width; ++x) out.Set(k * (r.width() + gap) + x, y, band->At(x, y));
     }
   }
   return out;

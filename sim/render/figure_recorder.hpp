@@ -41,9 +41,11 @@ struct FigureRecorderConfig {
   PanelSizing panel;            // panel size from the framed world's aspect ratio
   // Narrow vertical field of view (deg): the camera sits far above, so the view is close to
   // orthographic and tall obstacles barely lean (MuJoCo 2.2.2 has no orthographic camera): at
-  // 4 deg a 1.5 m wall's top shifts at most 1.5 tan(2 deg) = 5 cm at the image's top and bottom
-  // edges. Used unless render.fovy_deg is set.
-  double fovy_deg = 4.0;
+  // 1 deg a 1.5 m wall's top shifts at most 1.5 tan(0.5 deg) = 1.3 cm at the image's top and
+  // bottom edges, and 4 times that at the sides of the widest (4:1) panel. (At 4 deg the walls'
+  // unlit inner faces showed as black bands, like global-map cells.) Used unless
+  // render.fovy_deg is set.
+  double fovy_deg = 1.0;
   bool scale_bar = true;
   std::vector<LegendEntry> legend;  // the legend band's entries; empty: no legend
   double strip_aspect = 2.5;        // with strip.columns == 0: panels per row for this shape

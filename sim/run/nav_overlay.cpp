@@ -60,9 +60,9 @@ std::vector<render::Polyline> MoverPaths(const Scenario& scenario) {
   return out;
 }
 
-std::vector<render::LegendEntry> NavOverlayLegend() {
+std::vector<render::LegendEntry> NavOverlayLegend(const Scenario& scenario) {
   using render::LegendMark;
-  return {
+  std::vector<render::LegendEntry> legend = {
       {LegendMark::kSquare, render::kColorGlobalMap, "global map"},
       {LegendMark::kSquare, render::kColorLocalObstacle, "local obstacles"},
       {LegendMark::kSquare, {0.1F, 0.3F, 1.0F, 1.0F}, "inflated"},
@@ -70,14 +70,22 @@ std::vector<render::LegendEntry> NavOverlayLegend() {
       {LegendMark::kLine, render::kColorTebTrajectory, "TEB trajectory"},
       {LegendMark::kLine, render::kColorTravelled, "route walked"},
       {LegendMark::kRing, render::kColorGoalRed, "current goal"},
-      {LegendMark::kRing, render::kColorGoalBlue, "other goals"},
-      {LegendMark::kArrow, render::kColorOdometry, "estimate"},
-      {LegendMark::kArrow, kColorStart, "start"},
-      {LegendMark::kDashed, kColorMoverPath, "mover path"},
-      {LegendMark::kSquare, Color(kCylinderRgba), "cylinder"},
-      {LegendMark::kSquare, Color(kBoxRgba), "box"},
-      {LegendMark::kSquare, Color(kWallRgba), "wall"},
   };
+  if (scenario.goals.size() > 1) legend.push_back({LegendMark::kRing, render::kColorGoalBlue, "other goals"});
+  legend.push_back({LegendMark::kArrow, render::kColorOdometry, "estimate"});
+  legend.push_back({LegendMark::kArrow, kColorStart, "start"});
+  const auto any = [&](const auto& pred) { return std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(), pred); };
+  if (any([](const Obstacle& o) { return o.motion.has_value(); })) {
+    legend.push_back({LegendMark::kDashed, kColorMoverPath, "mover path"});
+  }
+  if (any([](const Obstacle& o) { return o.shape == ObstacleShape::kCylinder; })) {
+    legend.push_back({LegendMark::kSquare, Color(kCylinderRgba), "cylinder"});
+  }
+  if (any([](const Obstacle& o) { return o.shape == ObstacleShape::kBox; })) {
+    legend.push_back({LegendMark::kSquare, Color(kBoxRgba), "box"});
+  }
+  if (scenario.walls) legend.push_back({LegendMark::kSquare, Color(kWallRgba), "wall"});
+  return legend;
 }
 
 render::OverlayScene BuildNavOverlay(const OverlayInputs& in) {

@@ -30,7 +30,9 @@ std::vector<render::Polyline> MoverPaths(const Scenario& scenario);
 inline constexpr render::Rgba kColorMoverPath{0.9F, 0.45F, 0.0F, 1.0F};
 inline constexpr render::Rgba kColorStart{0.15F, 0.15F, 0.15F, 1.0F};
 
-/// What BuildNavOverlay() draws and what the world's geoms are, in their colours, for a legend.
-std::vector<render::LegendEntry> NavOverlayLegend();
+/// What BuildNavOverlay() draws and what the world's geoms are, in their colours, for a legend:
+/// the navigation marks always, the world's kinds (other goals, mover paths, cylinders, boxes,
+/// walls) only when `scenario` has them.
+std::vector<render::LegendEntry> NavOverlayLegend(const Scenario& scenario);
 
 }  // namespace bipednav::sim

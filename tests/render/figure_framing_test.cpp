@@ -85,7 +85,7 @@ TEST(FigureFraming, EveryRepositoryScenarioShowsStartGoalsAndTheEndInEveryPanel)
     config.path = png;
     config.times_s = {0.0, 0.0 + 1e-3};  // two panels: the start, and the end (Finish)
     config.bounds = ScenarioExtent(s);
-    config.legend = NavOverlayLegend();
+    config.legend = NavOverlayLegend(s);
     config.panel.area_px = 320 * 320;
     config.panel.min_side_px = 160;
     config.panel.max_side_px = 640;

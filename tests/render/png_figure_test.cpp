@@ -1,10 +1,12 @@
-// PNG round trip through libpng, figure-strip tiling, row flipping and frame/snapshot clocks.
+// PNG round trip through libpng, figure-strip tiling, the legend's flow under the panels, row
+// flipping and frame/snapshot clocks.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <random>
 
+#include "sim/render/figure_decor.hpp"
 #include "sim/render/figure_strip.hpp"
 #include "sim/render/frame_clock.hpp"
 #include "sim/render/png_io.hpp"
@@ -90,6 +92,45 @@ TEST(RenderFigureStripTest, PanelsAreTiledInReadingOrderWithGaps) {
   EXPECT_EQ(back->data, grid->data);
   std::filesystem::remove(path);
   EXPECT_FALSE(ComposeFigureStrip({}).ok());
+}
+
+TEST(RenderLegendTest, FlowsThroughTheFirstRowOfEveryAreaThenWrapsNeverCrossingAnEdge) {
+  TextMetrics metrics;
+  metrics.line_height = 10;
+  metrics.char_width.fill(10);
+  std::vector<LegendEntry> entries;
+  for (int k = 0; k < 7; ++k) entries.push_back({LegendMark::kLine, {}, "item" + std::to_string(k)});
+  // Each entry takes 100 px (swatch, gaps and five 10 px characters): three fit in 320 px.
+  const int area_width = 320;
+  int height = 0;
+  const std::vector<ImageDecor> areas = Legend(entries, area_width, 2, metrics, &height);
+  ASSERT_EQ(areas.size(), 2u);
+  const auto labels = [](const ImageDecor& d) {
+    std::vector<std::string> out;
+    for (const DecorText& t : d.texts) out.push_back(t.text);
+    return out;
+  };
+  EXPECT_EQ(labels(areas[0]), (std::vector<std::string>{"item0", "item1", "item2", "item6"}));
+  EXPECT_EQ(labels(areas[1]), (std::vector<std::string>{"item3", "item4", "item5"}));
+  EXPECT_EQ(areas[0].texts[0].y, areas[1].texts[0].y);  // the first row runs through both areas
+  EXPECT_GT(areas[0].texts[3].y, areas[0].texts[2].y);  // then the second row starts in the first
+  EXPECT_GE(height, areas[0].texts[3].y + metrics.line_height);
+  for (const ImageDecor& d : areas) {
+    for (const DecorText& t : d.texts) {
+      EXPECT_GE(t.x, 0);
+      EXPECT_LE(t.x + metrics.Width(t.text), area_width) << t.text;
+    }
+    for (const DecorRect& r : d.rects) {
+      EXPECT_GE(r.x, 0);
+      EXPECT_LE(r.x + r.width, area_width);
+    }
+  }
+  // One area: plain wrapping, three to a row.
+  const std::vector<ImageDecor> one = Legend(entries, area_width, 1, metrics, &height);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].texts[2].y, one[0].texts[0].y);
+  EXPECT_GT(one[0].texts[3].y, one[0].texts[2].y);
+  EXPECT_GT(one[0].texts[6].y, one[0].texts[5].y);
 }
 
 TEST(RenderRgbImageTest, FlipRowsReversesRowOrder) {

@@ -20,7 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import patches  # noqa: E402
+from matplotlib import patches, transforms  # noqa: E402
 
 # The paper's figure colours (sim/render/overlay_scene.hpp) and the world's (sim/world/world_xml.hpp).
 ROUTE = (0.6, 0.2, 0.8)
@@ -31,6 +31,8 @@ CYLINDER = (0.85, 0.45, 0.15)
 BOX = (0.35, 0.55, 0.85)
 WALL = (0.45, 0.45, 0.42)
 MOVER_PATH = (0.9, 0.45, 0.0)
+# A framed world wider than this many times its height gets the map across the top of the card.
+WIDE = 2.5
 STATE_COLOURS = {"idle": "0.8", "planning": "#f2c14e", "following": "#5fad56", "recovering": "#d1495b",
                  "succeeded": "#2e86ab", "failed": "#000000"}
 # The stages in pipeline order; stages the data has beyond these follow, sorted.
@@ -51,6 +53,23 @@ def poses(msgs):
     x = np.array([m["pose"]["position"]["x"] for m in msgs])
     y = np.array([m["pose"]["position"]["y"] for m in msgs])
     return t, x, y
+
+
+def framed_extent(data, margin=0.6):
+    """(x0, x1, y0, y1) m: the scenario (start, goals, obstacles at every waypoint, walls) and the
+    route walked plus `margin`, as the figures frame it (not the whole map grid)."""
+    s = data["scenario"]
+    _, tx, ty = poses(data["truth"])
+    xs = [s["start"][0]] + [g["pose"][0] for g in s["goals"]] + list(tx)
+    ys = [s["start"][1]] + [g["pose"][1] for g in s["goals"]] + list(ty)
+    for o in s["obstacles"]:
+        for w in [o["xy"]] + o.get("waypoints", []):
+            xs.append(w[0])
+            ys.append(w[1])
+    if "walls" in s:
+        xs += [s["walls"][0][0], s["walls"][1][0]]
+        ys += [s["walls"][0][1], s["walls"][1][1]]
+    return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
 
 
 def draw_map(ax, data):
@@ -103,25 +122,18 @@ def draw_map(ax, data):
                                     zorder=5))
     if tx.size:
         ax.plot(tx[-1], ty[-1], "o", ms=6, color=ROUTE, zorder=6, label="end")
-    # Frame the scenario and the route, as the figures do (not the whole map grid).
-    xs = [sx] + [g["pose"][0] for g in s["goals"]] + list(tx)
-    ys = [sy] + [g["pose"][1] for g in s["goals"]] + list(ty)
-    for o in s["obstacles"]:
-        for w in [o["xy"]] + o.get("waypoints", []):
-            xs.append(w[0])
-            ys.append(w[1])
-    if "walls" in s:
-        xs += [s["walls"][0][0], s["walls"][1][0]]
-        ys += [s["walls"][0][1], s["walls"][1][1]]
-    margin = 0.6
-    ax.set_xlim(min(xs) - margin, max(xs) + margin)
-    ax.set_ylim(min(ys) - margin, max(ys) + margin)
+    x0, x1, y0, y1 = framed_extent(data)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title("route over the final global map (black: obstacle, dark grey: inscribed, grey: inflated)",
                  fontsize=10)
-    ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.07), ncol=5, fontsize=8, frameon=False)
+    # Under the axis label, a fixed distance below the axes whatever their height.
+    below = transforms.offset_copy(ax.transAxes, fig=ax.figure, y=-42, units="dots")
+    ax.legend(loc="upper left", bbox_to_anchor=(0.0, 0.0), bbox_transform=below, ncol=5, fontsize=8,
+              frameon=False)
     ax.grid(alpha=0.3)
 
 
@@ -132,18 +144,18 @@ def draw_series(axes, data):
     ax_v, ax_w, ax_c, ax_l, ax_s, ax_t = axes
     ax_v.plot(t, get(lambda m: m["command"]["vx"]), color="C0", lw=1.2, label="commanded vx")
     ax_v.plot(t, get(lambda m: m["measured"]["vx"]), color="C1", lw=1.0, label="measured vx")
-    ax_v.set_ylabel("vx [m/s]")
+    ax_v.set_ylabel("vx\n[m/s]")
     ax_w.plot(t, get(lambda m: m["command"]["wz"]), color="C0", lw=1.2, label="commanded ωz")
     ax_w.plot(t, get(lambda m: m["measured"]["wz"]), color="C1", lw=1.0, label="measured ωz")
-    ax_w.set_ylabel("ωz [rad/s]")
+    ax_w.set_ylabel("ωz\n[rad/s]")
     clearance = get(lambda m: m["clearance_m"])
     clearance = np.where(clearance >= 1000.0, np.nan, clearance)  # 1000: nothing in range
     ax_c.plot(t, clearance, color="k", lw=1.2, label="clearance")
     ax_c.axhline(data["metrics"].get("min_clearance_m", np.nan), color="C3", ls="--", lw=1, label="minimum")
-    ax_c.set_ylabel("clearance [m]")
+    ax_c.set_ylabel("clearance\n[m]")
     ax_c.set_ylim(bottom=0)
     ax_l.plot(t, get(lambda m: m["localization_error_m"]), color=ESTIMATE, lw=1.2, label="|estimate − truth|")
-    ax_l.set_ylabel("loc. error [m]")
+    ax_l.set_ylabel("loc. error\n[m]")
     ax_l.set_ylim(bottom=0)
     states = get(lambda m: m["state"])
     start = 0
@@ -157,7 +169,7 @@ def draw_series(axes, data):
             seen.add(name)
             start = k
     ax_s.set_yticks([])
-    ax_s.set_ylabel("executive")
+    ax_s.set_ylabel("executive", rotation=0, ha="right", va="center")
     # Stages run at 10, 5 and 2 Hz: sum each stage's compute time over 1 s bins of sim time.
     edges = np.arange(math.floor(t[0]), math.ceil(t[-1]) + 1.0, 1.0) if len(t) else np.zeros(1)
     bottom = np.zeros(max(len(edges) - 1, 0))
@@ -169,7 +181,7 @@ def draw_series(axes, data):
         ax_t.bar(edges[:-1], load, width=1.0, bottom=bottom, align="edge", color=plt.cm.tab10(k), lw=0,
                  label=stage)
         bottom = bottom + load
-    ax_t.set_ylabel("compute [ms/s]")
+    ax_t.set_ylabel("compute\n[ms/s]")
     ax_t.set_xlabel("sim time [s]")
     for ax in axes:
         ax.grid(alpha=0.3)
@@ -178,6 +190,7 @@ def draw_series(axes, data):
             ax.set_xlim(t[0], t[-1])
     for ax in axes[:-1]:
         ax.tick_params(labelbottom=False)
+    axes[0].figure.align_ylabels([ax for ax in axes if ax is not ax_s])  # the state's label is horizontal
 
 
 def main(argv):
@@ -189,11 +202,26 @@ def main(argv):
     m = data["metrics"]
     loc = m.get("localization", {})
     fig = plt.figure(figsize=(17, 9.5), dpi=100)
-    gs = fig.add_gridspec(6, 2, width_ratios=[1.0, 1.2], height_ratios=[1, 1, 1, 1, 0.35, 1.3], hspace=0.15,
-                          wspace=0.12, left=0.04, right=0.88, top=0.91, bottom=0.06)
-    draw_map(fig.add_subplot(gs[:, 0]), data)
-    first = fig.add_subplot(gs[0, 1])
-    axes = [first] + [fig.add_subplot(gs[k, 1], sharex=first) for k in range(1, 6)]
+    series_heights = [1, 1, 1, 1, 0.35, 1.3]
+    x0, x1, y0, y1 = framed_extent(data)
+    if (x1 - x0) > WIDE * (y1 - y0):
+        # A long world (a corridor): the map across the top, the time plots under it. Inches: the
+        # map as tall as its width makes it (at most 2.5), 1 in under it for its labels and legend.
+        left, right, top, bottom, gap = 0.06, 0.88, 0.91, 0.06, 1.0
+        avail = (top - bottom) * 9.5 - gap
+        map_in = min(2.5, (right - left) * 17.0 * (y1 - y0) / (x1 - x0))
+        outer = fig.add_gridspec(2, 1, height_ratios=[map_in, avail - map_in], hspace=gap / (0.5 * avail),
+                                 left=left, right=right, top=top, bottom=bottom)
+        draw_map(fig.add_subplot(outer[0, 0]), data)
+        inner = outer[1, 0].subgridspec(6, 1, height_ratios=series_heights, hspace=0.15)
+        series = [inner[k, 0] for k in range(6)]
+    else:
+        gs = fig.add_gridspec(6, 2, width_ratios=[1.0, 1.2], height_ratios=series_heights, hspace=0.15,
+                              wspace=0.12, left=0.04, right=0.88, top=0.91, bottom=0.06)
+        draw_map(fig.add_subplot(gs[:, 0]), data)
+        series = [gs[k, 1] for k in range(6)]
+    first = fig.add_subplot(series[0])
+    axes = [first] + [fig.add_subplot(cell, sharex=first) for cell in series[1:]]
     if data["status"]:
         draw_series(axes, data)
     fig.suptitle(f"{m.get('scenario', '?')} (seed {m.get('seed', '?')}): {m.get('outcome', '?')} at "

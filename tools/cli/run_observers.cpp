@@ -42,7 +42,7 @@ Result<std::unique_ptr<RunObservers>> RunObservers::Create(const sim::RunOptions
     f.path = options.figure_path;
     f.times_s = options.figure_times;
     f.bounds = sim::ScenarioExtent(scenario);  // plus the route walked, at the end
-    f.legend = sim::NavOverlayLegend();
+    f.legend = sim::NavOverlayLegend(scenario);
     try {
       auto rec = sim::render::FigureRecorder::Create(*sim.world().model(), f);
       if (!rec) return MakeError("--figure " + options.figure_path + ": " + rec.error());
