@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/render/png_io.hpp"
+#include "tests/cli/comparable_metrics.hpp"
 #include "tests/cli/run_bipednav.hpp"
 
 namespace bipednav {
@@ -19,14 +20,6 @@ std::string TempDir(const std::string& name) {
   return dir.string();
 }
 
-nlohmann::json Metrics(const std::string& path) {
-  std::ifstream in(path);
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) return j;
-  for (const char* volatile_key : {"wall_time_s", "real_time_factor", "timing_ms"}) j.erase(volatile_key);
-  return j;
-}
-
 TEST(RunCard, DrawsTheCardAndChangesNoMetric) {
   const std::string dir = TempDir("card");
   const std::string card = dir + "/card.png", with = dir + "/with.json", without = dir + "/without.json";
@@ -35,7 +28,7 @@ TEST(RunCard, DrawsTheCardAndChangesNoMetric) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const Outcome b = RunBipednav("run " + Scenario("paper_hw_static.yaml") + " --no-progress --metrics " + ShellQuote(without));
   ASSERT_EQ(b.exit_code, 0) << b.err;
-  const nlohmann::json mw = Metrics(with), mo = Metrics(without);
+  const nlohmann::json mw = ComparableMetrics(with), mo = ComparableMetrics(without);
   ASSERT_FALSE(mw.is_discarded());
   EXPECT_EQ(mw, mo) << "metrics differ with and without --card";
   auto image = sim::render::ReadPng(card);

@@ -7,20 +7,13 @@
 
 #include "sim/render/png_io.hpp"
 #include "sim/render/video_probe.hpp"
+#include "tests/cli/comparable_metrics.hpp"
 #include "tests/cli/run_bipednav.hpp"
 
 namespace bipednav {
 namespace {
 
 std::string Temp(const std::string& name) { return ::testing::TempDir() + "/" + name + "_" + std::to_string(getpid()); }
-
-nlohmann::json Metrics(const std::string& path) {
-  std::ifstream in(path);
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) return j;
-  for (const char* volatile_key : {"wall_time_s", "real_time_factor", "timing_ms"}) j.erase(volatile_key);
-  return j;
-}
 
 TEST(RunVideo, DecodesWithTheRightSizeAndFrameCountAndChangesNothing) {
   const std::string scenario = Scenario("paper_hw_static.yaml");
@@ -30,7 +23,7 @@ TEST(RunVideo, DecodesWithTheRightSizeAndFrameCountAndChangesNothing) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const Outcome b = RunBipednav("run " + scenario + " --metrics '" + without + "'");
   ASSERT_EQ(b.exit_code, 0) << b.err;
-  const nlohmann::json mw = Metrics(with), mo = Metrics(without);
+  const nlohmann::json mw = ComparableMetrics(with), mo = ComparableMetrics(without);
   ASSERT_FALSE(mw.is_discarded());
   EXPECT_EQ(mw, mo) << "metrics differ with and without --video";
   auto info = sim::render::ProbeVideo(video);
@@ -53,7 +46,7 @@ goals: [{time: 0, pose: [8, 0, 0]}]
   const Outcome o = RunBipednav("run '" + path + "' --metrics '" + metrics + "' --video '" + video +
                                 "' --video-size 320x240 --video-fps 10");
   EXPECT_EQ(o.exit_code, 1);
-  EXPECT_EQ(Metrics(metrics)["outcome"], "timeout");
+  EXPECT_EQ(ComparableMetrics(metrics)["outcome"], "timeout");
   auto info = sim::render::ProbeVideo(video);
   ASSERT_TRUE(info.ok()) << info.error();
   EXPECT_NEAR(info->frames, 30, 2);
