@@ -8,7 +8,8 @@ metrics, and the run's channels as recorded for Foxglove (docs/recording.md): /n
 executive state, commanded and measured body velocity, clearance, localisation error, per-stage
 compute time since the previous status), both poses (truth in "world", estimate in "odom", which
 is anchored at the start so the two frames coincide) and the last global map (a foxglove.Grid,
-cost byte first). Units: m, s, rad, m/s, rad/s, ms. Needs Debian's python3-matplotlib (and numpy).
+cost byte first) and the last /scene/obstacles (a foxglove.SceneUpdate: every obstacle and wall
+where it was at the end). Units: m, s, rad, m/s, rad/s, ms. Needs Debian's python3-matplotlib (and numpy).
 """
 import base64
 import json
@@ -72,6 +73,27 @@ def framed_extent(data, margin=0.6):
     return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
 
 
+def draw_obstacles_at_end(ax, scene):
+    """Fills every obstacle (and wall) where the last /scene/obstacles SceneUpdate put it: a
+    moving obstacle's outline marks its start, the filled shape where it was when the run ended."""
+    if not scene:
+        return
+    colour = lambda c: (c["r"], c["g"], c["b"], 0.45)  # noqa: E731
+    for entity in scene.get("entities", []):
+        for c in entity.get("cylinders", []):
+            p = c["pose"]["position"]
+            ax.add_patch(patches.Circle((p["x"], p["y"]), 0.5 * c["size"]["x"], lw=0, fc=colour(c["color"]), zorder=1))
+        for b in entity.get("cubes", []):
+            p, q = b["pose"]["position"], b["pose"]["orientation"]
+            yaw = math.atan2(2.0 * (q["w"] * q["z"] + q["x"] * q["y"]), 1.0 - 2.0 * (q["y"] ** 2 + q["z"] ** 2))
+            sx, sy = b["size"]["x"], b["size"]["y"]
+            c, s = math.cos(yaw), math.sin(yaw)
+            corner = (p["x"] - 0.5 * (sx * c - sy * s), p["y"] - 0.5 * (sx * s + sy * c))
+            ax.add_patch(patches.Rectangle(corner, sx, sy, angle=math.degrees(yaw), lw=0, fc=colour(b["color"]),
+                                           zorder=1))
+    ax.add_patch(patches.Rectangle((0, 0), 0, 0, lw=0, fc=(*CYLINDER, 0.45), label="obstacles at the end"))
+
+
 def draw_map(ax, data):
     grid = data.get("global_map")
     if grid:
@@ -107,6 +129,7 @@ def draw_map(ax, data):
         if len(o.get("waypoints", [])) > 1:
             w = np.array(o["waypoints"] + ([o["waypoints"][0]] if o.get("mode") == "loop" else []))
             ax.plot(w[:, 0], w[:, 1], ls="--", lw=1.2, color=MOVER_PATH, zorder=2)
+    draw_obstacles_at_end(ax, data.get("obstacles_at_end"))
     tt, tx, ty = poses(data["truth"])
     _, ex, ey = poses(data["estimate"])
     ax.plot(ex, ey, lw=1.0, ls=":", color=ESTIMATE, label="estimate", zorder=3)

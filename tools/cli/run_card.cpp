@@ -102,7 +102,7 @@ Result<std::unique_ptr<RunCard>> RunCard::Create(const std::string& path, const 
 bool RunCard::Wants(std::size_t channel) const {
   return channel == Index(RunChannel::kStatus) || channel == Index(RunChannel::kTruePose) ||
          channel == Index(RunChannel::kEstimatedPose) || channel == Index(RunChannel::kGlobalMap) ||
-         channel == Index(RunChannel::kLog);
+         channel == Index(RunChannel::kObstacles) || channel == Index(RunChannel::kLog);
 }
 
 void RunCard::Publish(std::size_t channel, std::uint64_t /*time_ns*/, const std::string& payload) {
@@ -110,6 +110,7 @@ void RunCard::Publish(std::size_t channel, std::uint64_t /*time_ns*/, const std:
   else if (channel == Index(RunChannel::kTruePose)) truth_.push_back(payload);
   else if (channel == Index(RunChannel::kEstimatedPose)) estimate_.push_back(payload);
   else if (channel == Index(RunChannel::kGlobalMap)) global_map_ = payload;
+  else if (channel == Index(RunChannel::kObstacles)) obstacles_ = payload;
   else if (channel == Index(RunChannel::kLog)) log_.push_back(payload);
 }
 
@@ -123,7 +124,8 @@ Result<bool> RunCard::Write(const sim::RunMetrics& metrics) {
     WriteArray(out, "truth", truth_);
     WriteArray(out, "estimate", estimate_);
     WriteArray(out, "log", log_);
-    out << ",\n\"global_map\": " << (global_map_.empty() ? "null" : global_map_) << "}\n";
+    out << ",\n\"global_map\": " << (global_map_.empty() ? "null" : global_map_);
+    out << ",\n\"obstacles_at_end\": " << (obstacles_.empty() ? "null" : obstacles_) << "}\n";
     if (!out) {
       std::remove(data.c_str());
       return MakeError("--card " + path_ + ": cannot write the card's data next to it");

@@ -4,9 +4,9 @@
 //
 // The C++ side only collects: RunCard is a message sink (sim/record/message_sink.hpp) fed by the
 // run's recorder (sim/run_record), so the card plots exactly what --record and Foxglove show:
-// /nav/status (20 Hz), both poses, the global map (the last one is kept) and the log. At the end
-// it writes them with the scenario's geometry and the metrics as one JSON file next to the
-// card, runs tools/card/run_card.py from the data folder (tools/cli/data_dir.hpp) with Debian's
+// /nav/status (20 Hz), both poses, the global map and the scene's obstacles (the last of each is
+// kept) and the log. At the end it writes them with the scenario's geometry and the metrics as
+// one JSON file next to the card, runs tools/card/run_card.py from the data folder (tools/cli/data_dir.hpp) with Debian's
 // python3-matplotlib, and moves the image into place (temp file + rename, so a failed card never
 // leaves half a file or clobbers an older one). Read-only: the card changes no metric.
 //
@@ -49,6 +49,7 @@ class RunCard final : public sim::record::MessageSink {
   sim::Scenario scenario_;
   std::vector<std::string> status_, truth_, estimate_, log_;
   std::string global_map_;
+  std::string obstacles_;  // the last /scene/obstacles: where everything was at the end
 };
 
 /// The Python interpreter the card uses (see above).
