@@ -73,24 +73,29 @@ def framed_extent(data, margin=0.6):
     return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
 
 
-def draw_obstacles_at_end(ax, scene):
-    """Fills every obstacle (and wall) where the last /scene/obstacles SceneUpdate put it: a
-    moving obstacle's outline marks its start, the filled shape where it was when the run ended."""
+def draw_obstacles_at_end(ax, data):
+    """Fills every obstacle where the last /scene/obstacles SceneUpdate put it, in the world's
+    colours (the outlines drawn from the scenario mark where obstacles start), so a moving
+    obstacle shows where it was when the run ended. The walls (the boxes outside the walls'
+    inner rectangle) are left to their outline."""
+    scene = data.get("obstacles_at_end")
     if not scene:
         return
-    colour = lambda c: (c["r"], c["g"], c["b"], 0.45)  # noqa: E731
+    walls = data["scenario"].get("walls")
+    inside = lambda x, y: walls is None or (walls[0][0] < x < walls[1][0] and walls[0][1] < y < walls[1][1])  # noqa
     for entity in scene.get("entities", []):
         for c in entity.get("cylinders", []):
             p = c["pose"]["position"]
-            ax.add_patch(patches.Circle((p["x"], p["y"]), 0.5 * c["size"]["x"], lw=0, fc=colour(c["color"]), zorder=1))
+            ax.add_patch(patches.Circle((p["x"], p["y"]), 0.5 * c["size"]["x"], lw=0, fc=(*CYLINDER, 0.45), zorder=1))
         for b in entity.get("cubes", []):
             p, q = b["pose"]["position"], b["pose"]["orientation"]
+            if not inside(p["x"], p["y"]):
+                continue
             yaw = math.atan2(2.0 * (q["w"] * q["z"] + q["x"] * q["y"]), 1.0 - 2.0 * (q["y"] ** 2 + q["z"] ** 2))
             sx, sy = b["size"]["x"], b["size"]["y"]
             c, s = math.cos(yaw), math.sin(yaw)
             corner = (p["x"] - 0.5 * (sx * c - sy * s), p["y"] - 0.5 * (sx * s + sy * c))
-            ax.add_patch(patches.Rectangle(corner, sx, sy, angle=math.degrees(yaw), lw=0, fc=colour(b["color"]),
-                                           zorder=1))
+            ax.add_patch(patches.Rectangle(corner, sx, sy, angle=math.degrees(yaw), lw=0, fc=(*BOX, 0.45), zorder=1))
     ax.add_patch(patches.Rectangle((0, 0), 0, 0, lw=0, fc=(*CYLINDER, 0.45), label="obstacles at the end"))
 
 
@@ -129,7 +134,7 @@ def draw_map(ax, data):
         if len(o.get("waypoints", [])) > 1:
             w = np.array(o["waypoints"] + ([o["waypoints"][0]] if o.get("mode") == "loop" else []))
             ax.plot(w[:, 0], w[:, 1], ls="--", lw=1.2, color=MOVER_PATH, zorder=2)
-    draw_obstacles_at_end(ax, data.get("obstacles_at_end"))
+    draw_obstacles_at_end(ax, data)
     tt, tx, ty = poses(data["truth"])
     _, ex, ey = poses(data["estimate"])
     ax.plot(ex, ey, lw=1.0, ls=":", color=ESTIMATE, label="estimate", zorder=3)
