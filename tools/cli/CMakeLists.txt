@@ -28,6 +28,7 @@ bipednav_library(NAME bipednav_cli
     run_command.cpp
     run_observers.cpp
     run_recording.cpp
+    run_card.cpp
     scenario_setup.cpp
     scenario_summary.cpp
     stop_signals.cpp
