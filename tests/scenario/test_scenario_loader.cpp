@@ -1,5 +1,5 @@
-// Valid scenarios load with the values and defaults of DESIGN.md §3.1; the paper scenarios hold
-// the setups of the paper's four experiments.
+// Valid scenarios load with the values and defaults of docs/scenario-format.md; the paper
+// scenarios hold the setups of the paper's four experiments.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "tests/docs/markdown_blocks.hpp"
 
 namespace bipednav::sim {
 namespace {
@@ -19,71 +20,69 @@ Scenario LoadOrDie(const std::string& file) {
   return r.ok() ? *r : Scenario{};
 }
 
-// The example of DESIGN.md §3.1, verbatim: the contract's own example must load.
-constexpr const char* kContractExample = R"(
-name: paper_sim_static            # required, [a-z0-9_]+
-description: free text            # optional
-seed: 7                           # optional, default 0; same seed => same metrics
-duration: 80                      # required: timeout in sim seconds
-world:
-  walls: [[-0.5, -0.5], [6.5, 6.5]]   # optional: axis-aligned room walls (min corner, max corner)
-  obstacles:
-    - {shape: cylinder, xy: [1.5, 1.5], radius: 0.15, height: 1.2}
-    - {shape: box, xy: [5.0, 2.0], size: [0.5, 1.0], height: 1.0, yaw: 0.0}
-    - shape: cylinder
-      radius: 0.25
-      height: 1.7
-      appear: 0.0                 # optional: exists from this time on (default 0)
-      vanish: 1e9                 # optional: removed at this time (default never)
-      motion:                     # optional: a dynamic obstacle
-        waypoints: [[3.0, -1.0], [3.0, 7.0]]   # first waypoint is the start position
-        speed: 0.5                # m/s along the polyline
-        start: 4.0                # s: waits at the first waypoint until then
-        mode: once                # once | loop | pingpong
-robot:
-  start: [0.5, 0.5, 0.0]          # x, y, yaw
-  controller: standin             # standin | digit (digit needs --digit-host)
-goals:                            # at least one; each replaces the previous (preemption)
-  - {time: 0.0, pose: [5.5, 5.5, 0.0]}
-  - {time: 15.0, pose: [0.5, 5.5, 3.14]}
-success: {xy_tolerance: 0.2, yaw_tolerance: 0.2}   # optional, these defaults
-nav: {}                           # optional parameter overrides, same keys as the defaults
-sensors: {}                       # optional sensor overrides (resolution, rate, noise)
-)";
+// The example of docs/scenario-format.md, read from the page itself (its first ```yaml block),
+// so the documented example is the one that must load, with the values it shows.
+std::string DocumentedExample() {
+  const std::vector<std::string> blocks =
+      docs::FencedBlocks(docs::ReadTextFile(std::string(BIPEDNAV_SOURCE_DIR) + "/docs/scenario-format.md"),
+                         "yaml");
+  EXPECT_FALSE(blocks.empty()) << "docs/scenario-format.md has no ```yaml block";
+  return blocks.empty() ? std::string() : blocks.front();
+}
 
-TEST(ScenarioLoader, ContractExampleLoadsWithEveryValue) {
-  const Result<Scenario> r = ParseScenario(kContractExample, "example.yaml");
+TEST(ScenarioLoader, DocumentedExampleLoadsWithEveryValue) {
+  const Result<Scenario> r = ParseScenario(DocumentedExample(), "example.yaml");
   ASSERT_TRUE(r.ok()) << r.error();
   const Scenario& s = *r;
-  EXPECT_EQ(s.name, "paper_sim_static");
-  EXPECT_EQ(s.description, "free text");
+  EXPECT_EQ(s.name, "doc_example");
+  EXPECT_EQ(s.description, "A room with two posts, a box and a walker crossing the route.");
   EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.duration, 80.0);
   ASSERT_TRUE(s.walls.has_value());
   EXPECT_EQ(s.walls->min, Eigen::Vector2d(-0.5, -0.5));
   EXPECT_EQ(s.walls->max, Eigen::Vector2d(6.5, 6.5));
-  ASSERT_EQ(s.obstacles.size(), 3u);
+  ASSERT_EQ(s.obstacles.size(), 4u);
   EXPECT_EQ(s.obstacles[0].shape, ObstacleShape::kCylinder);
   EXPECT_EQ(s.obstacles[0].xy, Eigen::Vector2d(1.5, 1.5));
   EXPECT_EQ(s.obstacles[0].radius, 0.15);
   EXPECT_EQ(s.obstacles[0].height, 1.2);
-  EXPECT_EQ(s.obstacles[1].shape, ObstacleShape::kBox);
-  EXPECT_EQ(s.obstacles[1].size, Eigen::Vector2d(0.5, 1.0));
-  const Obstacle& dyn = s.obstacles[2];
-  ASSERT_TRUE(dyn.is_dynamic());
-  EXPECT_EQ(dyn.xy, Eigen::Vector2d(3.0, -1.0));  // xy omitted: the first waypoint
-  EXPECT_EQ(dyn.vanish, 1e9);
-  EXPECT_EQ(dyn.motion->waypoints.size(), 2u);
-  EXPECT_EQ(dyn.motion->speed, 0.5);
-  EXPECT_EQ(dyn.motion->start, 4.0);
-  EXPECT_EQ(dyn.motion->mode, MotionMode::kOnce);
+  EXPECT_EQ(s.obstacles[0].appear, 0.0);
+  EXPECT_TRUE(std::isinf(s.obstacles[0].vanish));
+  EXPECT_EQ(s.obstacles[1].appear, 10.0);
+  EXPECT_EQ(s.obstacles[1].vanish, 60.0);
+  EXPECT_FALSE(StateAt(s.obstacles[1], 9.9).present);
+  EXPECT_TRUE(StateAt(s.obstacles[1], 10.0).present);
+  EXPECT_FALSE(StateAt(s.obstacles[1], 60.0).present);
+  EXPECT_EQ(s.obstacles[2].shape, ObstacleShape::kBox);
+  EXPECT_EQ(s.obstacles[2].size, Eigen::Vector2d(0.5, 1.0));
+  EXPECT_EQ(s.obstacles[2].yaw, 0.3);
+  const Obstacle& walker = s.obstacles[3];
+  ASSERT_TRUE(walker.is_dynamic());
+  EXPECT_EQ(walker.xy, Eigen::Vector2d(3.0, 0.0));  // xy omitted: the first waypoint
+  EXPECT_EQ(walker.motion->waypoints.size(), 2u);
+  EXPECT_EQ(walker.motion->speed, 0.5);
+  EXPECT_EQ(walker.motion->start, 4.0);
+  EXPECT_EQ(walker.motion->mode, MotionMode::kPingpong);
+  // As documented: waits until t = 4 s, then 6 m at 0.5 m/s to the far end, and back.
+  EXPECT_NEAR(StateAt(walker, 4.0).y, 0.0, 1e-12);
+  EXPECT_NEAR(StateAt(walker, 10.0).y, 3.0, 1e-12);
+  EXPECT_NEAR(StateAt(walker, 22.0).y, 3.0, 1e-12);
+  EXPECT_NEAR(StateAt(walker, 22.0).vy, -0.5, 1e-12);
   EXPECT_EQ(s.robot.start.x, 0.5);
+  EXPECT_EQ(s.robot.start.y, 0.5);
   EXPECT_EQ(s.robot.controller, ControllerKind::kStandin);
   ASSERT_EQ(s.goals.size(), 2u);
-  EXPECT_EQ(s.goals[1].time, 15.0);
+  EXPECT_EQ(s.goals[0].time, 0.0);
+  EXPECT_EQ(s.goals[1].time, 25.0);
   EXPECT_EQ(s.goals[1].pose.yaw, 3.14);
-  EXPECT_TRUE(s.nav.IsMap());
-  EXPECT_EQ(s.nav.size(), 0u);
+  EXPECT_EQ(s.success.xy_tolerance, 0.2);
+  EXPECT_EQ(s.success.yaw_tolerance, 0.2);
+  // nav: and sensors: stay raw here; tests/docs checks that `bipednav config` applies them.
+  ASSERT_TRUE(s.nav.IsMap());
+  EXPECT_EQ(s.nav.size(), 2u);
+  EXPECT_EQ(s.nav["max_vel_x"].as<double>(), 0.4);
+  ASSERT_TRUE(s.sensors.IsMap());
+  EXPECT_EQ(s.sensors.size(), 2u);
   EXPECT_EQ(s.source, "example.yaml");
 }
 
