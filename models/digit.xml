@@ -1,5 +1,6 @@
 <!--
-  Digit (v3) humanoid for bipednav, written by this project from public facts (DESIGN.md §2):
+  Digit (v3) humanoid for bipednav, written by this project from public facts
+  (docs/architecture.md):
   primitive geoms only (capsules, boxes, cylinders, spheres), Digit's kinematic tree, masses
   summing to ~47.8 kg, base (pelvis/torso) 1.0 m above the ground in the zero pose, which is the
   standing pose.

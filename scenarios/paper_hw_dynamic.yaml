@@ -1,5 +1,5 @@
-# Paper experiment "hw 2" (Donca, Beokhaimook, Hereid, Sec. IV; DESIGN.md §1): as hw 1, but the
-# second box is a moving obstacle, hidden behind the first until t ~ 6 s, then crossing the
+# Paper experiment "hw 2" (Donca, Beokhaimook, Hereid, Sec. IV; docs/architecture.md): as hw 1,
+# but the second box is a moving obstacle, hidden behind the first until t ~ 6 s, then crossing the
 # planned path, at rest from t ~ 15 s. In the paper the goal is reached at t ~ 38 s.
 #
 # Box B (1.0 x 0.5 m, 0.8 m tall) waits right behind box A (1.2 m tall, so neither the pelvis

@@ -1,5 +1,5 @@
-# Paper experiment "hw 1" (Donca, Beokhaimook, Hereid, Sec. IV; DESIGN.md §1): the hardware test
-# in a 10 m x 8 m room with two static boxes, 0.5 m x 1.0 m and 1.0 m x 0.5 m, between the start
+# Paper experiment "hw 1" (Donca, Beokhaimook, Hereid, Sec. IV; docs/architecture.md): the
+# hardware test in a 10 m x 8 m room with two static boxes, 0.5 m x 1.0 m and 1.0 m x 0.5 m, between the start
 # and the goal. In the paper the goal is reached at t ~ 34 s.
 #
 # Box A (0.5 x 1.0, 1.2 m tall) stands on the straight line from the start to the goal; box B

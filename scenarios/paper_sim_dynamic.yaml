@@ -1,5 +1,5 @@
-# Paper experiment "sim 2" (Donca, Beokhaimook, Hereid, Sec. IV; DESIGN.md §1): the sim 1 world
-# plus a dynamic obstacle that blocks the robot's path at t ~ 6 s. In the paper the robot stops,
+# Paper experiment "sim 2" (Donca, Beokhaimook, Hereid, Sec. IV; docs/architecture.md): the
+# sim 1 world plus a dynamic obstacle that blocks the robot's path at t ~ 6 s. In the paper the robot stops,
 # reverses until a viable trajectory exists (t ~ 12 s), then goes on; goal reached at t ~ 30 s.
 #
 # Here a cylinder (r = 0.25 m) comes down the free corridor x = 2.25 m from the far side of the

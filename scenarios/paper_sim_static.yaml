@@ -1,6 +1,6 @@
 # Paper experiment "sim 1" (Donca, Beokhaimook, Hereid, "Real-Time Navigation for Bipedal Robots
-# in Dynamic Environments", Sec. IV; DESIGN.md §1): a 6 m x 6 m room with nine static cylinders
-# of radius 0.15 m evenly spaced (3 x 3 grid at 1.5 / 3.0 / 4.5 m), unknown to the robot at the
+# in Dynamic Environments", Sec. IV; docs/architecture.md): a 6 m x 6 m room with nine static
+# cylinders of radius 0.15 m evenly spaced (3 x 3 grid at 1.5 / 3.0 / 4.5 m), unknown to the robot at the
 # start. The robot starts in one corner with a goal across the room; a second goal is given
 # mid-run. In the paper the goal is reached at t ~ 50 s.
 name: paper_sim_static

@@ -1,4 +1,4 @@
-// The `bipednav` program (DESIGN.md §3.2). All logic lives in the bipednav_cli library.
+// The `bipednav` program (docs/cli.md). All logic lives in the bipednav_cli library.
 #include <iostream>
 
 #include "tools/cli/cli_app.hpp"

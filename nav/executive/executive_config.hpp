@@ -8,7 +8,7 @@
 namespace bipednav::nav {
 
 struct ExecutiveConfig {
-  // --- Stage rates on sim time (DESIGN.md §1: D* Lite replans at 5 Hz, TEB at 10 Hz) ---
+  // --- Stage rates on sim time (paper Sec. III: D* Lite replans at 5 Hz, TEB at 10 Hz) ---
   double planner_frequency = 5.0;      // Hz, > 0: periodic global replanning
   double controller_frequency = 10.0;  // Hz, > 0: local planner; the command is held in between
 

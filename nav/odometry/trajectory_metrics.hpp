@@ -1,5 +1,5 @@
 // Localisation accuracy of an odometry trajectory against ground truth, for the metrics file's
-// "localization" block (DESIGN.md 3.3: ate_rmse_m, final_drift_pct) and the odometry tests.
+// "localization" block (docs/metrics.md: ate_rmse_m, final_drift_pct) and the odometry tests.
 //   ATE RMSE      = sqrt(mean_k |p_est,k - p_gt,k|^2)  (no alignment beyond `align_first`)
 //   final drift   = |p_est,N - p_gt,N|, as a percentage of the ground-truth path length.
 // Positions in m; both trajectories sampled at the same instants, in the same frame (use

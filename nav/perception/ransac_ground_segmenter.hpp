@@ -1,4 +1,4 @@
-// RANSAC ground segmentation exactly as the paper describes it (DESIGN.md §1, paper Sec. II-B):
+// RANSAC ground segmentation exactly as the paper describes it (Sec. II-B; docs/architecture.md):
 //   * a hypothesis is the plane through 3 randomly sampled points;
 //   * D_i = |n · p_i + d| is the point-plane distance of point i (unit normal n);
 //   * points with D_i < D_threshold (`distance_threshold`) are the hypothesis' inliers;

@@ -1,4 +1,4 @@
-// Encoding and decoding of the Agility JSON API messages DigitLink uses (DESIGN.md §2).
+// Encoding and decoding of the Agility JSON API messages DigitLink uses (docs/architecture.md).
 //
 // Wire format: every WebSocket text frame is a JSON array `[type, {fields}]`, optionally followed
 // by a reference number (`[type, {fields}, ref]`): every request we send carries one, and a reply

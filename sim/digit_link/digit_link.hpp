@@ -1,5 +1,5 @@
 // DigitLink: the real Digit (or Agility's simulator) behind the walking-controller interface,
-// over Agility's JSON API (DESIGN.md §2: ws://HOST:8080, subprotocol `json-v1-agility`).
+// over Agility's JSON API (docs/architecture.md: ws://HOST:8080, subprotocol `json-v1-agility`).
 //
 // Create() connects, obtains the `change-action-command` privilege and reads the first base
 // pose, or fails with a message naming host:port and the step that failed (digit_session.hpp).

@@ -1,4 +1,4 @@
-// The metrics of one run and their JSON form (DESIGN.md §3.3, a contract: CI regression checks
+// The metrics of one run and their JSON form (docs/metrics.md, a contract: CI regression checks
 // and outside tests read these keys). Units: seconds, metres, radians, milliseconds.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Per-stage timing statistics of a run (DESIGN.md §3.3 `timing_ms`): every sample is one call of
+// Per-stage timing statistics of a run (docs/metrics.md, `timing_ms`): every sample is one call of
 // a pipeline stage, measured on a monotonic clock, in milliseconds.
 #pragma once
 

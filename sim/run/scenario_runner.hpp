@@ -2,7 +2,7 @@
 // process on sim time, goals handed over at their times (each replaces the previous), until the
 // last goal is reached (checked against ground truth within the scenario's tolerances), a
 // collision happens, the navigator gives up, the controller fails, or `duration` runs out.
-// Produces the metrics of DESIGN.md §3.3. Sim time only: runs are deterministic for a seed
+// Produces the metrics of docs/metrics.md. Sim time only: runs are deterministic for a seed
 // (wall-clock pacing with --realtime changes nothing but the pace).
 #pragma once
 

@@ -1,4 +1,4 @@
-# Scenario files (DESIGN.md §3.1): the Scenario struct, the strict loader and the obstacle
+# Scenario files (docs/scenario-format.md): the Scenario struct, the strict loader and the obstacle
 # motion schedule.
 bipednav_library(NAME bipednav_sim_scenario
   SOURCES

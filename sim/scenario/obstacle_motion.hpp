@@ -1,6 +1,6 @@
 // The motion schedule of a scenario obstacle: its state as a pure function of sim time
-// (DESIGN.md §3.1 `motion`). Deterministic and exact up to floating-point rounding; the world
-// builder moves mocap bodies with it, tests and metrics use it as ground truth.
+// (docs/scenario-format.md, `motion`). Deterministic and exact up to floating-point rounding;
+// the world builder moves mocap bodies with it, tests and metrics use it as ground truth.
 //
 // Schedule of a dynamic obstacle with waypoints w0..w(n-1), speed v, start time t0:
 //   t < t0: rests at w0. From t0 it moves along the polyline at constant speed v, so the arc

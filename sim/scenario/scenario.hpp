@@ -1,4 +1,5 @@
-// Scenario: the in-memory form of a scenario file (DESIGN.md §3.1, a contract), and its loader.
+// Scenario: the in-memory form of a scenario file (docs/scenario-format.md, a contract), and its
+// loader.
 //
 // Units: metres, seconds, radians. Frame: world, x forward / y left / z up (REP-103).
 // The struct mirrors the file one-to-one; defaults below are the file's defaults. A Scenario

@@ -1,4 +1,4 @@
-// Loading and strict validation of scenario files (DESIGN.md §3.1).
+// Loading and strict validation of scenario files (docs/scenario-format.md).
 //
 // Rejected, each with `FILE:LINE: KEY.PATH: what is wrong` (all problems found, one per line):
 // - a path that is not a regular file (a FIFO or device is refused without reading it), a file

@@ -1,4 +1,5 @@
-// Structural reading of the top level, robot, goals, success, nav and sensors (DESIGN.md §3.1).
+// Structural reading of the top level, robot, goals, success, nav and sensors
+// (docs/scenario-format.md).
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// Structural reading of `world`: walls, obstacles and their motion (DESIGN.md §3.1).
+// Structural reading of `world`: walls, obstacles and their motion (docs/scenario-format.md).
 #include <cmath>
 #include <string>
 

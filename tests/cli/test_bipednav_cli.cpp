@@ -1,4 +1,4 @@
-// Runs the built `bipednav` program as a user would (DESIGN.md §3.2): exit codes 0 / 2, help,
+// Runs the built `bipednav` program as a user would (docs/cli.md): exit codes 0 / 2, help,
 // version, and the messages of `check` for valid and malformed scenario files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

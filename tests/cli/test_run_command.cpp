@@ -1,4 +1,4 @@
-// `bipednav run` on bad input and failing runs (DESIGN.md §3.2): a missing or malformed file or a
+// `bipednav run` on bad input and failing runs (docs/cli.md): a missing or malformed file or a
 // goal inside an obstacle exits 2 naming the problem; an unreachable goal and a timeout end as a
 // clean failure (exit 1) with the metrics file still written and valid.
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Metrics file: every contract key of DESIGN.md §3.3 with the right type; percentiles by
+// Metrics file: every contract key of docs/metrics.md with the right type; percentiles by
 // nearest rank against hand-computed values; non-finite numbers become null, never invalid JSON.
 #include <gtest/gtest.h>
 

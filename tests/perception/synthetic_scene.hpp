@@ -38,7 +38,8 @@ struct CameraModel {
 
 constexpr int kLabelFloor = 0;  // labels: 0 floor, 1 + k cylinder k, 1000 + k box k
 
-/// Front pelvis camera: (0.062, 0.025, -0.025) in the base, pitched 45° down (DESIGN.md §2).
+/// Front pelvis camera: (0.062, 0.025, -0.025) in the base, pitched 45° down
+/// (docs/architecture.md).
 inline Eigen::Isometry3d FrontCameraToBase() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(0.062, 0.025, -0.025);

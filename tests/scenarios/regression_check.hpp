@@ -1,4 +1,4 @@
-// Scenario regression: compares a run's metrics (DESIGN.md §3.3) against a committed baseline
+// Scenario regression: compares a run's metrics (docs/metrics.md) against a committed baseline
 // with stated tolerances, and formats the comparison as a readable table.
 //   success:        must hold when the baseline succeeded
 //   collisions:     must not exceed the baseline's

@@ -1,5 +1,5 @@
 // The Digit model: MJCF and URDF agree on every sensor frame (1 mm, 0.1 deg); masses, base
-// height and feet on the ground match DESIGN.md §2.
+// height and feet on the ground match docs/architecture.md (robot and sensors).
 #include <mujoco/mujoco.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// `bipednav check FILE.yaml [FILE...]`: validates scenario files (DESIGN.md §3.1) exactly as
-// `run` does before its first step (scenario_setup.hpp: the file, its nav:/sensors: overrides,
+// `bipednav check FILE.yaml [FILE...]`: validates scenario files (docs/scenario-format.md)
+// exactly as `run` does before its first step (scenario_setup.hpp: the file, its nav:/sensors: overrides,
 // the world, sensors and navigator built and discarded) and prints a short summary of each
 // world. Exit 0 when every file is valid, 2 otherwise (each problem on stderr as
 // `FILE:LINE: KEY.PATH: what is wrong`).
@@ -45,7 +45,7 @@ Command AddCheckCommand(CLI::App& parent, const CommandIo& io) {
   CLI::App* app = parent.add_subcommand(
       "check", "Validate scenario files strictly and print a short summary of each world");
   app->add_option("FILE.yaml", options->files,
-                  "Scenario files to validate (YAML, DESIGN.md section 3.1); every problem is "
+                  "Scenario files to validate (YAML, docs/scenario-format.md); every problem is "
                   "reported as FILE:LINE: KEY: what is wrong")
       ->required()
       ->type_name("");

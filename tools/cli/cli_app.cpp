@@ -31,7 +31,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     app.require_subcommand(1);
     app.footer(
         "Exit status: 0 success; 1 the run ended in collision, timeout or navigation failure; "
-        "2 bad input or usage.\nScenario files: see DESIGN.md section 3.1 and scenarios/.");
+        "2 bad input or usage.\nScenario files: docs/scenario-format.md and scenarios/; every option: docs/cli.md.");
     const CommandIo io{out, err};
     std::vector<Command> commands;
     for (CommandRegistrar add : BuiltinCommands()) commands.push_back(add(app, io));

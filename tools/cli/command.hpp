@@ -1,4 +1,4 @@
-// The seam between the `bipednav` program and its subcommands (DESIGN.md §3.2).
+// The seam between the `bipednav` program and its subcommands (docs/cli.md).
 //
 // A subcommand is one source file with one registrar function: it adds its CLI11 sub-app (name,
 // description, every option with its help text) to the top-level app and returns the action to
@@ -15,7 +15,7 @@
 
 namespace bipednav::cli {
 
-/// Process exit status (DESIGN.md §3.2).
+/// Process exit status (docs/cli.md).
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitRunFailed = 1;  // collision, timeout or navigation failure
 inline constexpr int kExitBadInput = 2;   // bad input or usage

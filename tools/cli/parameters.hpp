@@ -1,6 +1,6 @@
 // The run's tunable parameters by name: what a scenario's `nav:` and `sensors:` sections may
-// override (DESIGN.md §3.1) and what `bipednav config` prints. Names follow teb_local_planner and
-// costmap_2d where a counterpart exists. Every entry binds a YAML key to one field of RunOptions,
+// override (docs/scenario-format.md) and what `bipednav config` prints. Names follow
+// teb_local_planner and costmap_2d where a counterpart exists. Every entry binds a YAML key to one field of RunOptions,
 // with its unit and meaning; unknown keys, wrong types (read by the strict readers of
 // sim/input/yaml_reader.hpp, tags included) and values out of range are errors naming the key and
 // the line.

@@ -1,5 +1,5 @@
 // `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--record RUN.mcap] [--foxglove [PORT]] ...`
-// (DESIGN.md §3.2): builds the world, runs sensors, navigator and walking controller in one
+// (docs/cli.md): builds the world, runs sensors, navigator and walking controller in one
 // process and reports. Exit 0 success; 1 collision, timeout, navigation failure, a run that could
 // not start (the Digit link refused, ...) or was stopped by SIGINT/SIGTERM; 2 bad input.
 // Every input and output is checked before the run starts (the scenario as `check` checks it,
@@ -266,8 +266,8 @@ int RunRun(const RunCliOptions& o, const CommandIo& io) {
 Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   auto o = std::make_shared<RunCliOptions>();
   CLI::App* app = parent.add_subcommand("run", "Run a scenario closed-loop: simulated Digit, sensors and the whole navigation stack");
-  app->add_option("SCENARIO.yaml", o->scenario, "Scenario file (DESIGN.md section 3.1)")->required()->type_name("");
-  app->add_option("--metrics", o->metrics, "Write the run's metrics as JSON to this file (DESIGN.md section 3.3); "
+  app->add_option("SCENARIO.yaml", o->scenario, "Scenario file (docs/scenario-format.md)")->required()->type_name("");
+  app->add_option("--metrics", o->metrics, "Write the run's metrics as JSON to this file (docs/metrics.md); "
                                            "without it a one-line summary goes to stdout")->type_name("FILE.json");
   app->add_option("--video", o->video, "Render the run headlessly into this H.264 MP4 file")->type_name("FILE.mp4");
   app->add_option("--video-size", o->video_size, "Video frame size (default 1280x720)")->type_name("WxH");

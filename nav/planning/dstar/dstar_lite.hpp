@@ -1,5 +1,5 @@
 // D* Lite global planner (Koenig & Likhachev 2002, the optimized version) on an 8-connected
-// CostGrid, as in the paper's global planner (DESIGN.md §1).
+// CostGrid, as in the paper's global planner (docs/architecture.md).
 //
 // The search runs from the goal to the start. Keys (paper, Fig. "D* Lite optimized"):
 //   k(s) = [min(g(s), rhs(s)) + h(s, s_start) + k_m ; min(g(s), rhs(s))]

@@ -2,7 +2,7 @@
 //
 // Cell factor F(c) for a cell cost c (costmap_2d values, nav/common/cost_values.hpp):
 //   - untraversable (F = +inf) when c >= lethal_threshold, except c == kNoInformation (255) when
-//     unknown_is_free (the paper's global map counts unexplored space as free, DESIGN.md §1);
+//     unknown_is_free (the paper's global map counts unexplored space as free, Sec. II);
 //     with unknown_is_free == false, 255 is untraversable.
 //   - otherwise F(c) = 1 + cost_travel_multiplier * min(c, 252) / 252   (255 counts as c = 0).
 // Edge cost between 8-neighbours u and v (units: metres, weighted):

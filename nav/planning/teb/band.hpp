@@ -1,5 +1,5 @@
-// The timed elastic band b = [s_1, ΔT_1, s_2, ΔT_2, …, s_n] of Rösmann et al. (DESIGN.md §1),
-// stored exactly in that interleaved order in one vector:
+// The timed elastic band b = [s_1, ΔT_1, s_2, ΔT_2, …, s_n] of Rösmann et al.
+// (docs/architecture.md), stored exactly in that interleaved order in one vector:
 //   b[4k + 0] = x_k, b[4k + 1] = y_k, b[4k + 2] = β_k   (pose k, world frame, m / rad)
 //   b[4k + 3] = ΔT_k                                    (s, time from pose k to pose k+1)
 // for k = 0 … n−1 (no ΔT after the last pose), so b.size() == 4n − 1. Segment k's variables

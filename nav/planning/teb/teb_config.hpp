@@ -1,4 +1,4 @@
-// Configuration of the Timed-Elastic-Band local planner (Rösmann et al.; DESIGN.md §1).
+// Configuration of the Timed-Elastic-Band local planner (Rösmann et al.; docs/architecture.md).
 // Parameter names and meanings follow ROS teb_local_planner so configs carry over. Units: m, s,
 // rad; velocities in the robot body frame (x forward, y left). Defaults are chosen for Digit:
 //  - Digit walks about 0.5–1 m/s in navigation use and the paper's sim-1 run covers ~6 m in ~30 s

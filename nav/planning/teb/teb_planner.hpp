@@ -1,5 +1,5 @@
-// Timed-Elastic-Band local planner (Rösmann et al., DESIGN.md §1): follows the global path within
-// max_global_plan_lookahead_dist, optimises one band per homotopy class (warm-started from the
+// Timed-Elastic-Band local planner (Rösmann et al.; docs/architecture.md): follows the global
+// path within max_global_plan_lookahead_dist, optimises one band per homotopy class (warm-started from the
 // previous cycle), picks the cheapest collision-free one with hysteresis and returns the velocity
 // command of its first segment. World (odometry/map) frame; commands in the body frame.
 //

@@ -1,4 +1,5 @@
-// Time-optimality term of Rösmann et al.: weight_optimaltime · Σ_k ΔT_k² (DESIGN.md §1).
+// Time-optimality term of Rösmann et al.: weight_optimaltime · Σ_k ΔT_k²
+// (docs/architecture.md).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-# Malformed: a key that is not in DESIGN.md §3.1 (localization)
+# Malformed: a key that is not in docs/scenario-format.md (localization)
 name: bad
 duration: 10
 localization: loam
