@@ -44,4 +44,20 @@ inline std::vector<std::string> FencedBlocks(const std::string& markdown, const 
   return blocks;
 }
 
+/// The markdown text outside fenced code blocks (the prose, tables and links).
+inline std::string OutsideFencedBlocks(const std::string& markdown) {
+  std::string prose;
+  std::istringstream in(markdown);
+  std::string line;
+  bool fenced = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("```", 0) == 0) {
+      fenced = !fenced;
+    } else if (!fenced) {
+      prose += line + "\n";
+    }
+  }
+  return prose;
+}
+
 }  // namespace bipednav::docs

@@ -180,29 +180,13 @@ TEST(Docs, MetricsDocNamesEveryKey) {
   EXPECT_TRUE(missing.empty()) << "docs/metrics.md does not document these metrics keys:\n" << Lines(missing);
 }
 
-/// The markdown text outside fenced code blocks.
-std::string Prose(const std::string& markdown) {
-  std::string prose;
-  std::istringstream in(markdown);
-  std::string line;
-  bool fenced = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("```", 0) == 0) {
-      fenced = !fenced;
-    } else if (!fenced) {
-      prose += line + "\n";
-    }
-  }
-  return prose;
-}
-
 TEST(Docs, RelativeLinksBetweenDocumentsResolve) {
   static const std::regex kLink(R"(\]\(([^)\s]+)\))");
   std::vector<std::string> broken;
   int links = 0;
   for (const std::string& file : RepositoryFiles()) {
     if (fs::path(file).extension() != ".md") continue;
-    const std::string prose = Prose(docs::ReadTextFile(kSourceDir + "/" + file));
+    const std::string prose = docs::OutsideFencedBlocks(docs::ReadTextFile(kSourceDir + "/" + file));
     for (auto m = std::sregex_iterator(prose.begin(), prose.end(), kLink); m != std::sregex_iterator(); ++m) {
       std::string target = (*m)[1].str();
       if (target.find("://") != std::string::npos || target.rfind("mailto:", 0) == 0 || target[0] == '#') continue;
