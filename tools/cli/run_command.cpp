@@ -1,4 +1,5 @@
-// `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--record RUN.mcap] [--foxglove [PORT]] ...`
+// `bipednav run SCENARIO.yaml [--metrics FILE.json] [--video FILE.mp4] [--record RUN.mcap] [--foxglove [PORT]]
+// [--card F.png] ...`
 // (docs/cli.md): builds the world, runs sensors, navigator and walking controller in one
 // process and reports. Exit 0 success; 1 collision, timeout, navigation failure, a run that could
 // not start (the Digit link refused, ...) or was stopped by SIGINT/SIGTERM; 2 bad input.
@@ -51,6 +52,7 @@ struct RunCliOptions {
   std::string robot_urdf;  // empty: DATA_DIR/models/digit.urdf
   std::string record;
   int record_lidar_every = 5;
+  std::string card;
   std::string foxglove;                   // the port text; empty with the flag alone
   CLI::Option* foxglove_flag = nullptr;   // count() > 0: --foxglove was given
   std::string foxglove_bind = "127.0.0.1";
@@ -63,6 +65,7 @@ Result<RecordingOptions> ParseRecording(const RunCliOptions& o) {
   r.mcap_path = o.record;
   r.lidar_every = o.record_lidar_every;
   r.foxglove_bind = o.foxglove_bind;
+  r.card_path = o.card;
   if (o.foxglove_flag == nullptr || o.foxglove_flag->count() == 0) {
     if (o.foxglove_bind_flag != nullptr && o.foxglove_bind_flag->count() > 0) {
       return MakeError("--foxglove-bind needs --foxglove");
@@ -120,7 +123,8 @@ Result<bool> ApplyCommandLine(const RunCliOptions& o, sim::RunOptions& options) 
     options.nav.localization = *source;
   }
   for (const auto& [option, path] : {std::pair<const char*, std::string>{"--metrics", o.metrics},
-                                     {"--video", o.video}, {"--figure", o.figure}, {"--record", o.record}}) {
+                                     {"--video", o.video}, {"--figure", o.figure}, {"--record", o.record},
+                                     {"--card", o.card}}) {
     if (path.empty()) continue;
     auto ok = CheckOutputPath(option, path);
     if (!ok) return MakeError(ok.error());
@@ -302,6 +306,9 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_option("--record", o->record, "Record the run into this MCAP file for Foxglove: clouds, both costmaps, paths, "
                                        "TEB trajectory, tracked movers, estimate and truth, executive log, velocities "
                                        "(README 'Recording and live view')")->type_name("RUN.mcap");
+  app->add_option("--card", o->card, "Draw a run card into this PNG: the route over the final global map and time plots "
+                                   "of commanded and measured speed, clearance, localisation error, executive state and "
+                                   "per-stage compute time (needs python3-matplotlib)")->type_name("FILE.png");
   app->add_option("--record-lidar-every", o->record_lidar_every, "Record (and serve) every N-th LiDAR sweep "
                                                                  "(default 5: 2 Hz of the 10 Hz LiDAR; 0: none)")
       ->check(CLI::Range(0, 1000))->type_name("N");
