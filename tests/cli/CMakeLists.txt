@@ -27,3 +27,8 @@ bipednav_program_test(NAME bipednav_run_robustness_tests
   SOURCES test_run_robustness.cpp
   DEPS nlohmann_json::nlohmann_json
   LABELS sim TIMEOUT 300)
+
+bipednav_program_test(NAME bipednav_sweep_cli_tests
+  SOURCES test_sweep_commands.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABELS sim TIMEOUT 300)

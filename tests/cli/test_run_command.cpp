@@ -58,6 +58,32 @@ TEST(RunCommand, UnknownOptionAndBadValuesAreUsageErrors) {
   EXPECT_TRUE(Contains(o.err, "gps")) << o.err;
 }
 
+TEST(RunCommand, SetAndThreadsAreCheckedLikeTheScenarioBeforeTheRun) {
+  const std::string run = "run " + Scenario("paper_sim_static.yaml");
+  for (const auto& [args, want] : std::vector<std::pair<std::string, std::string>>{
+           {"--set nav.max_vel_x=fast", "--set: nav.max_vel_x: expected a number, got 'fast'"},
+           {"--set nav.max_vel_x=9", "--set: nav.max_vel_x: must be in [0.01, 2], got 9"},
+           {"--set nav.max_vel_x='\"0.4\"'", "--set: nav.max_vel_x: expected a number, got the string '0.4'"},
+           {"--set nav.nope=1", "--set: nav.nope: unknown parameter"},
+           {"--set nav.max_vel_x", "--set: expected KEY=VALUE"},
+           {"--set 'nav.max_vel_x=[1, 2]'", "--set: nav.max_vel_x: expected one number, word or true/false, got a list of 2"},
+           {"--set 'nav.max_vel_x=a: b: c'", "--set nav.max_vel_x:1: invalid YAML"},
+           {"--set sensors.ray_backend=optix", "--set: sensors.ray_backend: must be one of embree | culled | mujoco"},
+           {"--threads -1", "--threads"},
+       }) {
+    const Outcome o = RunBipednav(run + " " + args);
+    EXPECT_EQ(o.exit_code, 2) << args;
+    EXPECT_TRUE(Contains(o.err, want)) << args << "\n" << o.err;
+  }
+  // Every problem at once, and the output paths are still checked after --set.
+  const Outcome both = RunBipednav(run + " --set nav.max_vel_x=fast --set nav.nope=1 --metrics /nonexistent/dir/m.json");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(Contains(both.err, "nav.max_vel_x") && Contains(both.err, "nav.nope")) << both.err;
+  const Outcome path = RunBipednav(run + " --set nav.max_vel_x=0.4 --threads 1 --metrics /nonexistent/dir/m.json");
+  EXPECT_EQ(path.exit_code, 2);
+  EXPECT_TRUE(Contains(path.err, "--metrics")) << path.err;
+}
+
 TEST(RunCommand, UnreachableGoalFailsCleanlyAndStillWritesMetrics) {
   // The goal sits in a closed box of walls the robot cannot enter.
   const std::string path = WriteScenario("sealed_goal", R"(

@@ -49,4 +49,13 @@ Command AddCheckCommand(CLI::App& parent, const CommandIo& io);
 /// `bipednav info [--data-dir]` (info_command.cpp).
 Command AddInfoCommand(CLI::App& parent, const CommandIo& io);
 
+/// `bipednav generate KIND --count N --seed S --out DIR [--difficulty D]` (generate_command.cpp).
+Command AddGenerateCommand(CLI::App& parent, const CommandIo& io);
+
+/// `bipednav sweep MANIFEST.yaml --out DIR [--jobs N] [--shard I/N] [--slurm ...]` (sweep_command.cpp).
+Command AddSweepCommand(CLI::App& parent, const CommandIo& io);
+
+/// `bipednav report DIR [--against DIR2] --out REPORT` (report_command.cpp).
+Command AddReportCommand(CLI::App& parent, const CommandIo& io);
+
 }  // namespace bipednav::cli

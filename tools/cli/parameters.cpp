@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/input/bounded_yaml.hpp"
 #include "sim/input/yaml_reader.hpp"
 
 namespace bipednav::cli {
@@ -165,6 +166,19 @@ bool IsSection(const std::string& prefix) {
   });
 }
 
+/// Sets the parameter `key` from `value`; an unknown key is reported at the value.
+void SetParameter(const std::string& key, const Field& value, Diagnostics& diag, sim::RunOptions& o) {
+  const auto& all = Registry();
+  const auto found = std::find_if(all.begin(), all.end(), [&](const Parameter& p) { return key == p.key; });
+  if (found == all.end()) {
+    diag.Add(value.line, value.path,
+             IsSection(key) ? "expected a map of parameters, got " + sim::yaml::Describe(value.node)
+                            : "unknown parameter (bipednav config lists them)");
+    return;
+  }
+  found->set(value, diag, o);
+}
+
 /// Applies every leaf of a section map; nested maps extend the key ("sensors.lidar.rate_hz").
 /// Depth is bounded by the YAML limits the scenario was loaded under.
 void ApplySection(const Field& section, Diagnostics& diag, sim::RunOptions& o) {
@@ -174,19 +188,49 @@ void ApplySection(const Field& section, Diagnostics& diag, sim::RunOptions& o) {
       ApplySection(field, diag, o);
       continue;
     }
-    const auto& all = Registry();
-    const auto found = std::find_if(all.begin(), all.end(), [&](const Parameter& p) { return field.path == p.key; });
-    if (found == all.end()) {
-      diag.Add(field.line, field.path,
-               IsSection(field.path) ? "expected a map of parameters, got " + sim::yaml::Describe(field.node)
-                                     : "unknown parameter (bipednav config lists them)");
-      continue;
-    }
-    found->set(field, diag, o);
+    SetParameter(field.path, field, diag, o);
   }
 }
 
+// One depth setting serves both cameras.
+void SyncRearDepthCamera(sim::RunOptions& options) {
+  const bool enabled = options.simulation.sensors.depth_front.enabled;
+  options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
+  options.simulation.sensors.depth_rear.enabled = enabled;
+}
+
 }  // namespace
+
+void ApplyParameter(const std::string& key, const Field& value, Diagnostics& diag, sim::RunOptions& options) {
+  SetParameter(key, value, diag, options);
+  SyncRearDepthCamera(options);
+}
+
+Result<bool> ApplySetOptions(const std::vector<std::string>& sets, sim::RunOptions& options) {
+  Diagnostics diag("--set");
+  for (const std::string& item : sets) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      diag.Add(0, "", "expected KEY=VALUE, e.g. --set nav.max_vel_x=0.4, got " + sim::yaml::Quote(item));
+      continue;
+    }
+    const std::string key = item.substr(0, eq);
+    // The value is YAML text from the user: loaded under the same limits as a scenario file.
+    auto value = sim::input::LoadBoundedYaml(item.substr(eq + 1), "--set " + sim::yaml::Shorten(key));
+    if (!value) {
+      diag.AddRaw(value.error());
+      continue;
+    }
+    const Field field{*value, sim::yaml::Shorten(key), 0};
+    if (!value->IsScalar()) {
+      diag.Add(0, field.path, "expected one number, word or true/false, got " + sim::yaml::Describe(*value));
+      continue;
+    }
+    ApplyParameter(key, field, diag, options);
+  }
+  if (diag.empty()) return true;
+  return MakeError(diag.Joined());
+}
 
 Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& sensors, const std::string& source,
                                      sim::RunOptions& options) {
@@ -194,10 +238,7 @@ Result<bool> ApplyParameterOverrides(const YAML::Node& nav, const YAML::Node& se
   for (const auto& [name, node] : {std::pair<const char*, const YAML::Node&>{"nav", nav}, {"sensors", sensors}}) {
     if (node && node.IsMap()) ApplySection(Field{node, name, sim::yaml::LineOf(node)}, diag, options);
   }
-  // One depth setting serves both cameras.
-  const bool enabled = options.simulation.sensors.depth_front.enabled;
-  options.simulation.sensors.depth_rear = options.simulation.sensors.depth_front;
-  options.simulation.sensors.depth_rear.enabled = enabled;
+  SyncRearDepthCamera(options);
   if (diag.empty()) return true;
   return MakeError(diag.Joined());
 }

@@ -23,6 +23,7 @@
 #include "tools/cli/command.hpp"
 #include "tools/cli/data_dir.hpp"
 #include "tools/cli/output_paths.hpp"
+#include "tools/cli/parameters.hpp"
 #include "tools/cli/run_observers.hpp"
 #include "tools/cli/run_recording.hpp"
 #include "tools/cli/scenario_setup.hpp"
@@ -57,6 +58,8 @@ struct RunCliOptions {
   CLI::Option* foxglove_flag = nullptr;   // count() > 0: --foxglove was given
   std::string foxglove_bind = "127.0.0.1";
   CLI::Option* foxglove_bind_flag = nullptr;
+  std::vector<std::string> set;  // --set KEY=VALUE, in order
+  int threads = 0;                // --threads N; 0: all cores
 };
 
 /// --record and --foxglove [PORT], or what is wrong with them.
@@ -122,6 +125,9 @@ Result<bool> ApplyCommandLine(const RunCliOptions& o, sim::RunOptions& options) 
     if (!source) return MakeError("--localization: " + source.error());
     options.nav.localization = *source;
   }
+  auto sets = ApplySetOptions(o.set, options);
+  if (!sets) return MakeError(sets.error());
+  options.simulation.sensors.ray_threads = o.threads;
   for (const auto& [option, path] : {std::pair<const char*, std::string>{"--metrics", o.metrics},
                                      {"--video", o.video}, {"--figure", o.figure}, {"--record", o.record},
                                      {"--card", o.card}}) {
@@ -318,6 +324,12 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
       ->expected(0, 1)->type_name("[PORT]");
   o->foxglove_bind_flag = app->add_option("--foxglove-bind", o->foxglove_bind, "Address the live server listens on (default 127.0.0.1; "
                                                        "0.0.0.0 for every interface)")->type_name("ADDR");
+  app->add_option("--set", o->set, "Override one parameter after the scenario's nav:/sensors: sections, e.g. "
+                                 "--set nav.max_vel_x=0.4 (repeatable; `bipednav config` lists every key)")
+      ->type_name("KEY=VALUE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app->add_option("--threads", o->threads, "Threads for the sensor ray casting (default 0: every core; the sweep "
+                                         "gives each of its runs a share of the cores)")
+      ->check(CLI::Range(0, 256))->type_name("N");
   app->add_flag("-v,--verbose", o->verbose, "Print the navigator's state transitions (with sim time and reason) on stderr");
   app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
   app->footer(DescribeDataDirLookup() + "\nExit status: 0 success; 1 collision, timeout, navigation failure, a run that could not start (e.g. the "
