@@ -46,3 +46,8 @@ bipednav_fuzz_target(NAME scenario_loader
 bipednav_fuzz_target(NAME agility_message
   SOURCES agility_message_fuzz.cpp
   DEPS bipednav_sim_agility_messages nlohmann_json::nlohmann_json)
+
+bipednav_fuzz_target(NAME sweep_manifest
+  SOURCES sweep_manifest_fuzz.cpp
+  DEPS bipednav_tools_sweep bipednav_cli_parameters
+  SEEDS ${PROJECT_SOURCE_DIR}/fuzz/seeds/sweep_manifest)
