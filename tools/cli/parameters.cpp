@@ -121,11 +121,11 @@ const std::vector<Parameter>& Registry() {
       Parameter{"sensors.ray_backend", Kind::kText,
                 "embree (BVH, exact primitives; default) | culled (sphere culling + mju_rayGeom) | mujoco (mj_ray per ray)",
                 [](const sim::RunOptions& o) { return std::string(sim::ToString(o.simulation.sensors.ray_backend)); },
-                [](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                  auto b = sim::ParseRayBackend(n.IsScalar() ? n.Scalar() : "");
-                  if (!b) return b.error();
-                  o.simulation.sensors.ray_backend = *b;
-                  return "";
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  static const std::vector<std::string> kChoices = {"embree", "culled", "mujoco"};
+                  if (const auto i = sim::yaml::ReadChoice(f, kChoices, diag)) {
+                    o.simulation.sensors.ray_backend = *sim::ParseRayBackend(kChoices[*i]);
+                  }
                 }},
       Flag("sensors.lidar.enabled", "simulate the VLP-16", F(simulation.sensors.lidar.enabled)),
       Number("sensors.lidar.azimuth_resolution_deg", "deg between columns (0.2: 1800 per sweep)", F(simulation.sensors.lidar.azimuth_resolution_deg), 0.05, 30.0),
