@@ -6,6 +6,8 @@
 // proprioception provides). Sweeps are ray-cast once up front; the timed loop runs them in order.
 // BM_MatchAndInsert reports the p99 of the per-sweep wall time and of this thread's CPU time
 // (other load on the machine inflates the first, not the second): the budget is p99 <= 10 ms.
+// The argument is LOAM's thread count (LidarOdometryConfig::threads): with 2 the process CPU per
+// sweep (cpu_all_ms, both threads) shows the cost of sharing, the thread CPU the caller's part.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -21,11 +23,12 @@ namespace {
 using namespace bipednav;
 using namespace bipednav::odometry;
 
-double ThreadCpuMs() {
+double CpuMs(clockid_t clock) {
   timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(clock, &ts);
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
+double ThreadCpuMs() { return CpuMs(CLOCK_THREAD_CPUTIME_ID); }
 
 struct Recorded {
   std::vector<LidarSweep> sweeps;
@@ -69,6 +72,10 @@ void RunStage(benchmark::State& state, int stage) {
   const Recorded& rec = Sweeps();
   LidarOdometryConfig config;
   config.map.min_age = 0.0;  // the recorded walk is short: match its map at once
+  config.threads = static_cast<int>(state.range(0));
+  ParallelFor pool(config.threads);
+  const auto extractor = FeatureExtractor::Create(config.features);
+  const double all0 = CpuMs(CLOCK_PROCESS_CPUTIME_ID);
   auto odo = LidarOdometry::Create(config);
   std::size_t k = 0;
   std::vector<double> ms, cpu_ms;  // per iteration, for the p99 counters
@@ -83,7 +90,7 @@ void RunStage(benchmark::State& state, int stage) {
     }
     const LidarSweep& sweep = rec.sweeps[k];
     if (stage == 0) {
-      benchmark::DoNotOptimize(FeatureExtractor::Create({})->Extract(sweep));
+      benchmark::DoNotOptimize(extractor->Extract(sweep, &pool));
       ++k;
       continue;
     }
@@ -104,6 +111,7 @@ void RunStage(benchmark::State& state, int stage) {
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(0.99 * static_cast<double>(v.size() - 1))];
   };
+  state.counters["cpu_all_ms"] = (CpuMs(CLOCK_PROCESS_CPUTIME_ID) - all0) / static_cast<double>(state.iterations());
   if (!ms.empty()) {
     state.counters["p99_ms"] = p99(ms);
     state.counters["p99_cpu_ms"] = p99(cpu_ms);  // this thread's CPU time: what other load cannot inflate
@@ -117,9 +125,9 @@ void BM_MatchAndInsert(benchmark::State& s) { RunStage(s, 3); }
 
 }  // namespace
 
-BENCHMARK(BM_Features)->Unit(benchmark::kMillisecond)->Iterations(120);
-BENCHMARK(BM_Match)->Unit(benchmark::kMillisecond)->Iterations(120);
-BENCHMARK(BM_Insert)->Unit(benchmark::kMillisecond)->Iterations(120);
-BENCHMARK(BM_MatchAndInsert)->Unit(benchmark::kMillisecond)->Iterations(120)->Repetitions(3)->ReportAggregatesOnly(false);
+BENCHMARK(BM_Features)->Unit(benchmark::kMillisecond)->Iterations(120)->Arg(1)->Arg(2);
+BENCHMARK(BM_Match)->Unit(benchmark::kMillisecond)->Iterations(120)->Arg(1)->Arg(2);
+BENCHMARK(BM_Insert)->Unit(benchmark::kMillisecond)->Iterations(120)->Arg(1)->Arg(2);
+BENCHMARK(BM_MatchAndInsert)->Unit(benchmark::kMillisecond)->Iterations(120)->Arg(1)->Arg(2)->Repetitions(3)->ReportAggregatesOnly(false);
 
 BENCHMARK_MAIN();

@@ -6,7 +6,7 @@ bipednav_library(NAME bipednav_nav_odometry
     ground_label.cpp
     feature_extractor.cpp
     deskew.cpp
-    kd_index.cpp
+    neighbour_grid.cpp
     residuals.cpp
     localizability.cpp
     lm_solver.cpp
@@ -16,5 +16,4 @@ bipednav_library(NAME bipednav_nav_odometry
     local_map.cpp
     lidar_odometry.cpp
     trajectory_metrics.cpp
-  DEPS bipednav_nav_common
-  PRIVATE_DEPS bipednav_pcl)
+  DEPS bipednav_nav_common bipednav_nav_parallel)

@@ -33,7 +33,7 @@ Eigen::Vector3d Pos(const FeatureCloud& c, int i) { return c[static_cast<std::si
 namespace {
 
 // The k nearest points of `cloud` to q analysed by their covariance (mean, eigen-decomposition);
-// false when fewer than k lie within max_distance.
+// false when fewer than k lie within max_distance (then the k nearest are not all within it).
 struct Neighbourhood {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
@@ -41,7 +41,7 @@ struct Neighbourhood {
   std::vector<float> d2;
   bool Find(const IndexedCloud& cloud, const Eigen::Vector3f& q, const CorrespondenceConfig& config) {
     const int k = config.knn;
-    if (cloud.index.Knn(q, k, &idx, &d2) < k || d2.back() > config.max_distance * config.max_distance) return false;
+    if (cloud.index.KnnWithin(q, k, config.max_distance, &idx, &d2) < k) return false;
     mean.setZero();
     for (int i : idx) mean += Pos(cloud.cloud, i);
     mean /= static_cast<double>(idx.size());
@@ -82,27 +82,57 @@ bool PlanePatch(const IndexedCloud& map_planes, const Eigen::Vector3f& q, const 
 
 void FindScanToMap(const FeatureCloud& edges, const FeatureCloud& planes, const IndexedCloud& map_edges,
                    const IndexedCloud& map_planes, const Eigen::Isometry3d& estimate,
-                   const CorrespondenceConfig& config, RegistrationProblem* problem) {
+                   const CorrespondenceConfig& config, RegistrationProblem* problem, ParallelFor* pool) {
   const Anchor anchor(estimate);
-  Neighbourhood nb;
-  Eigen::Vector3d n;
-  double d = 0.0;
-  for (const FeaturePoint& f : edges) {
-    const Eigen::Vector3f q = anchor.ToTarget(f.position);
-    // An "edge" lying on a mapped surface is range noise on that surface (grazing rings on a
-    // wall): its map "lines" travel with the sensor and would hold the estimate back. It is
-    // matched to the surface instead.
-    if (PlanePatch(map_planes, q, config, &nb, &n, &d) && std::abs(n.dot(q.cast<double>()) + d) <= config.plane_fit_tolerance) {
-      anchor.AddPlane(f.position, n, d, problem);
-      continue;
+  // Source point i (edges first, then planes) yields at most one residual, kept in its own slot.
+  enum Kind : char { kNone = 0, kLine = 1, kPlane = 2 };
+  const int num_edges = static_cast<int>(edges.size());
+  const int n = num_edges + static_cast<int>(planes.size());
+  std::vector<char> kind(static_cast<std::size_t>(n), kNone);
+  std::vector<LineResidual> lines(static_cast<std::size_t>(num_edges));
+  std::vector<PlaneResidual> plane_slots(static_cast<std::size_t>(n));
+  const auto match = [&](int begin, int end) {
+    Neighbourhood nb;
+    Eigen::Vector3d normal;
+    double d = 0.0;
+    RegistrationProblem one;
+    for (int i = begin; i < end; ++i) {
+      one.lines.clear();
+      one.planes.clear();
+      if (i >= num_edges) {
+        const FeaturePoint& f = planes[static_cast<std::size_t>(i - num_edges)];
+        if (PlanePatch(map_planes, anchor.ToTarget(f.position), config, &nb, &normal, &d)) anchor.AddPlane(f.position, normal, d, &one);
+      } else {
+        const FeaturePoint& f = edges[static_cast<std::size_t>(i)];
+        const Eigen::Vector3f q = anchor.ToTarget(f.position);
+        // An "edge" lying on a mapped surface is range noise on that surface (grazing rings on a
+        // wall): its map "lines" travel with the sensor and would hold the estimate back. It is
+        // matched to the surface instead.
+        if (PlanePatch(map_planes, q, config, &nb, &normal, &d) &&
+            std::abs(normal.dot(q.cast<double>()) + d) <= config.plane_fit_tolerance) {
+          anchor.AddPlane(f.position, normal, d, &one);
+        } else if (config.use_edges && nb.Find(map_edges, q, config) &&
+                   nb.eig.eigenvalues()(2) >= config.line_eigen_ratio * nb.eig.eigenvalues()(1)) {
+          anchor.AddLine(f.position, nb.mean, nb.eig.eigenvectors().col(2), &one);
+        }
+      }
+      if (!one.planes.empty()) {
+        kind[static_cast<std::size_t>(i)] = kPlane;
+        plane_slots[static_cast<std::size_t>(i)] = one.planes.front();
+      } else if (!one.lines.empty()) {
+        kind[static_cast<std::size_t>(i)] = kLine;
+        lines[static_cast<std::size_t>(i)] = one.lines.front();
+      }
     }
-    if (!config.use_edges) continue;
-    if (!nb.Find(map_edges, q, config)) continue;
-    if (nb.eig.eigenvalues()(2) < config.line_eigen_ratio * nb.eig.eigenvalues()(1)) continue;
-    anchor.AddLine(f.position, nb.mean, nb.eig.eigenvectors().col(2), problem);
+  };
+  if (pool) {
+    pool->Run(n, match);
+  } else {
+    match(0, n);
   }
-  for (const FeaturePoint& f : planes) {
-    if (PlanePatch(map_planes, anchor.ToTarget(f.position), config, &nb, &n, &d)) anchor.AddPlane(f.position, n, d, problem);
+  for (int i = 0; i < n; ++i) {
+    if (kind[static_cast<std::size_t>(i)] == kPlane) problem->planes.push_back(plane_slots[static_cast<std::size_t>(i)]);
+    if (kind[static_cast<std::size_t>(i)] == kLine) problem->lines.push_back(lines[static_cast<std::size_t>(i)]);
   }
 }
 

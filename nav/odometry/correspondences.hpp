@@ -12,8 +12,9 @@
 // CorrespondenceFn contract of registration.hpp.
 #pragma once
 
+#include "nav/common/parallel_for.hpp"
 #include "nav/odometry/feature_set.hpp"
-#include "nav/odometry/kd_index.hpp"
+#include "nav/odometry/neighbour_grid.hpp"
 #include "nav/odometry/lm_solver.hpp"
 
 namespace bipednav::odometry {
@@ -29,16 +30,18 @@ struct CorrespondenceConfig {
   bool use_edges = false;             // point-to-line correspondences for edge features (see below)
 };
 
-/// A target cloud with its KD-tree.
+/// A target cloud with its neighbour grid (cells of `cell` m; any size gives the same answers).
 struct IndexedCloud {
   FeatureCloud cloud;
-  KdIndex index;
-  void Build() { index.Build(cloud); }
+  NeighbourGrid index;
+  void Build(double cell = 1.0) { index.Build(cloud, cell); }
 };
 
 /// LOAM scan-to-map: source = current less sharp / less flat, target = map edges / planes.
+/// With a pool the source points are matched on its threads; the residuals are the same and in
+/// the same order (each point's search is independent; the results are gathered in point order).
 void FindScanToMap(const FeatureCloud& edges, const FeatureCloud& planes, const IndexedCloud& map_edges,
                    const IndexedCloud& map_planes, const Eigen::Isometry3d& estimate,
-                   const CorrespondenceConfig& config, RegistrationProblem* problem);
+                   const CorrespondenceConfig& config, RegistrationProblem* problem, ParallelFor* pool = nullptr);
 
 }  // namespace bipednav::odometry

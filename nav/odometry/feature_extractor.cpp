@@ -26,7 +26,7 @@ Result<FeatureExtractor> FeatureExtractor::Create(const FeatureExtractorConfig& 
   return FeatureExtractor(c);
 }
 
-FeatureSet FeatureExtractor::Extract(const LidarSweep& sweep) const {
+FeatureSet FeatureExtractor::Extract(const LidarSweep& sweep, ParallelFor* pool) const {
   const int rings = std::max(sweep.num_rings, 1);
   std::vector<std::vector<const LidarPoint*>> by_ring(static_cast<std::size_t>(rings));
   const float rmin2 = static_cast<float>(config_.min_range * config_.min_range);
@@ -39,8 +39,23 @@ FeatureSet FeatureExtractor::Extract(const LidarSweep& sweep) const {
   // Gravity up in the sensor frame, the base frame being upright.
   const Eigen::Vector3f up = (sweep.sensor_to_base.linear().transpose() * Eigen::Vector3d::UnitZ()).cast<float>();
   const std::vector<std::vector<char>> ground = LabelGround(by_ring, up, config_.ground);
+  std::vector<FeatureSet> per_ring(by_ring.size());
+  const auto extract = [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) ExtractRing(by_ring[r], ground[r], &per_ring[r]);
+  };
+  if (pool) {
+    pool->Run(rings, extract, /*min_size=*/2);
+  } else {
+    extract(0, rings);
+  }
   FeatureSet out;
-  for (std::size_t r = 0; r < by_ring.size(); ++r) ExtractRing(by_ring[r], ground[r], &out);
+  const auto append = [](const FeatureCloud& from, FeatureCloud* to) { to->insert(to->end(), from.begin(), from.end()); };
+  for (const FeatureSet& f : per_ring) {
+    append(f.sharp, &out.sharp);
+    append(f.less_sharp, &out.less_sharp);
+    append(f.flat, &out.flat);
+    append(f.less_flat, &out.less_flat);
+  }
   out.less_flat = VoxelDownsample(out.less_flat, static_cast<float>(config_.less_flat_voxel));
   return out;
 }

@@ -12,6 +12,7 @@
 // Frame: the input sweep's sensor frame; the features keep their ring and firing time.
 #pragma once
 
+#include "nav/common/parallel_for.hpp"
 #include "nav/common/result.hpp"
 #include "nav/common/sensor_data.hpp"
 #include "nav/odometry/feature_set.hpp"
@@ -41,7 +42,9 @@ class FeatureExtractor {
   static Result<FeatureExtractor> Create(const FeatureExtractorConfig& config);
 
   /// Extracts the features of one sweep (points must be ordered by firing time within a ring).
-  FeatureSet Extract(const LidarSweep& sweep) const;
+  /// With a pool the rings are extracted on its threads; the result is the same (rings are
+  /// independent and concatenated in ring order).
+  FeatureSet Extract(const LidarSweep& sweep, ParallelFor* pool = nullptr) const;
 
   const FeatureExtractorConfig& config() const { return config_; }
 

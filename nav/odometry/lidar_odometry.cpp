@@ -32,7 +32,7 @@ ScanMatch LidarOdometry::Match(const LidarSweep& sweep, const MotionPrior& prior
   sensor_to_base_ = sweep.sensor_to_base;
   const Eigen::Isometry3d& S = sensor_to_base_;
 
-  FeatureSet raw = extractor_.Extract(sweep);
+  FeatureSet raw = extractor_.Extract(sweep, pool_.get());
   out.sharp = static_cast<int>(raw.sharp.size());
   out.flat = static_cast<int>(raw.flat.size());
   out.less_sharp = static_cast<int>(raw.less_sharp.size());
@@ -64,7 +64,7 @@ ScanMatch LidarOdometry::Match(const LidarSweep& sweep, const MotionPrior& prior
   }
 
   const auto find = [&](const Eigen::Isometry3d& T, RegistrationProblem* p) {
-    FindScanToMap(pending_edges_, pending_planes_, map_.edges(), map_.planes(), T, config_.matching, p);
+    FindScanToMap(pending_edges_, pending_planes_, map_.edges(), map_.planes(), T, config_.matching, p, pool_.get());
   };
   const RegistrationResult r = Register(find, prior.base_in_odom * S, Eigen::Vector3d::UnitZ(), config_.registration);
   out.lines = r.lines;
@@ -103,7 +103,7 @@ std::size_t LidarOdometry::Insert(const Eigen::Isometry3d& base_in_odom) {
   std::size_t carved = 0;
   if (pending_image_) {
     const Carving carving{*pending_image_, T, pending_ground_z_};
-    carved = map_.Insert(pending_edges_, pending_planes_, T.translation(), pending_stamp_, &carving);
+    carved = map_.Insert(pending_edges_, pending_planes_, T.translation(), pending_stamp_, &carving, pool_.get());
   } else {
     map_.Insert(pending_edges_, pending_planes_, T.translation(), pending_stamp_);
   }

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "nav/common/pose2d.hpp"
@@ -43,6 +44,10 @@ struct LidarOdometryConfig {
   // Standard deviation of one unit-weight residual (m): the fix's information is the normal
   // matrix over this squared (LiDAR noise and map error; correlated errors make it conservative).
   double residual_stddev = 0.05;
+  // Threads of the feature extraction, the correspondence search and the carving (<= 0: all
+  // cores). Any count gives the same result (each ring, point and map point is computed on its
+  // own and gathered in order).
+  int threads = 0;
   // Process() only: the base pose at the end of the first sweep.
   Eigen::Isometry3d initial_base_in_odom = Eigen::Isometry3d::Identity();
 };
@@ -90,13 +95,14 @@ class LidarOdometry {
 
  private:
   LidarOdometry(const LidarOdometryConfig& c, FeatureExtractor fe, LocalMap map)
-      : config_(c), extractor_(std::move(fe)), map_(std::move(map)) {}
+      : config_(c), extractor_(std::move(fe)), map_(std::move(map)), pool_(std::make_unique<ParallelFor>(c.threads)) {}
   // The planar information of the base pose from the registration's planar information.
   Eigen::Matrix3d BasePlanarInformation(const Localizability& l, const Eigen::Isometry3d& lidar_in_odom) const;
 
   LidarOdometryConfig config_;
   FeatureExtractor extractor_;
   LocalMap map_;
+  std::unique_ptr<ParallelFor> pool_;  // (a pointer: the pool cannot move, the odometry can)
   Eigen::Isometry3d sensor_to_base_ = Eigen::Isometry3d::Identity();
   FeatureCloud pending_edges_, pending_planes_;  // last matched sweep, sweep-end LiDAR frame
   std::optional<RangeImage> pending_image_;       // its range image (for carving)

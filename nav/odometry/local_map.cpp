@@ -17,23 +17,35 @@ Result<LocalMap> LocalMap::Create(const LocalMapConfig& c) {
   if (!(c.carve_max_range > 0.0) || !(c.carve_margin >= 0.0) || !(c.carve_margin_ratio >= 0.0) ||
       !(c.carve_min_height >= 0.0) || c.carve_azimuth_bins < 8 || !(c.carve_elevation_tolerance > 0.0))
     return MakeError("LocalMapConfig: bad carving parameters");
+  if (!(c.neighbour_cell > 0.0)) return MakeError("LocalMapConfig: neighbour_cell must be > 0");
   return LocalMap(c);
 }
 
-std::size_t LocalMap::Carve(const Carving& k, float leaf, Layer* layer) const {
+std::size_t LocalMap::Carve(const Carving& k, float leaf, Layer* layer, ParallelFor* pool) const {
   const Eigen::Isometry3f to_lidar = k.lidar_in_map.inverse().cast<float>();
   const Eigen::Vector3f sensor = k.lidar_in_map.translation().cast<float>();
   const float min_z = std::isnan(k.ground_z) ? sensor.z() : static_cast<float>(k.ground_z + config_.carve_min_height);
   const float max_range2 = static_cast<float>(config_.carve_max_range * config_.carve_max_range);
+  const int n = static_cast<int>(layer->points.size());
+  std::vector<char> carve(static_cast<std::size_t>(n), 0);
+  const auto test = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const Eigen::Vector3f& p = layer->points[static_cast<std::size_t>(i)].position;
+      if (p.z() >= min_z && (p - sensor).squaredNorm() <= max_range2) {
+        const Eigen::Vector3f q = to_lidar * p;
+        carve[static_cast<std::size_t>(i)] =
+            k.image.SeenThrough(q, static_cast<float>(config_.carve_margin + config_.carve_margin_ratio * q.norm())) ? 1 : 0;
+      }
+    }
+  };
+  if (pool) {
+    pool->Run(n, test);
+  } else {
+    test(0, n);
+  }
   std::size_t kept = 0;
   for (std::size_t i = 0; i < layer->points.size(); ++i) {
-    const Eigen::Vector3f& p = layer->points[i].position;
-    bool carve = false;
-    if (p.z() >= min_z && (p - sensor).squaredNorm() <= max_range2) {
-      const Eigen::Vector3f q = to_lidar * p;
-      carve = k.image.SeenThrough(q, static_cast<float>(config_.carve_margin + config_.carve_margin_ratio * q.norm()));
-    }
-    if (carve) continue;
+    if (carve[i]) continue;
     layer->points[kept] = layer->points[i];
     layer->stamps[kept] = layer->stamps[i];
     ++kept;
@@ -77,14 +89,14 @@ void LocalMap::Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d
   for (std::size_t i = 0; i < layer->points.size(); ++i) {
     if (stamp - layer->stamps[i] >= config_.min_age - 1e-9) layer->mature.cloud.push_back(layer->points[i]);
   }
-  layer->mature.Build();
+  layer->mature.Build(config_.neighbour_cell);
 }
 
 std::size_t LocalMap::Insert(const FeatureCloud& edges, const FeatureCloud& planes, const Eigen::Vector3d& sensor_position,
-                             double stamp, const Carving* carving) {
+                             double stamp, const Carving* carving, ParallelFor* pool) {
   const float edge_leaf = static_cast<float>(config_.edge_voxel), plane_leaf = static_cast<float>(config_.plane_voxel);
   std::size_t carved = 0;
-  if (carving && config_.carve) carved = Carve(*carving, edge_leaf, &edges_) + Carve(*carving, plane_leaf, &planes_);
+  if (carving && config_.carve) carved = Carve(*carving, edge_leaf, &edges_, pool) + Carve(*carving, plane_leaf, &planes_, pool);
   Update(edges, edge_leaf, sensor_position, stamp, &edges_);
   Update(planes, plane_leaf, sensor_position, stamp, &planes_);
   return carved;

@@ -5,13 +5,15 @@
 // Carving: before a sweep is added, map points it saw through (range_image.hpp) are removed, so
 // a pedestrian's or a moved box's old returns and a vanished wall do not stay in the map to pull
 // later registrations; points near the ground are spared (grazing floor returns would look
-// "seen through" between rings). Only points that have been in the map for min_age are matched.
+// "seen through" between rings). Only points that have been in the map for min_age are matched;
+// they are indexed for the neighbour searches on a grid (neighbour_grid.hpp).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <unordered_set>
 
+#include "nav/common/parallel_for.hpp"
 #include "nav/common/result.hpp"
 #include "nav/odometry/correspondences.hpp"
 #include "nav/odometry/range_image.hpp"
@@ -35,6 +37,7 @@ struct LocalMapConfig {
   double carve_min_height = 0.3;    // m above the ground: lower points are never carved
   int carve_azimuth_bins = 900;     // range-image columns (0.4 deg)
   double carve_elevation_tolerance = 0.005;  // rad between a point and a ring's elevation
+  double neighbour_cell = 1.0;      // m, cells of the mature points' search grid (speed only)
 };
 
 /// What a sweep saw, for carving: its range image, the pose of its sensor frame and the ground.
@@ -50,9 +53,10 @@ class LocalMap {
 
   /// Carves with `carving` (if given), adds points given in the map frame and observed at
   /// `stamp` (s), crops around `sensor_position` (map frame, m) and rebuilds the KD-trees of
-  /// the mature points. Returns the points carved.
+  /// the mature points. Returns the points carved. With a pool the carving tests run on its
+  /// threads (each map point's test is independent: same result).
   std::size_t Insert(const FeatureCloud& edges, const FeatureCloud& planes, const Eigen::Vector3d& sensor_position,
-                     double stamp, const Carving* carving = nullptr);
+                     double stamp, const Carving* carving = nullptr, ParallelFor* pool = nullptr);
 
   /// The mature points (at least min_age old), which registrations match against.
   const IndexedCloud& edges() const { return edges_.mature; }
@@ -70,7 +74,7 @@ class LocalMap {
     IndexedCloud mature;
   };
   explicit LocalMap(const LocalMapConfig& c) : config_(c) {}
-  std::size_t Carve(const Carving& carving, float leaf, Layer* layer) const;
+  std::size_t Carve(const Carving& carving, float leaf, Layer* layer, ParallelFor* pool) const;
   void Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d& centre, double stamp, Layer* layer) const;
 
   LocalMapConfig config_;

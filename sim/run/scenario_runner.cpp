@@ -39,7 +39,10 @@ Result<std::unique_ptr<ScenarioRunner>> ScenarioRunner::Create(const Scenario& s
   if (!sim) return MakeError(sim.error());
   r->sim_ = std::move(*sim);
   // The odometry frame is anchored at the robot's known start pose, so it coincides with the world.
-  auto nav = nav::Navigator::Create(options.nav, r->sim_->GroundTruth().base_in_world, start_time);
+  // One thread count for the run: the sensor simulation's pool and LOAM's (any count, same result).
+  nav::NavigatorConfig nav_config = options.nav;
+  nav_config.localizer.loam.threads = options.simulation.sensors.ray_threads;
+  auto nav = nav::Navigator::Create(nav_config, r->sim_->GroundTruth().base_in_world, start_time);
   if (!nav) return MakeError(nav.error());
   r->navigator_ = std::move(*nav);
   return r;

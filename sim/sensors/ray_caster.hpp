@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "sim/sensors/parallel_for.hpp"
+#include "nav/common/parallel_for.hpp"
 
 namespace bipednav::sim {
 

@@ -13,5 +13,6 @@ bipednav_test(NAME test_odometry
     test_range_image.cpp
     test_sequence.cpp
     test_metrics_config.cpp
+    test_neighbour_grid.cpp
   DEPS bipednav_nav_odometry bipednav_odometry_testscene
   LABELS unit)

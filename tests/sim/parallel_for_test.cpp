@@ -5,7 +5,7 @@
 #include <atomic>
 #include <vector>
 
-#include "sim/sensors/parallel_for.hpp"
+#include "nav/common/parallel_for.hpp"
 
 namespace bipednav::sim {
 namespace {

@@ -4,7 +4,8 @@
 // caller does the rest. Which thread runs a block depends on timing, so fn must compute every
 // index independently of the others and of the block boundaries (write index i's result, draw
 // index i's randomness from index i's own stream): then results never depend on timing or on
-// the thread count. Small loops (n < 64) run on the caller alone.
+// the thread count. Small loops (n < min_size, default 64) run on the caller alone. Used by the
+// sensor simulation (sim/sensors) and by LOAM (nav/odometry); no MuJoCo, no logging.
 #pragma once
 
 #include <atomic>
@@ -15,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-namespace bipednav::sim {
+namespace bipednav {
 
 class ParallelFor {
  public:
@@ -26,8 +27,9 @@ class ParallelFor {
   ParallelFor& operator=(const ParallelFor&) = delete;
 
   int num_threads() const { return static_cast<int>(workers_.size()) + 1; }
-  /// Calls fn(begin, end) on disjoint blocks covering [0, n); returns when all are done.
-  void Run(int n, const std::function<void(int, int)>& fn);
+  /// Calls fn(begin, end) on disjoint blocks covering [0, n); returns when all are done. Loops
+  /// shorter than min_size run on the caller alone (per-index work too small to share).
+  void Run(int n, const std::function<void(int, int)>& fn, int min_size = 64);
 
  private:
   struct Job {
@@ -48,4 +50,4 @@ class ParallelFor {
   bool stop_ = false;
 };
 
-}  // namespace bipednav::sim
+}  // namespace bipednav

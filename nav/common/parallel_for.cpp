@@ -1,8 +1,8 @@
-#include "sim/sensors/parallel_for.hpp"
+#include "nav/common/parallel_for.hpp"
 
 #include <algorithm>
 
-namespace bipednav::sim {
+namespace bipednav {
 
 ParallelFor::ParallelFor(int num_threads) {
   if (num_threads <= 0) num_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -30,8 +30,8 @@ void ParallelFor::Work(Job& job) {
   }
 }
 
-void ParallelFor::Run(int n, const std::function<void(int, int)>& fn) {
-  if (num_threads() == 1 || n < 64) {
+void ParallelFor::Run(int n, const std::function<void(int, int)>& fn, int min_size) {
+  if (num_threads() == 1 || n < std::max(2, min_size)) {
     fn(0, n);
     return;
   }
@@ -67,4 +67,4 @@ void ParallelFor::WorkerLoop() {
   }
 }
 
-}  // namespace bipednav::sim
+}  // namespace bipednav
