@@ -66,10 +66,10 @@ SweepReport Localizer::Fuse(const LidarSweep& sweep, const std::vector<perceptio
       ++rejected_fixes_;
       return report;  // a rejected fix never enters the map
     }
-    loam_.InsertInBackground(match.base_in_odom);  // (read again by the next sweep's Match)
+    loam_.Insert(match.base_in_odom);
     return report;
   }
-  loam_.InsertInBackground(prior.base_in_odom);  // no map yet, or too few features: the prior places the sweep
+  loam_.Insert(prior.base_in_odom);  // no map yet, or too few features: the prior places the sweep
   return report;
 }
 

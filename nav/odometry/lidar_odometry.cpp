@@ -25,7 +25,6 @@ Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
 }
 
 ScanMatch LidarOdometry::Match(const LidarSweep& sweep, const MotionPrior& prior) {
-  FinishInsert();
   ScanMatch out;
   const double period = sweep.period > 0.0 ? sweep.period : 0.1;
   out.stamp = sweep.stamp + period;
@@ -96,21 +95,7 @@ Eigen::Matrix3d LidarOdometry::BasePlanarInformation(const Localizability& l, co
   return M.transpose() * l.planar_information * M / (config_.residual_stddev * config_.residual_stddev);
 }
 
-void LidarOdometry::InsertInBackground(const Eigen::Isometry3d& base_in_odom) {
-  FinishInsert();
-  if (pool_->num_threads() < 2) {
-    InsertNow(base_in_odom);
-    return;
-  }
-  inserting_ = std::async(std::launch::async, [this, base_in_odom] { return InsertNow(base_in_odom); });
-}
-
 std::size_t LidarOdometry::Insert(const Eigen::Isometry3d& base_in_odom) {
-  FinishInsert();
-  return InsertNow(base_in_odom);
-}
-
-std::size_t LidarOdometry::InsertNow(const Eigen::Isometry3d& base_in_odom) {
   if (!pending_) return 0;
   const Eigen::Isometry3d T = base_in_odom * sensor_to_base_;
   TransformCloud(T, &pending_edges_);

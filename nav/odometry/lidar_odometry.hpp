@@ -19,7 +19,6 @@
 // Every estimate refers to the sweep's end time, stamp = sweep.stamp + sweep.period.
 #pragma once
 
-#include <future>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -88,27 +87,15 @@ class LidarOdometry {
   /// Adds the last matched sweep to the map with the base at `base_in_odom` (its end time),
   /// first carving the map points it saw through (local_map.hpp). Returns the points carved.
   std::size_t Insert(const Eigen::Isometry3d& base_in_odom);
-  /// Insert on a background thread (with more than one thread configured; else at once): the
-  /// map is next read by Match, which waits for it first, so the result is Insert's whatever
-  /// the timing, and the caller's work until the next sweep overlaps the map update. (The
-  /// odometry must not be moved while an insert runs.)
-  void InsertInBackground(const Eigen::Isometry3d& base_in_odom);
   /// LOAM alone: constant-velocity prior, Match, Insert at the registered pose.
   ScanMatch Process(const LidarSweep& sweep);
 
-  const LocalMap& map() {
-    FinishInsert();
-    return map_;
-  }
+  const LocalMap& map() const { return map_; }
   const LidarOdometryConfig& config() const { return config_; }
 
  private:
   LidarOdometry(const LidarOdometryConfig& c, FeatureExtractor fe, LocalMap map)
       : config_(c), extractor_(std::move(fe)), map_(std::move(map)), pool_(std::make_unique<ParallelFor>(c.threads)) {}
-  std::size_t InsertNow(const Eigen::Isometry3d& base_in_odom);
-  void FinishInsert() {
-    if (inserting_.valid()) inserting_.get();
-  }
   // The planar information of the base pose from the registration's planar information.
   Eigen::Matrix3d BasePlanarInformation(const Localizability& l, const Eigen::Isometry3d& lidar_in_odom) const;
 
@@ -116,7 +103,6 @@ class LidarOdometry {
   FeatureExtractor extractor_;
   LocalMap map_;
   std::unique_ptr<ParallelFor> pool_;  // (a pointer: the pool cannot move, the odometry can)
-  std::future<std::size_t> inserting_;  // the background insert, if one runs
   Eigen::Isometry3d sensor_to_base_ = Eigen::Isometry3d::Identity();
   FeatureCloud pending_edges_, pending_planes_;  // last matched sweep, sweep-end LiDAR frame
   std::optional<RangeImage> pending_image_;       // its range image (for carving)
