@@ -1,7 +1,7 @@
 // Bounded local feature map for LOAM's scan-to-map step (Zhang & Singh 2014, Sec. VI), in the
 // LOAM origin frame (the initial LiDAR pose). Edge and planar points are kept one per voxel
 // (the first point to reach a voxel stays), cropped to a box around the latest sensor position,
-// and capped in count (oldest points leave first), so memory and KD-tree cost stay bounded.
+// and capped in count (oldest points leave first), so memory and search cost stay bounded.
 // Carving: before a sweep is added, map points it saw through (range_image.hpp) are removed, so
 // a pedestrian's or a moved box's old returns and a vanished wall do not stay in the map to pull
 // later registrations; points near the ground are spared (grazing floor returns would look
@@ -52,7 +52,7 @@ class LocalMap {
   static Result<LocalMap> Create(const LocalMapConfig& config);
 
   /// Carves with `carving` (if given), adds points given in the map frame and observed at
-  /// `stamp` (s), crops around `sensor_position` (map frame, m) and rebuilds the KD-trees of
+  /// `stamp` (s), crops around `sensor_position` (map frame, m) and rebuilds the neighbour grids of
   /// the mature points. Returns the points carved. With a pool the carving tests run on its
   /// threads (each map point's test is independent: same result).
   std::size_t Insert(const FeatureCloud& edges, const FeatureCloud& planes, const Eigen::Vector3d& sensor_position,
