@@ -1,7 +1,7 @@
 // The Digit model: MJCF and URDF agree on every sensor frame (1 mm, 0.1 deg) and on every visual
 // shape (scripts/digit-visuals.py writes both); masses, base height and feet on the ground match
-// the facts in the model's header; the visual geoms are massless, collide with nothing and stay
-// out of the sensors' ray group.
+// the facts in the model's header (docs/architecture.md); the visual geoms are massless, collide
+// with nothing and stay out of the sensors' ray group.
 #include <mujoco/mujoco.h>
 
 #include <urdf_parser/urdf_parser.h>
