@@ -36,7 +36,10 @@ Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& give
   if (!localizer) return MakeError("nav.localization: " + localizer.error());
   auto global = DStarGlobalPlanner::Create(c.global_planner, c.path_smoother);
   if (!global) return MakeError("nav." + global.error());
-  auto local = TebLocalPlanner::Create(c.local_planner, c.local_obstacles);
+  c.passing.decision.robot_radius = c.footprint_radius;
+  c.passing.decision.max_speed = c.local_planner.max_vel_x;
+  c.passing.decision.accel_limit = c.local_planner.acc_lim_x;
+  auto local = TebLocalPlanner::Create(c.local_planner, c.local_obstacles, c.passing);
   if (!local) return MakeError("nav." + local.error());
   auto free_space = std::make_shared<CostmapFreeSpace>(c.footprint_radius);
   auto exec = Executive::Create(c.executive, *global, *local, free_space);
@@ -100,15 +103,11 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
     Time("local_costmap", MsSince(t0));
   }
   local_->SetLocalCostmap(&maps_.local_map().grid());
-  planning::ObstacleList moving;
+  std::vector<planning::Mover> movers;
   for (const perception::TrackedObstacle& t : maps_.moving_obstacles()) {
-    planning::Obstacle o;
-    o.position = t.position + t.velocity * std::max(0.0, now - t.stamp);
-    o.velocity = t.velocity;
-    o.radius = t.radius;
-    moving.push_back(o);
+    movers.push_back(planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
   }
-  local_->SetMovingObstacles(std::move(moving));
+  local_->SetMovers(std::move(movers));
   free_space_->SetCostmap(&maps_.local_map().grid());
   const long local_calls = local_->calls();
   ExecutiveOutput out = executive_.Tick(now, pose, velocity);

@@ -18,6 +18,7 @@
 
 #include "nav/executive/executive_config.hpp"
 #include "nav/mapping/map_builder.hpp"
+#include "nav/navigator/teb_local_planner.hpp"
 #include "nav/localization/localizer.hpp"
 #include "nav/odometry/localization_source.hpp"
 #include "nav/planning/dstar/dstar_lite.hpp"
@@ -41,6 +42,9 @@ struct NavigatorConfig {
   planning::PathSmootherConfig path_smoother;
   planning::TebConfig local_planner = DefaultTeb();
   planning::CostGridObstacleConfig local_obstacles;
+  // Time-aware passing of tracked movers (teb_local_planner.hpp); the decision's robot radius,
+  // cruise speed and acceleration are taken from footprint_radius and TEB's max_vel_x, acc_lim_x.
+  TimeAwarePassingConfig passing;
   ExecutiveConfig executive;
 
   // TEB's own goal check stays inside the executive's, which decides when the goal is reached.

@@ -1,16 +1,24 @@
 #include "nav/navigator/teb_local_planner.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace bipednav::nav {
 
 Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning::TebConfig& teb,
-                                                                 const planning::CostGridObstacleConfig& obstacles) {
+                                                                 const planning::CostGridObstacleConfig& obstacles,
+                                                                 const TimeAwarePassingConfig& passing) {
   auto planner = planning::TebPlanner::Create(teb);
   if (!planner) return MakeError("local_planner: " + planner.error());
   auto extractor = planning::CostGridObstacleExtractor::Create(obstacles);
   if (!extractor) return MakeError("local_planner.obstacles: " + extractor.error());
-  return std::shared_ptr<TebLocalPlanner>(new TebLocalPlanner(std::move(*planner), std::move(*extractor)));
+  auto decider = planning::PassingDecider::Create(passing.decision);
+  if (!decider) return MakeError(decider.error());
+  if (!(passing.mask.margin >= 0.0) || !(passing.mask.trail >= 0.0)) {
+    return MakeError("passing: mover mask margin and trail must be >= 0");
+  }
+  return std::shared_ptr<TebLocalPlanner>(
+      new TebLocalPlanner(std::move(*planner), std::move(*extractor), std::move(*decider), passing));
 }
 
 LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
@@ -23,11 +31,16 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   in.goal = goal;
   in.global_path.reserve(global_path.size());
   for (const Pose2D& p : global_path) in.global_path.emplace_back(p.x, p.y);
-  if (costmap_) in.obstacles = extractor_.Extract(*costmap_, pose);
-  in.obstacles.insert(in.obstacles.end(), moving_.begin(), moving_.end());
-  in.local_costmap = costmap_;
+  const CostGrid* grid = costmap_;
+  if (config_.enabled && costmap_) {
+    masked_ = *costmap_;
+    ClearMovers(masked_, movers_, config_.mask);
+    grid = &masked_;
+  }
+  if (grid) in.obstacles = extractor_.Extract(*grid, pose);
+  for (const planning::Mover& m : movers_) in.obstacles.push_back(planning::Obstacle{m.position, m.radius, m.velocity});
+  in.local_costmap = grid;
   last_ = teb_.Plan(in);
-  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   LocalPlan out;
   out.command = last_.command;
   switch (last_.status) {
@@ -36,6 +49,23 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
     case planning::TebStatus::kNoFeasibleTrajectory: out.status = LocalPlanStatus::kNoFeasibleTrajectory; break;
     case planning::TebStatus::kInvalidInput: out.status = LocalPlanStatus::kInvalidInput; break;
   }
+  last_passing_ = planning::PassingResult{};
+  if (config_.enabled && last_.status != planning::TebStatus::kInvalidInput) {
+    bool is_final = false;
+    const std::vector<Eigen::Vector2d> route =
+        planning::LocalPlan(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
+    last_passing_ = passing_.Decide(route, std::hypot(velocity.vx, velocity.vy), movers_);
+    if (out.status == LocalPlanStatus::kNoFeasibleTrajectory && last_passing_.yielding) {
+      out.status = LocalPlanStatus::kOk;  // wait for the mover to pass
+      out.command = Twist2D{};
+    }
+    const double speed = std::hypot(out.command.vx, out.command.vy);
+    if (speed > last_passing_.speed_limit) {
+      const double f = last_passing_.speed_limit / speed;
+      out.command = Twist2D{f * out.command.vx, f * out.command.vy, f * out.command.wz};
+    }
+  }
+  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

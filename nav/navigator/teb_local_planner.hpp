@@ -1,47 +1,72 @@
 // LocalPlanner (executive interface) on the Timed-Elastic-Band planner over the local costmap:
 // obstacles are the local map's lethal cells near the robot (CostGridObstacleExtractor) plus the
-// tracked moving obstacles with their velocities (SetMovingObstacles), the
-// local costmap itself serves the feasibility check, and the band follows the global path.
+// tracked moving obstacles with their velocities (SetMovers), the local costmap itself serves
+// the feasibility check, and the band follows the global path.
+// With time-aware passing (the default) the movers are taken out of the costmap copy TEB plans
+// on (mover_mask.hpp: each pedestrian counts once, predicted along the band), and the passing
+// decision (nav/planning/passing/passing_decision.hpp) limits the commanded speed: slow down to
+// pass behind a crossing pedestrian, or wait at the stand-off. While the robot waits on a mover,
+// a band that is infeasible because of it is answered with a zero command (wait), not with a
+// failure that would start the executive's recovery (stop, back off, replan): the recovery stays
+// for blockages that do not clear by themselves. Off, the planner behaves as before this
+// decision existed (movers also in the costmap, no speed limit).
 // Frame: odometry; command: body frame.
 #pragma once
 
 #include <memory>
 
 #include "nav/executive/planner_interfaces.hpp"
+#include "nav/navigator/mover_mask.hpp"
+#include "nav/planning/passing/passing_decision.hpp"
 #include "nav/planning/teb/costgrid_obstacles.hpp"
 #include "nav/planning/teb/teb_planner.hpp"
 
 namespace bipednav::nav {
 
+struct TimeAwarePassingConfig {
+  bool enabled = true;                 // false: today's purely spatial avoidance
+  planning::PassingConfig decision;    // stand-off, time-to-collision threshold, hysteresis …
+  MoverMaskConfig mask;
+};
+
 class TebLocalPlanner final : public LocalPlanner {
  public:
   static Result<std::shared_ptr<TebLocalPlanner>> Create(const planning::TebConfig& teb,
-                                                         const planning::CostGridObstacleConfig& obstacles);
+                                                         const planning::CostGridObstacleConfig& obstacles,
+                                                         const TimeAwarePassingConfig& passing);
 
   /// The local costmap the next Compute() plans on (must outlive the call).
   void SetLocalCostmap(const CostGrid* grid) { costmap_ = grid; }
-  /// Tracked moving obstacles for the next Compute() (positions at the Compute() time, velocity
-  /// set): TEB predicts them along the band (term_dynamic_obstacle.hpp) in addition to the
-  /// costmap's cells, which still hold where they are now.
-  void SetMovingObstacles(planning::ObstacleList moving) { moving_ = std::move(moving); }
+  /// Tracked movers for the next Compute() (positions at the Compute() time, velocity set).
+  void SetMovers(std::vector<planning::Mover> movers) { movers_ = std::move(movers); }
 
   LocalPlan Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
                     const Pose2D& goal) override;
-  void Reset() override { teb_.Reset(); }
+  void Reset() override {
+    teb_.Reset();
+    passing_.Reset();
+  }
 
   const planning::TebPlan& last_plan() const { return last_; }
+  /// The passing decision of the last Compute() (empty when time-aware passing is off).
+  const planning::PassingResult& last_passing() const { return last_passing_; }
   /// Number of Compute() calls and the wall time of the last one (ms).
   long calls() const { return calls_; }
   double last_compute_ms() const { return last_ms_; }
 
  private:
-  TebLocalPlanner(planning::TebPlanner teb, planning::CostGridObstacleExtractor extractor)
-      : teb_(std::move(teb)), extractor_(std::move(extractor)) {}
+  TebLocalPlanner(planning::TebPlanner teb, planning::CostGridObstacleExtractor extractor,
+                  planning::PassingDecider passing, const TimeAwarePassingConfig& config)
+      : teb_(std::move(teb)), extractor_(std::move(extractor)), passing_(std::move(passing)), config_(config) {}
   planning::TebPlanner teb_;
   planning::CostGridObstacleExtractor extractor_;
+  planning::PassingDecider passing_;
+  TimeAwarePassingConfig config_;
   const CostGrid* costmap_ = nullptr;
-  planning::ObstacleList moving_;
+  CostGrid masked_;  // the costmap without the movers (time-aware passing)
+  std::vector<planning::Mover> movers_;
   planning::TebPlan last_;
+  planning::PassingResult last_passing_;
   long calls_ = 0;
   double last_ms_ = 0.0;
 };

@@ -1,1 +1,1 @@
-bipednav_add_subdirectories(dstar teb)
+bipednav_add_subdirectories(dstar teb passing)

@@ -54,6 +54,9 @@ Parameter Flag(const char* key, const char* help, std::function<bool&(sim::RunOp
                    }};
 }
 
+// The names of sim::RayBackend in enum order (this library does not link the sensors).
+constexpr const char* kRayBackends[] = {"embree", "culled", "mujoco"};
+
 #define F(expr) [](sim::RunOptions& o) -> auto& { return o.expr; }
 
 const std::vector<Parameter>& Registry() {
@@ -72,6 +75,11 @@ const std::vector<Parameter>& Registry() {
       Number("nav.acc_lim_x", "m/s^2, TEB acceleration limit", F(nav.local_planner.acc_lim_x), 0.01, 5.0),
       Number("nav.acc_lim_theta", "rad/s^2, TEB angular acceleration limit", F(nav.local_planner.acc_lim_theta), 0.01, 10.0),
       Number("nav.dynamic_feasibility_horizon", "s of band time tracked moving obstacles must leave clear", F(nav.local_planner.dynamic_feasibility_horizon), 0.0, 30.0),
+      Flag("nav.time_aware_passing", "pass in front of / behind / yield to tracked movers by time to collision (false: spatial avoidance only)", F(nav.passing.enabled)),
+      Number("nav.passing.stand_off", "m kept between the footprint and a crossing pedestrian when passing behind or yielding", F(nav.passing.decision.stand_off), 0.0, 3.0),
+      Number("nav.passing.ttc_threshold", "s; conflicts with movers that begin later are not acted on yet", F(nav.passing.decision.ttc_threshold), 0.5, 60.0),
+      Number("nav.passing.time_margin", "s the robot must have left a mover's track before the mover arrives to pass in front", F(nav.passing.decision.time_margin), 0.0, 10.0),
+      Number("nav.passing.hysteresis", "s added to / taken from time_margin before a front/behind choice changes", F(nav.passing.decision.hysteresis), 0.0, 10.0),
       Number("nav.global_map_mover_margin", "m around tracked movers kept out of the global map (negative: off)", F(nav.mapping.global_map_mover_margin), -1.0, 2.0),
       Number("nav.weight_dynamic_obstacle", "TEB weight of the moving-obstacle separation", F(nav.local_planner.weight_dynamic_obstacle), 0.0, 10000.0),
       Number("nav.min_obstacle_dist", "m, TEB minimum separation from obstacles (rho_min)", F(nav.local_planner.min_obstacle_dist), 0.0, 2.0),
@@ -120,12 +128,12 @@ const std::vector<Parameter>& Registry() {
       Number("nav.localizer.mover_margin", "m around tracked movers whose LiDAR returns LOAM ignores", F(nav.localizer.mover_margin), 0.0, 2.0),
       Parameter{"sensors.ray_backend", Kind::kText,
                 "embree (BVH, exact primitives; default) | culled (sphere culling + mju_rayGeom) | mujoco (mj_ray per ray)",
-                [](const sim::RunOptions& o) { return std::string(sim::ToString(o.simulation.sensors.ray_backend)); },
-                [](const YAML::Node& n, sim::RunOptions& o) -> std::string {
-                  auto b = sim::ParseRayBackend(n.IsScalar() ? n.Scalar() : "");
-                  if (!b) return b.error();
-                  o.simulation.sensors.ray_backend = *b;
-                  return "";
+                [](const sim::RunOptions& o) { return std::string(kRayBackends[static_cast<int>(o.simulation.sensors.ray_backend)]); },
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  static const std::vector<std::string> kChoices(std::begin(kRayBackends), std::end(kRayBackends));
+                  if (const auto i = sim::yaml::ReadChoice(f, kChoices, diag)) {
+                    o.simulation.sensors.ray_backend = static_cast<sim::RayBackend>(*i);
+                  }
                 }},
       Flag("sensors.lidar.enabled", "simulate the VLP-16", F(simulation.sensors.lidar.enabled)),
       Number("sensors.lidar.azimuth_resolution_deg", "deg between columns (0.2: 1800 per sweep)", F(simulation.sensors.lidar.azimuth_resolution_deg), 0.05, 30.0),

@@ -1,0 +1,25 @@
+// Removes tracked movers from a copy of the local costmap, so that the local planner sees each
+// pedestrian once, as a moving obstacle predicted along the band's time axis, and not also as the
+// lethal cells where the sensors last saw it (which freeze it where it is now: a band then may
+// not cross a lane the pedestrian is just leaving, and the executive's recovery backs off).
+// A mover clears the lethal and inscribed cells whose centre lies within radius + margin of the
+// segment from position − velocity · trail to position (the map lags the mover by up to its
+// clearing delay). Frame: that of the grid and the movers (odometry). Cells become kFree.
+#pragma once
+
+#include <vector>
+
+#include "nav/common/cost_grid.hpp"
+#include "nav/planning/passing/passing_decision.hpp"
+
+namespace bipednav::nav {
+
+struct MoverMaskConfig {
+  double margin = 0.15;  // m beyond the mover's radius
+  double trail = 0.5;    // s of the mover's past track cleared too
+};
+
+/// `grid` with the movers' cells cleared (see the header comment).
+void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config);
+
+}  // namespace bipednav::nav

@@ -1,0 +1,1 @@
+bipednav_test(NAME test_passing_decision SOURCES test_passing_decision.cpp DEPS bipednav_nav_passing LABELS unit)
