@@ -84,8 +84,18 @@ Result<std::unique_ptr<Simulation>> Simulation::Create(const Scenario& scenario,
     return MakeError(e.what());
   }
   sim->last_lidar_pose_ = sim->world_->SitePose(sim->lidar_site_);
-  sim->safety_->Sample(*sim->world_, sim->time_, sim->controller_->PlanarPose());
+  sim->social_ = std::make_unique<SocialMetricsMonitor>(sim->world_->scenario(), kRobotFootprintRadius);
+  sim->SampleSafety(0.0);
   return sim;
+}
+
+void Simulation::SampleSafety(double dt) {
+  const Pose2D p = controller_->PlanarPose();
+  const Twist2D& v = controller_->State().velocity;  // body frame
+  const Eigen::Vector2d velocity(std::cos(p.yaw) * v.vx - std::sin(p.yaw) * v.vy,
+                                 std::sin(p.yaw) * v.vx + std::cos(p.yaw) * v.vy);
+  safety_->Sample(*world_, time_, p, velocity);
+  social_->Sample(dt, Eigen::Vector2d(p.x, p.y), velocity, world_->obstacle_states());
 }
 
 void Simulation::PoseWorld(double t) {
@@ -114,7 +124,7 @@ SensorOutput Simulation::Step(const Twist2D& command) {
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     if (cameras_[i].Due(t1)) out.depth.push_back(cameras_[i].Capture(t1, world_->SitePose(camera_sites_[i]), *caster_));
   }
-  safety_->Sample(*world_, t1, controller_->PlanarPose());
+  SampleSafety(t1 - t0);
   for (auto& w : TakeMujocoWarnings()) warnings_.push_back(std::move(w));
   return out;
 }

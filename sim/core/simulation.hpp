@@ -12,6 +12,7 @@
 #include "nav/common/sensor_data.hpp"
 #include "sim/controller/walking_controller.hpp"
 #include "sim/safety/safety_monitor.hpp"
+#include "sim/safety/social_metrics.hpp"
 #include "sim/sensors/depth_camera_sim.hpp"
 #include "sim/sensors/lidar_sim.hpp"
 #include "sim/sensors/proprioceptive_odometry_sim.hpp"
@@ -59,6 +60,8 @@ class Simulation {
   const ControllerStatus& controller_status() const { return controller_status_; }
   WalkingController& controller() { return *controller_; }
   const SafetyMonitor& safety() const { return *safety_; }
+  /// Distances, time to collision and proxemic times around the pedestrians.
+  const PedestrianMetrics& pedestrian_metrics() const { return social_->metrics(); }
   const World& world() const { return *world_; }
   /// MuJoCo warnings raised so far (global handler and data counters).
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -68,6 +71,7 @@ class Simulation {
  private:
   Simulation() = default;
   void PoseWorld(double t);
+  void SampleSafety(double dt);  // safety and social monitors, at time_ after PoseWorld
 
   SimulationConfig config_;
   std::unique_ptr<World> world_;
@@ -79,6 +83,7 @@ class Simulation {
   std::vector<int> camera_sites_;
   std::optional<GaitAnimator> gait_;
   std::unique_ptr<SafetyMonitor> safety_;
+  std::unique_ptr<SocialMetricsMonitor> social_;
   ControllerStatus controller_status_;
   std::vector<std::string> warnings_;
   Eigen::Isometry3d lidar_in_base_ = Eigen::Isometry3d::Identity();

@@ -36,6 +36,8 @@ std::string ToJson(const RunMetrics& m) {
   j["path_length_m"] = Number(m.path_length_m);
   j["min_clearance_m"] = Number(m.min_clearance_m);
   j["collisions"] = m.collisions;
+  j["robot_at_fault"] = m.robot_at_fault;
+  j["obstacle_at_fault"] = m.obstacle_at_fault;
   j["final_xy_error_m"] = Number(m.final_xy_error_m);
   j["final_yaw_error_rad"] = Number(m.final_yaw_error_rad);
   j["replans"] = m.replans;
@@ -48,6 +50,12 @@ std::string ToJson(const RunMetrics& m) {
                        {"odometry_only_drift_pct", Number(m.localization.odometry_only_drift_pct)},
                        {"degenerate_sweep_fraction", Number(m.localization.degenerate_sweep_fraction)},
                        {"rejected_fixes", m.localization.rejected_fixes}};
+  j["pedestrians"] = {{"count", m.pedestrians.count},
+                      {"min_distance_m", Number(m.pedestrians.min_distance_m)},
+                      {"min_time_to_collision_s", Number(m.pedestrians.min_time_to_collision_s)},
+                      {"time_in_intimate_space_s", Number(m.pedestrians.time_in_intimate_space_s)},
+                      {"time_in_personal_space_s", Number(m.pedestrians.time_in_personal_space_s)},
+                      {"time_stopped_s", Number(m.pedestrians.time_stopped_s)}};
   nlohmann::ordered_json timing = nlohmann::ordered_json::object();
   for (const auto& [stage, s] : m.timing_ms) {
     timing[stage] = {{"mean", s.mean}, {"p50", s.p50}, {"p99", s.p99}, {"max", s.max}, {"count", s.count}};

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "nav/common/result.hpp"
+#include "sim/metrics/pedestrian_metrics.hpp"
 #include "sim/metrics/timing_stats.hpp"
 
 namespace bipednav::sim {
@@ -33,6 +34,8 @@ struct RunMetrics {
   double path_length_m = 0.0;
   double min_clearance_m = 0.0;
   int collisions = 0;
+  int robot_at_fault = 0;     // collision episodes the robot walked into (sim/safety/social_metrics.hpp)
+  int obstacle_at_fault = 0;  // the others: the robot stood still or moved away
   double final_xy_error_m = 0.0;
   double final_yaw_error_rad = 0.0;
   int replans = 0;
@@ -40,6 +43,7 @@ struct RunMetrics {
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
   LocalizationMetrics localization;
+  PedestrianMetrics pedestrians;
   std::map<std::string, TimingSummary> timing_ms;
 
   bool success() const { return outcome == RunOutcome::kSucceeded; }

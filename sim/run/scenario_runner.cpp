@@ -155,6 +155,9 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
   m.path_length_m = sim_->safety().path_length();
   m.min_clearance_m = sim_->safety().min_clearance();
   m.collisions = sim_->safety().collisions();
+  m.robot_at_fault = sim_->safety().robot_at_fault();
+  m.obstacle_at_fault = sim_->safety().obstacle_at_fault();
+  m.pedestrians = sim_->pedestrian_metrics();
   const nav::ExecutiveCounters& c = navigator_->executive().counters();
   m.replans = c.replans;
   m.recoveries = c.recoveries;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "sim/safety/planar_distance.hpp"
+#include "sim/safety/social_metrics.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/world/collision_bits.hpp"
 #include "sim/world/world_xml.hpp"
@@ -78,7 +79,7 @@ SafetyMonitor::SafetyMonitor(const World& world) {
 // |c_o - c| + R (a geom's centre lies within R of c). Obstacles whose lower bound exceeds the
 // smallest upper bound are skipped: the result is the same as over all pairs, at a cost that does
 // not grow with far obstacles.
-double SafetyMonitor::Clearance(const World& world, double t) {
+double SafetyMonitor::Clearance(const World& world) {
   const mjModel* m = world.model();
   const mjData* d = world.data();
   const Scenario& s = world.scenario();
@@ -107,7 +108,7 @@ double SafetyMonitor::Clearance(const World& world, double t) {
   };
   for (Candidate& c : fixed_) gap_sq(c);
   for (Candidate& c : scheduled_) {
-    c.state = StateAt(s.obstacles[c.index], t);
+    c.state = world.obstacle_states()[c.index];
     if (c.state.present) {
       gap_sq(c);
     } else {
@@ -159,14 +160,18 @@ double SafetyMonitor::Clearance(const World& world, double t) {
   return best;
 }
 
-void SafetyMonitor::Sample(const World& world, double t, const Pose2D& planar) {
+void SafetyMonitor::Sample(const World& world, double t, const Pose2D& planar, const Eigen::Vector2d& velocity) {
   const bool touching = world.RobotContacts() > 0;
   if (touching) {
-    if (t - last_contact_time_ > kEpisodeGap) ++collisions_;
+    if (t - last_contact_time_ > kEpisodeGap) {
+      ++collisions_;
+      const Fault f = ContactFault(world.scenario(), world.obstacle_states(), Eigen::Vector2d(planar.x, planar.y), velocity);
+      ++(f == Fault::kRobot ? robot_at_fault_ : obstacle_at_fault_);
+    }
     last_contact_time_ = t;
   }
   in_collision_ = touching;
-  current_clearance_ = touching ? 0.0 : Clearance(world, t);
+  current_clearance_ = touching ? 0.0 : Clearance(world);
   min_clearance_ = std::min(min_clearance_, current_clearance_);
   if (has_last_) path_length_ += Distance(last_, planar);
   last_ = planar;

@@ -7,6 +7,7 @@
 //   (group-1 geoms: capsules and spheres as stadiums/circles, boxes and cylinders by their
 //   bounding circle in the plane) and any present obstacle or wall whose height overlaps the
 //   geom's height range; metres, 0 when touching;
+// - fault of each collision episode: robot_at_fault / obstacle_at_fault (social_metrics.hpp);
 // - path length: the travelled length of the robot's gait-free planar pose (metres).
 #pragma once
 
@@ -24,18 +25,21 @@ class SafetyMonitor {
   static constexpr double kEpisodeGap = 1.0;  // s
   explicit SafetyMonitor(const World& world);
 
-  /// Samples the world at sim time t (obstacles posed at t, Forward() done) and the robot's
-  /// planar pose.
-  void Sample(const World& world, double t, const Pose2D& planar_pose);
+  /// Samples the world at sim time t (obstacles posed at t, Forward() done), the robot's
+  /// planar pose and its planar velocity (world frame, m/s; judges the fault of a contact).
+  void Sample(const World& world, double t, const Pose2D& planar_pose, const Eigen::Vector2d& velocity);
 
   int collisions() const { return collisions_; }
+  /// The collision episodes split by fault at their first contact (social_metrics.hpp).
+  int robot_at_fault() const { return robot_at_fault_; }
+  int obstacle_at_fault() const { return obstacle_at_fault_; }
   bool in_collision() const { return in_collision_; }
   double min_clearance() const { return min_clearance_; }
   double current_clearance() const { return current_clearance_; }
   double path_length() const { return path_length_; }
 
  private:
-  double Clearance(const World& world, double t);
+  double Clearance(const World& world);
 
   struct Candidate {
     std::size_t index;    // scenario obstacle
@@ -49,6 +53,7 @@ class SafetyMonitor {
   std::vector<Candidate> scheduled_;   // the others (state from their schedule each sample)
   std::vector<Candidate> candidates_;  // scratch of Clearance()
   int collisions_ = 0;
+  int robot_at_fault_ = 0, obstacle_at_fault_ = 0;
   bool in_collision_ = false;
   double min_clearance_ = std::numeric_limits<double>::infinity();
   double current_clearance_ = std::numeric_limits<double>::infinity();

@@ -81,11 +81,18 @@ World::~World() {
 }
 
 void World::SetObstacleTime(double t) {
+  std::vector<ObstacleState> states(scenario_.obstacles.size());
+  for (std::size_t i = 0; i < states.size(); ++i) states[i] = StateAt(scenario_.obstacles[i], t);
   data_->time = t;
-  for (std::size_t i = 0; i < obstacle_mocap_.size(); ++i) {
+  SetObstacleStates(states);
+}
+
+void World::SetObstacleStates(const std::vector<ObstacleState>& states) {
+  obstacle_states_ = states;
+  for (std::size_t i = 0; i < obstacle_mocap_.size() && i < states.size(); ++i) {
     const int mocap = obstacle_mocap_[i];
     if (mocap < 0) continue;
-    const ObstacleState st = StateAt(scenario_.obstacles[i], t);
+    const ObstacleState& st = states[i];
     body_absent_[obstacle_body_[i]] = st.present ? 0 : 1;
     double* pos = data_->mocap_pos + 3 * mocap;
     pos[0] = st.x;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "nav/common/result.hpp"
+#include "sim/scenario/obstacle_motion.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace bipednav::sim {
@@ -36,8 +37,12 @@ class World {
   const mjData* data() const { return data_; }
   const Scenario& scenario() const { return scenario_; }
 
-  /// Poses every obstacle at sim time t.
+  /// Poses every obstacle at sim time t (the states of their schedules, StateAt).
   void SetObstacleTime(double t);
+  /// Poses every obstacle in the given states (scenario order; e.g. reactive pedestrians).
+  void SetObstacleStates(const std::vector<ObstacleState>& states);
+  /// The obstacles' current states (scenario order), as last set.
+  const std::vector<ObstacleState>& obstacle_states() const { return obstacle_states_; }
   /// Poses the robot: base (pelvis) pose in the world and named joint angles (rad).
   void SetRobotPose(const Eigen::Isometry3d& base_in_world, const std::vector<std::pair<std::string, double>>& joints);
   /// Kinematics and collision detection; throws MujocoError on a MuJoCo error.
@@ -62,7 +67,8 @@ class World {
   mjData* data_ = nullptr;
   std::vector<int> obstacle_mocap_;  // per scenario obstacle: mocap index, or -1 if static
   std::vector<int> obstacle_body_;   // per scenario obstacle: its mocap body, or -1
-  std::vector<char> body_absent_;    // per body: 1 for an absent obstacle's (parked) body
+  std::vector<char> body_absent_;
+  std::vector<ObstacleState> obstacle_states_;  // per scenario obstacle    // per body: 1 for an absent obstacle's (parked) body
   struct Collider {
     int geom;
     int contype, conaffinity;  // as compiled

@@ -190,14 +190,14 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
     touching += ref->ncon > 0;
     if (ref->ncon > 0) continue;
     SafetyMonitor monitor(w);
-    monitor.Sample(w, 0.0, p);
+    monitor.Sample(w, 0.0, p, Eigen::Vector2d::Zero());
     double nearest = INFINITY;
     for (auto& single : singles) {
       single->SetObstacleTime(0.0);
       single->SetRobotPose(base, {});
       single->Forward();
       SafetyMonitor one(*single);
-      one.Sample(*single, 0.0, p);
+      one.Sample(*single, 0.0, p, Eigen::Vector2d::Zero());
       nearest = std::min(nearest, one.current_clearance());
     }
     EXPECT_EQ(monitor.current_clearance(), nearest) << "pose " << k;
