@@ -1,3 +1,3 @@
 bipednav_library(NAME bipednav_sim_core
   SOURCES simulation.cpp
-  DEPS bipednav_sim_world bipednav_sim_sensors bipednav_sim_safety bipednav_sim_walker)
+  DEPS bipednav_sim_world bipednav_sim_sensors bipednav_sim_safety bipednav_sim_walker bipednav_sim_pedestrians)

@@ -78,6 +78,7 @@ Result<std::unique_ptr<Simulation>> Simulation::Create(const Scenario& scenario,
   if (!gait) return MakeError(gait.error());
   sim->gait_.emplace(*gait);
   sim->safety_ = std::make_unique<SafetyMonitor>(*sim->world_);
+  sim->crowd_ = std::make_unique<PedestrianCrowd>(sim->world_->scenario(), scenario.seed, kRobotFootprintRadius);
   try {
     sim->PoseWorld(sim->time_);
   } catch (const MujocoError& e) {
@@ -89,18 +90,24 @@ Result<std::unique_ptr<Simulation>> Simulation::Create(const Scenario& scenario,
   return sim;
 }
 
+Eigen::Vector2d Simulation::RobotPlanarVelocity() const {
+  const double yaw = controller_->PlanarPose().yaw;
+  const Twist2D& v = controller_->State().velocity;  // body frame
+  return Eigen::Vector2d(std::cos(yaw) * v.vx - std::sin(yaw) * v.vy, std::sin(yaw) * v.vx + std::cos(yaw) * v.vy);
+}
+
 void Simulation::SampleSafety(double dt) {
   const Pose2D p = controller_->PlanarPose();
-  const Twist2D& v = controller_->State().velocity;  // body frame
-  const Eigen::Vector2d velocity(std::cos(p.yaw) * v.vx - std::sin(p.yaw) * v.vy,
-                                 std::sin(p.yaw) * v.vx + std::cos(p.yaw) * v.vy);
+  const Eigen::Vector2d velocity = RobotPlanarVelocity();
   safety_->Sample(*world_, time_, p, velocity);
   social_->Sample(dt, Eigen::Vector2d(p.x, p.y), velocity, world_->obstacle_states());
 }
 
 void Simulation::PoseWorld(double t) {
   const BaseState state = controller_->State();
-  world_->SetObstacleTime(t);
+  const Pose2D planar = controller_->PlanarPose();
+  crowd_->Advance(t, Eigen::Vector2d(planar.x, planar.y), RobotPlanarVelocity());
+  world_->SetObstacleStates(crowd_->states());
   world_->SetRobotPose(state.base_in_world, gait_->JointAngles());
   world_->Forward();
 }

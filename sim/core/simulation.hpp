@@ -1,5 +1,5 @@
 // The simulation loop on a fixed step of sim time: the walking controller moves the robot, the
-// world poses obstacles from their schedules and runs collision detection, the sensors fire at
+// world poses obstacles from their schedules and the social-force pedestrians (pedestrian_crowd.hpp) and runs collision detection, the sensors fire at
 // their rates (the LiDAR continuously over its sweep, the depth cameras per frame), and the safety
 // monitor samples the result. The same scenario, seed and commands give bit-identical sensor data.
 #pragma once
@@ -11,6 +11,7 @@
 
 #include "nav/common/sensor_data.hpp"
 #include "sim/controller/walking_controller.hpp"
+#include "sim/pedestrians/pedestrian_crowd.hpp"
 #include "sim/safety/safety_monitor.hpp"
 #include "sim/safety/social_metrics.hpp"
 #include "sim/sensors/depth_camera_sim.hpp"
@@ -71,7 +72,8 @@ class Simulation {
  private:
   Simulation() = default;
   void PoseWorld(double t);
-  void SampleSafety(double dt);  // safety and social monitors, at time_ after PoseWorld
+  void SampleSafety(double dt);
+  Eigen::Vector2d RobotPlanarVelocity() const;  // world frame, m/s  // safety and social monitors, at time_ after PoseWorld
 
   SimulationConfig config_;
   std::unique_ptr<World> world_;
@@ -84,6 +86,7 @@ class Simulation {
   std::optional<GaitAnimator> gait_;
   std::unique_ptr<SafetyMonitor> safety_;
   std::unique_ptr<SocialMetricsMonitor> social_;
+  std::unique_ptr<PedestrianCrowd> crowd_;  // obstacle states: schedules and social-force pedestrians
   ControllerStatus controller_status_;
   std::vector<std::string> warnings_;
   Eigen::Isometry3d lidar_in_base_ = Eigen::Isometry3d::Identity();

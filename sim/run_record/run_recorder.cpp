@@ -77,7 +77,7 @@ void RunRecorder::OnStep(const StepView& v) {
     Emit(RunChannel::kRobot, t, [&] { return record::SceneUpdateJson(RobotEntities(nc.footprint_radius, v.navigator.EstimatedBase().translation().z(), t)); });
   }
   if (scene_gate_.Due(t)) {
-    Emit(RunChannel::kObstacles, t, [&] { return record::SceneUpdateJson({ObstaclesEntity(scenario_, t)}); });
+    Emit(RunChannel::kObstacles, t, [&] { return record::SceneUpdateJson({ObstaclesEntity(scenario_, v.sim.world().obstacle_states(), t)}); });
     Emit(RunChannel::kMovers, t, [&] { return record::SceneUpdateJson({MoversEntity(maps.moving_obstacles(), t)}); });
   }
   if (pose_gate_.Due(t)) {

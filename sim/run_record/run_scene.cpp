@@ -39,10 +39,11 @@ record::SceneEntity Entity(const char* id, const char* frame, double t) {
 
 }  // namespace
 
-record::SceneEntity ObstaclesEntity(const Scenario& s, double t) {
+record::SceneEntity ObstaclesEntity(const Scenario& s, const std::vector<ObstacleState>& states, double t) {
   record::SceneEntity e = Entity("obstacles", "world", t);
-  for (const Obstacle& o : s.obstacles) {
-    const ObstacleState st = StateAt(o, t);
+  for (std::size_t i = 0; i < s.obstacles.size() && i < states.size(); ++i) {
+    const Obstacle& o = s.obstacles[i];
+    const ObstacleState& st = states[i];
     if (!st.present) continue;
     const Rgba color = o.is_dynamic() ? kMovingObstacle : kStaticObstacle;
     if (o.shape == ObstacleShape::kCylinder) {

@@ -9,13 +9,14 @@
 #include "nav/perception/moving_obstacle_tracker.hpp"
 #include "nav/planning/teb/teb_planner.hpp"
 #include "sim/record/scene_update.hpp"
+#include "sim/scenario/obstacle_motion.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace bipednav::sim {
 
-/// The scenario's obstacles present at `t` with their true shapes and poses (static ones
+/// The scenario's obstacles in their `states` at `t` (World::obstacle_states) with their true shapes (static ones
 /// blue-grey, moving ones orange) and the room's walls (0.1 m thick, 1.5 m high); frame world.
-record::SceneEntity ObstaclesEntity(const Scenario& scenario, double t);
+record::SceneEntity ObstaclesEntity(const Scenario& scenario, const std::vector<ObstacleState>& states, double t);
 /// Every goal as a disc of the success tolerance with an arrow along its yaw; the current one
 /// (`goal_index`) red, the others blue; frame world.
 record::SceneEntity GoalsEntity(const Scenario& scenario, int goal_index, double t);

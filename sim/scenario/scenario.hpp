@@ -63,6 +63,18 @@ struct ObstacleMotion {
   MotionMode mode = MotionMode::kOnce;     // default once
 };
 
+/// `world.obstacles[i].motion` with `model: social_force`: a pedestrian that walks from `xy` to
+/// `goal` by the Helbing–Molnár social-force model, reacting to the other pedestrians, the walls,
+/// the static obstacles and the robot (sim/pedestrians/social_force.hpp), then stands there.
+struct SocialForceMotion {
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // m, world frame (required)
+  double desired_speed = 0.0;                      // m/s, v0 (required, > 0)
+  double start = 0.0;                              // s; stands at xy until then (default 0)
+  double relaxation_time = 0.5;                    // s, τ of the driving term (default 0.5)
+  double max_speed = 0.0;                          // m/s; 0 (default): 1.3 · desired_speed
+  double fluctuation = 0.1;                        // m/s², stddev of the seeded random force
+};
+
 /// `world.obstacles[i]`: a vertical cylinder or an upright box standing on the ground.
 struct Obstacle {
   ObstacleShape shape = ObstacleShape::kCylinder;
@@ -75,9 +87,11 @@ struct Obstacle {
   double yaw = 0.0;                                      // rad, box only (default 0)
   double appear = 0.0;                                   // s: exists for appear <= t < vanish
   double vanish = std::numeric_limits<double>::infinity();  // s; default never
-  std::optional<ObstacleMotion> motion;                  // absent: static obstacle
+  std::optional<ObstacleMotion> motion;                  // model waypoints (the default)
+  std::optional<SocialForceMotion> social_force;         // model social_force (cylinders only)
 
-  bool is_dynamic() const { return motion.has_value(); }
+  /// Static when neither motion is set.
+  bool is_dynamic() const { return motion.has_value() || social_force.has_value(); }
 };
 
 enum class ControllerKind { kStandin, kDigit };

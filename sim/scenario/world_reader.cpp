@@ -40,11 +40,17 @@ void ReadWalls(const Field& field, Diagnostics& diag, Scenario& s) {
   s.walls = Walls{*lo, *hi};
 }
 
+constexpr const char* kMotionModels[] = {"waypoints", "social_force"};
+
 std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) {
-  const MapView map(field, {"waypoints", "speed", "start", "mode"}, diag);
+  const MapView map(field, {"model", "waypoints", "speed", "start", "mode"}, diag);
   if (!map.is_map()) return std::nullopt;
   ObstacleMotion m;
   bool ok = true;
+  const Field model = map.Get("model");
+  if (model.present()) {
+    ok = yaml::ReadChoice(model, {std::begin(kMotionModels), std::end(kMotionModels)}, diag).has_value();
+  }
   const Field waypoints = map.Require("waypoints");
   if (waypoints.present()) {
     const auto items = yaml::ReadList(waypoints, kMaxWaypoints, diag);
@@ -84,6 +90,53 @@ std::optional<ObstacleMotion> ReadMotion(const Field& field, Diagnostics& diag) 
   }
   if (!ok) return std::nullopt;
   return m;
+}
+
+std::optional<double> ReadOptional(const MapView& map, const char* key, double lo, double hi, const char* unit,
+                                   double fallback, Diagnostics& diag) {
+  const Field f = map.Get(key);
+  if (!f.present()) return fallback;
+  return yaml::ReadNumberIn(f, lo, hi, unit, diag);
+}
+
+std::optional<SocialForceMotion> ReadSocialForce(const Field& field, Diagnostics& diag) {
+  const MapView map(field, {"model", "goal", "desired_speed", "start", "relaxation_time", "max_speed", "fluctuation"},
+                    diag);
+  if (!map.is_map()) return std::nullopt;
+  SocialForceMotion m;
+  bool ok = true;
+  const Field goal = map.Require("goal");
+  const auto g = goal.present() ? ReadPoint(goal, diag) : std::nullopt;
+  ok = g.has_value();
+  m.goal = g.value_or(Eigen::Vector2d::Zero());
+  const Field speed = map.Require("desired_speed");
+  const auto v = speed.present() ? yaml::ReadPositive(speed, kMaxSpeed, "m/s", diag) : std::nullopt;
+  ok = ok && v.has_value();
+  m.desired_speed = v.value_or(0.0);
+  const auto start = ReadOptional(map, "start", 0.0, kTimeBound, "s", 0.0, diag);
+  const auto tau = ReadOptional(map, "relaxation_time", 0.05, 100.0, "s", m.relaxation_time, diag);
+  const auto vmax = ReadOptional(map, "max_speed", 0.0, kMaxSpeed, "m/s", 0.0, diag);
+  const auto noise = ReadOptional(map, "fluctuation", 0.0, 100.0, "m/s^2", m.fluctuation, diag);
+  if (!start || !tau || !vmax || !noise) return std::nullopt;
+  m.start = *start;
+  m.relaxation_time = *tau;
+  m.max_speed = *vmax;
+  m.fluctuation = *noise;
+  if (m.max_speed > 0.0 && v && m.max_speed < m.desired_speed) {
+    const Field f = map.Get("max_speed");
+    diag.Add(f.line, f.path, "must be >= desired_speed (" + yaml::FormatNumber(m.desired_speed) + "), got " +
+                                 yaml::FormatNumber(m.max_speed));
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return m;
+}
+
+/// The motion model named by the map's `model` key (waypoints when absent or not text).
+bool IsSocialForce(const Field& field) {
+  if (!field.node.IsMap()) return false;
+  const YAML::Node model = field.node["model"];
+  return model && model.IsScalar() && model.Scalar() == kMotionModels[1];
 }
 
 void Forbid(const MapView& map, const std::string& key, const std::string& why,
@@ -141,7 +194,14 @@ Obstacle ReadObstacle(const Field& field, Diagnostics& diag) {
     }
   }
   const Field motion = map.Get("motion");
-  if (motion.present()) o.motion = ReadMotion(motion, diag);
+  const bool social = motion.present() && IsSocialForce(motion);
+  if (social) {
+    o.social_force = ReadSocialForce(motion, diag);
+    if (kind && o.shape != ObstacleShape::kCylinder) diag.Add(motion.line, motion.path, "a social_force pedestrian must be a cylinder");
+    if (!map.Get("xy").present()) diag.Add(map.line(), map.path() + ".xy", "required key missing (a social_force pedestrian starts at xy)");
+  } else if (motion.present()) {
+    o.motion = ReadMotion(motion, diag);
+  }
   const Field xy = map.Get("xy");
   if (xy.present()) {
     if (const auto p = ReadPoint(xy, diag)) {

@@ -6,6 +6,7 @@ bipednav_test(NAME bipednav_scenario_tests
     test_scenario_loader.cpp
     test_scenario_limits.cpp
     test_scenario_robustness.cpp
+    test_social_force_scenario.cpp
   DEPS bipednav_sim_scenario
   LABELS unit)
 if(TARGET bipednav_scenario_tests)

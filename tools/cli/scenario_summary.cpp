@@ -55,7 +55,11 @@ std::string FormatScenarioSummary(const sim::Scenario& s) {
     const std::string times = TimesText(o);
     if (!o.is_dynamic() && times.empty()) continue;
     out << "    [" << i << "] " << ShapeText(o);
-    if (o.is_dynamic()) {
+    if (o.social_force) {
+      const sim::SocialForceMotion& m = *o.social_force;
+      out << ", social_force " << Xy(o.xy) << " -> " << Xy(m.goal) << " at " << Num(m.desired_speed) << " m/s from t = "
+          << Num(m.start) << " s";
+    } else if (o.motion) {
       const sim::ObstacleMotion& m = *o.motion;
       out << ", " << sim::ToString(m.mode) << " " << Xy(m.waypoints.front());
       for (std::size_t w = 1; w < m.waypoints.size(); ++w) out << " -> " << Xy(m.waypoints[w]);

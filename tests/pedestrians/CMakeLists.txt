@@ -1,0 +1,1 @@
+bipednav_test(NAME social_force_test SOURCES social_force_test.cpp DEPS bipednav_sim_pedestrians LABELS unit)
