@@ -8,3 +8,8 @@ for f in scenarios/*.yaml; do
   ./build/tests/scenarios/scenario_regression --bipednav build/tools/bipednav --scenario "$f" \
     --baselines tests/baselines --out build/scenario_metrics --update
 done
+mkdir -p tests/baselines/pedestrians
+for f in scenarios/pedestrians/*.yaml; do
+  ./build/tests/scenarios/scenario_regression --bipednav build/tools/bipednav --scenario "$f" \
+    --baselines tests/baselines/pedestrians --out build/scenario_metrics/pedestrians --update
+done

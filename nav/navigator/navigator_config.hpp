@@ -9,6 +9,8 @@
 //     refit by least squares (ransac_ground_segmenter.hpp) and far depth ranges pass a 3x3
 //     median (depth_median_filter.hpp); together they raise the global map's IoU against the
 //     ground truth from 0.77 to 0.95 in paper sim 1 (tests/integration/mapping_in_sim_test.cpp);
+//   - TEB walks like the paper's differential robot; setting nav.max_vel_y > 0 (the parameter
+//     registry) switches it to omnidirectional, as teb_local_planner does for holonomic robots;
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
 //   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check;
 //   - localisation is proprioceptive odometry fused with degeneracy-aware LOAM
@@ -52,6 +54,7 @@ struct NavigatorConfig {
     planning::TebConfig t;
     t.xy_goal_tolerance = 0.05;
     t.yaw_goal_tolerance = 0.05;
+    t.max_vel_y = 0.0;  // differential (the paper's model); nav.max_vel_y > 0 turns sidestepping on
     return t;
   }
 

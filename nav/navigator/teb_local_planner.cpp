@@ -38,7 +38,11 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
     grid = &masked_;
   }
   if (grid) in.obstacles = extractor_.Extract(*grid, pose);
-  for (const planning::Mover& m : movers_) in.obstacles.push_back(planning::Obstacle{m.position, m.radius, m.velocity});
+  // With time-aware passing the local planner keeps a social margin from movers (head-on, overtaking).
+  const double margin = config_.enabled ? config_.decision.social_margin : 0.0;
+  for (const planning::Mover& m : movers_) {
+    in.obstacles.push_back(planning::Obstacle{m.position, m.radius + margin, m.velocity});
+  }
   in.local_costmap = grid;
   last_ = teb_.Plan(in);
   LocalPlan out;

@@ -94,11 +94,12 @@ TEST(PassingDecision, CrossingAheadPassesInFront) {
 
 TEST(PassingDecision, CrossingBehindSlowsToArriveAsThePedestrianLeaves) {
   // Track x = 3.02 at 0.5 m/s from y0 = -2 (zone of ConflictZoneOfAPerpendicularCrossing): it
-  // enters at 1.90 s, the robot would leave at 8.1 s: behind. Limit s_in / T_out = 2.0 / 6.1.
+  // enters at 1.90 s, the robot would leave at 8.1 s: behind. Limit s_in / T_out' = 2.0 / 5.5,
+  // T_out' when it is behind_gap clear: R' = 0.3 + 0.25 + 0.2 beyond the route (at s = 3.0).
   PassingDecider d = Decider();
   const PassingResult r = d.Decide(RouteFrom(0.0), 0.5, {Pedestrian(3.02, -2.0, 0.0, 0.5)});
   EXPECT_EQ(r.decisions[0].mode, PassingMode::kPassBehind);
-  const double t_out = (2.0 + std::sqrt(kR * kR - 0.02 * 0.02)) / 0.5;
+  const double t_out = (2.0 + std::sqrt(0.75 * 0.75 - 0.02 * 0.02)) / 0.5;
   EXPECT_NEAR(r.speed_limit, 2.0 / t_out, 1e-9);
   EXPECT_TRUE(r.yielding);
   const Walk w = ClosedLoop(Pedestrian(3.02, -2.0, 0.0, 0.5), 0.5);
@@ -110,7 +111,7 @@ TEST(PassingDecision, CrossingBehindSlowsToArriveAsThePedestrianLeaves) {
 
 TEST(PassingDecision, CrossingCloseAheadYieldsAtTheStandOff) {
   // Track x = 1.2: the zone starts at s_in = 1.2 - R = 0.15; the pedestrian (1.5 m off, 0.5 m/s)
-  // leaves at (1.5 + R) / 0.5 = 5.1 s: 0.15 / 5.1 = 0.03 m/s is below creep_speed: yield.
+  // is behind_gap clear at (1.5 + 0.75) / 0.5 = 4.5 s: 0.15 / 4.5 = 0.03 m/s < creep_speed: yield.
   PassingDecider d = Decider();
   const PassingResult r = d.Decide(RouteFrom(0.0), 0.0, {Pedestrian(1.2, -1.5, 0.0, 0.5)});
   EXPECT_EQ(r.decisions[0].mode, PassingMode::kYield);

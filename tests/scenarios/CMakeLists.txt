@@ -19,3 +19,14 @@ foreach(file ${BIPEDNAV_SCENARIOS})
             --baselines ${PROJECT_SOURCE_DIR}/tests/baselines --out ${CMAKE_BINARY_DIR}/scenario_metrics)
   set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 900)
 endforeach()
+
+# Pedestrian archetypes (issue 17: pacing, head-on, overtaking, overtaken, group, stop-in-path,
+# doorway; scripted and social-force): label "pedestrians", baselines in tests/baselines/pedestrians.
+file(GLOB BIPEDNAV_PEDESTRIAN_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/pedestrians/*.yaml)
+foreach(file ${BIPEDNAV_PEDESTRIAN_SCENARIOS})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME pedestrians.${name}
+    COMMAND scenario_regression --bipednav $<TARGET_FILE:bipednav> --scenario ${file}
+            --baselines ${PROJECT_SOURCE_DIR}/tests/baselines/pedestrians --out ${CMAKE_BINARY_DIR}/scenario_metrics/pedestrians)
+  set_tests_properties(pedestrians.${name} PROPERTIES LABELS pedestrians TIMEOUT 900)
+endforeach()

@@ -94,8 +94,8 @@ TEST_P(GradientTest, EveryTermAndTheObjectiveMatchCentralDifferences) {
   }
   // Every term of this mode was active (non-zero) at least once, so the check was not vacuous.
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    const bool nh_term = i == 1 || i == 2;
-    if (c.drive_mode == DriveMode::kOmnidirectional && nh_term) continue;
+    const bool forward_drive_term = i == 2;
+    if (c.drive_mode == DriveMode::kOmnidirectional && forward_drive_term) continue;
     EXPECT_TRUE(seen[i]) << "term " << i << " never active";
   }
 }

@@ -189,6 +189,7 @@ TEST(TebPlanner, OmnidirectionalUsesLateralMotionDifferentialNever) {
   TebConfig diff;
   TebConfig omni;
   omni.drive_mode = DriveMode::kOmnidirectional;
+  omni.weight_kinematics_nh = 1.0;  // teb_local_planner's advice for holonomic robots
   TebPlanner pd = MakePlanner(diff), po = MakePlanner(omni);
   const TebPlan plan_d = PlanCycles(pd, in, 4), plan_o = PlanCycles(po, in, 4);
   ASSERT_EQ(plan_d.status, TebStatus::kOk);

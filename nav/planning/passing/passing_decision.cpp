@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kStandingSpeed = 0.05;  // m/s; slower movers are treated as standing
+constexpr double kGone = 0.05;           // s; a behind-exit time this short: the mover is clear
 
 // Window [t1, t2] (t >= 0) during which a mover at o with velocity v is within R of point p;
 // false when it never is.
@@ -91,6 +92,8 @@ ConflictZone FindConflictZone(const std::vector<Eigen::Vector2d>& route, const M
 Result<PassingDecider> PassingDecider::Create(const PassingConfig& c) {
   if (!(c.robot_radius >= 0.0)) return MakeError("passing: robot_radius must be >= 0");
   if (!(c.stand_off >= 0.0)) return MakeError("passing: stand_off must be >= 0");
+  if (!(c.behind_gap >= 0.0 && c.behind_gap <= c.stand_off)) return MakeError("passing: behind_gap must be in [0, stand_off]");
+  if (!(c.social_margin >= 0.0)) return MakeError("passing: social_margin must be >= 0");
   if (!(c.ttc_threshold > 0.0)) return MakeError("passing: ttc_threshold must be > 0");
   if (!(c.time_margin >= 0.0)) return MakeError("passing: time_margin must be >= 0");
   if (!(c.hysteresis >= 0.0 && c.hysteresis <= c.time_margin + c.ttc_threshold)) {
@@ -103,6 +106,12 @@ Result<PassingDecider> PassingDecider::Create(const PassingConfig& c) {
   }
   if (!(c.sample_step > 0.0) || !(c.lookahead > 0.0)) return MakeError("passing: sample_step and lookahead must be > 0");
   return PassingDecider(c);
+}
+
+double PassingDecider::BehindExitTime(const std::vector<Eigen::Vector2d>& route, const Mover& m) const {
+  const ConflictZone z =
+      FindConflictZone(route, m, config_.robot_radius + m.radius + config_.behind_gap, config_.sample_step, config_.lookahead);
+  return z.exists ? z.t_out : 0.0;
 }
 
 MoverDecision PassingDecider::DecideOne(const std::vector<Eigen::Vector2d>& route, double robot_speed,
@@ -130,7 +139,9 @@ MoverDecision PassingDecider::DecideOne(const std::vector<Eigen::Vector2d>& rout
     const Eigen::Vector2d rel = route.front() - m.position;
     const double tc = std::max(0.0, rel.dot(m.velocity) / (speed * speed));
     const double miss = (rel - tc * m.velocity).norm() - c.robot_radius - m.radius;
-    if (miss >= 0.1) {
+    if (BehindExitTime(route, m) <= kGone) {
+      d.mode = PassingMode::kPassBehind;  // it has walked clear of the route: go behind it now
+    } else if (miss >= 0.1) {
       d.mode = PassingMode::kYield;
       d.speed_limit = 0.0;
     } else {
@@ -145,7 +156,9 @@ MoverDecision PassingDecider::DecideOne(const std::vector<Eigen::Vector2d>& rout
     return d;
   }
   const double s_in = std::max(0.0, z.s_in);
-  d.speed_limit = std::min({c.max_speed, s_in / std::max(z.t_out, 1e-6), std::sqrt(2.0 * c.accel_limit * s_in)});
+  const double t_out = BehindExitTime(route, m);
+  d.speed_limit = t_out <= kGone ? c.max_speed
+                                 : std::min({c.max_speed, s_in / t_out, std::sqrt(2.0 * c.accel_limit * s_in)});
   d.mode = d.speed_limit < c.creep_speed ? PassingMode::kYield : PassingMode::kPassBehind;
   if (d.mode == PassingMode::kYield) d.speed_limit = 0.0;
   return d;
@@ -165,7 +178,8 @@ PassingResult PassingDecider::Decide(const std::vector<Eigen::Vector2d>& route, 
       const double need = TimeToTravel(d.zone.s_out, std::min(robot_speed, v), v, config_.accel_limit) +
                           config_.time_margin;
       if (need <= d.zone.t_in) continue;
-      d.speed_limit = std::min(v, std::max(0.0, d.zone.s_in) / std::max(d.zone.t_out, 1e-6));
+      const Mover& m = movers[static_cast<std::size_t>(&d - r.decisions.data())];
+      d.speed_limit = std::min(v, std::max(0.0, d.zone.s_in) / std::max(BehindExitTime(route, m), 1e-6));
       d.mode = d.speed_limit < config_.creep_speed ? PassingMode::kYield : PassingMode::kPassBehind;
       if (d.mode == PassingMode::kYield) d.speed_limit = 0.0;
       r.speed_limit = std::min(r.speed_limit, d.speed_limit);

@@ -15,14 +15,20 @@
 // Decision for a crossing mover with T_in ≤ ttc_threshold (later conflicts are ignored, kClear):
 //   front feasible  ⇔  t_exit + time_margin ≤ T_in, t_exit the time to walk to s_out at
 //                      max_speed from the current speed with acceleration accel_limit;
-//   otherwise behind: the robot may reach s_in no earlier than T_out, so its speed is limited to
-//     v_cap = min(max_speed, s_in / T_out, √(2 accel_limit s_in))   (arrive as the mover leaves,
+//   otherwise behind: the robot may reach s_in no earlier than T_out', so its speed is limited to
+//     v_cap = min(max_speed, s_in / T_out', √(2 accel_limit s_in))  (arrive as the mover leaves,
 //                                                                  and be able to stop there);
-//   v_cap < creep_speed is reported as kYield (the robot stands at the stand-off and waits).
+//     T_out' is the zone's T_out for the smaller radius R' = robot_radius + mover radius +
+//     behind_gap: passing behind someone who walks away needs less room than meeting them (in a
+//     2.4 m corridor a pacing pedestrian never leaves the stand-off zone of the corridor's axis);
+//   v_cap < creep_speed is reported as kYield (the robot stands at the stand-off and waits);
+//   T_out' ≤ 0.05 s (the mover has walked clear of the route): behind at full speed.
 // Hysteresis: a mover decided "front" stays "front" while t_exit + time_margin − hysteresis ≤
 // T_in; one decided "behind"/"yield" turns "front" only when t_exit + time_margin + hysteresis ≤
-// T_in. A robot already inside a zone that is occupied now (s_in = 0, T_in = 0) keeps going:
-// standing in a walking lane is the worst choice (kPassFront).
+// T_in. A robot already inside a zone that is occupied now (s_in = 0, T_in = 0) goes on behind a
+// mover that has walked clear (T_out' ≤ 0.05 s), waits if the mover will pass at least 0.1 m
+// clear of its footprint, and otherwise keeps going: standing in a walking lane is the worst
+// choice (kPassFront).
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +42,8 @@ namespace bipednav::planning {
 struct PassingConfig {
   double robot_radius = 0.3;          // m, footprint circle
   double stand_off = 0.5;             // m kept between the footprint and the mover's surface
+  double behind_gap = 0.2;            // m between them when passing behind a mover walking away
+  double social_margin = 0.0;         // m added to a mover's radius for the local planner
   double ttc_threshold = 8.0;         // s; conflicts that begin later are not acted on yet
   double time_margin = 1.0;           // s the robot must have left the zone before the mover enters
   double hysteresis = 0.5;            // s added to / taken from time_margin to change a decision
@@ -103,6 +111,8 @@ class PassingDecider {
  private:
   explicit PassingDecider(const PassingConfig& c) : config_(c) {}
   MoverDecision DecideOne(const std::vector<Eigen::Vector2d>& route, double robot_speed, const Mover& mover) const;
+  /// T_out' (header comment): when the mover has left the behind_gap zone of the route (s).
+  double BehindExitTime(const std::vector<Eigen::Vector2d>& route, const Mover& mover) const;
 
   PassingConfig config_;
   std::map<int, PassingMode> last_;  // previous cycle's mode per mover id

@@ -81,7 +81,7 @@ struct TebConfig {
   double weight_acc_lim_x = 5.0;
   double weight_acc_lim_y = 5.0;
   double weight_acc_lim_theta = 5.0;
-  double weight_kinematics_nh = 1000.0;
+  double weight_kinematics_nh = 1000.0;  // omnidirectional: small (e.g. 1) lets the band sidestep
   double weight_kinematics_forward_drive = 10.0;
   double weight_optimaltime = 1.0;
   double weight_obstacle = 100.0;

@@ -10,11 +10,11 @@ TebProblem BuildProblem(const Band& band, const ProblemInputs& in, const TebConf
   problem.kinematics.sigmoid_gain = c.sigmoid_gain;
   std::vector<CostTerm>& terms = problem.terms;
   if (c.weight_optimaltime > 0.0) terms.push_back(TimeOptimalTerm{c.weight_optimaltime});
-  if (c.drive_mode == DriveMode::kDifferential) {
-    if (c.weight_kinematics_nh > 0.0) terms.push_back(KinematicsNhTerm{c.weight_kinematics_nh});
-    if (c.weight_kinematics_forward_drive > 0.0) {
-      terms.push_back(ForwardDriveTerm{c.weight_kinematics_forward_drive});
-    }
+  // As in teb_local_planner, the arc term also applies to an omnidirectional robot, whose
+  // weight_kinematics_nh is then small (it prefers walking forwards but may sidestep).
+  if (c.weight_kinematics_nh > 0.0) terms.push_back(KinematicsNhTerm{c.weight_kinematics_nh});
+  if (c.drive_mode == DriveMode::kDifferential && c.weight_kinematics_forward_drive > 0.0) {
+    terms.push_back(ForwardDriveTerm{c.weight_kinematics_forward_drive});
   }
   const VelocityTerm vel = VelocityTerm::FromConfig(c);
   if (vel.weight_x > 0.0 || vel.weight_theta > 0.0 ||
