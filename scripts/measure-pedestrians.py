@@ -12,7 +12,7 @@ distance to a pedestrian, personal-space time, stopped time, recoveries). Writes
 metrics to OUT/<planner>/<scenario>_<seed>.json and the tables to OUT/summary.md.
 
 Usage: scripts/measure-pedestrians.py [--bipednav build/tools/bipednav] [--seeds 1-5]
-                                      [--jobs 2] [--out build/pedestrian_measure]
+                                      [--jobs 2] [--out build/pedestrian_measure] [--reuse-empty]
 """
 import argparse
 import concurrent.futures as futures
@@ -50,9 +50,12 @@ def variant(doc, planner):
     return doc
 
 
-def run_one(bipednav, doc, planner, seed, out_dir):
+def run_one(bipednav, doc, planner, seed, out_dir, reuse):
     name = doc["name"]
     path = os.path.join(out_dir, planner, f"{name}_{seed}.json")
+    if reuse and os.path.exists(path):
+        with open(path) as f:
+            return planner, name, seed, json.load(f)
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
         yaml.safe_dump(variant(doc, planner), f)
         scenario = f.name
@@ -98,6 +101,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=os.path.join(ROOT, "build/pedestrian_measure"))
     ap.add_argument("--scenarios", default=os.path.join(ROOT, "scenarios/pedestrians"))
+    ap.add_argument("--reuse-empty", action="store_true",
+                    help="keep the runs without pedestrians already in OUT/empty (the passing switch does not act there)")
     args = ap.parse_args()
     docs = []
     for f in sorted(os.listdir(args.scenarios)):
@@ -111,7 +116,8 @@ def main():
     results = {p: [] for p in planners}
     done = 0
     with futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        pending = [pool.submit(run_one, args.bipednav, d, p, s, args.out) for d, p, s in jobs]
+        pending = [pool.submit(run_one, args.bipednav, d, p, s, args.out, args.reuse_empty and p == "empty")
+                   for d, p, s in jobs]
         for fut in futures.as_completed(pending):
             planner, _, _, metrics = fut.result()
             results[planner].append(metrics)

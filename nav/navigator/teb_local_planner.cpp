@@ -31,11 +31,24 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   in.goal = goal;
   in.global_path.reserve(global_path.size());
   for (const Pose2D& p : global_path) in.global_path.emplace_back(p.x, p.y);
+  last_passing_ = planning::PassingResult{};
   const CostGrid* grid = costmap_;
-  if (config_.enabled && costmap_) {
-    masked_ = *costmap_;
-    ClearMovers(masked_, movers_, config_.mask);
-    grid = &masked_;
+  if (config_.enabled) {
+    bool is_final = false;
+    const std::vector<Eigen::Vector2d> route =
+        planning::LocalPlan(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
+    last_passing_ = passing_.Decide(route, std::hypot(velocity.vx, velocity.vy), movers_);
+    // Crossing movers are planned around by time; the others (head-on, overtaking, standing)
+    // stay in the costmap too, whose feasibility check keeps the band off where they are.
+    std::vector<planning::Mover> crossing;
+    for (std::size_t i = 0; i < movers_.size(); ++i) {
+      if (last_passing_.decisions[i].mode != planning::PassingMode::kPassSide) crossing.push_back(movers_[i]);
+    }
+    if (costmap_) {
+      masked_ = *costmap_;
+      ClearMovers(masked_, crossing, config_.mask);
+      grid = &masked_;
+    }
   }
   if (grid) in.obstacles = extractor_.Extract(*grid, pose);
   // With time-aware passing the local planner keeps a social margin from movers (head-on, overtaking).
@@ -53,12 +66,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
     case planning::TebStatus::kNoFeasibleTrajectory: out.status = LocalPlanStatus::kNoFeasibleTrajectory; break;
     case planning::TebStatus::kInvalidInput: out.status = LocalPlanStatus::kInvalidInput; break;
   }
-  last_passing_ = planning::PassingResult{};
   if (config_.enabled && last_.status != planning::TebStatus::kInvalidInput) {
-    bool is_final = false;
-    const std::vector<Eigen::Vector2d> route =
-        planning::LocalPlan(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
-    last_passing_ = passing_.Decide(route, std::hypot(velocity.vx, velocity.vy), movers_);
     if (out.status == LocalPlanStatus::kNoFeasibleTrajectory && last_passing_.yielding) {
       out.status = LocalPlanStatus::kOk;  // wait for the mover to pass
       out.command = Twist2D{};

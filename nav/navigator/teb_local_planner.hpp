@@ -2,9 +2,11 @@
 // obstacles are the local map's lethal cells near the robot (CostGridObstacleExtractor) plus the
 // tracked moving obstacles with their velocities (SetMovers), the local costmap itself serves
 // the feasibility check, and the band follows the global path.
-// With time-aware passing (the default) the movers are taken out of the costmap copy TEB plans
-// on (mover_mask.hpp: each pedestrian counts once, predicted along the band), and the passing
-// decision (nav/planning/passing/passing_decision.hpp) limits the commanded speed: slow down to
+// With time-aware passing (the default) the passing decision (nav/planning/passing/
+// passing_decision.hpp) runs first; crossing movers are taken out of the costmap copy TEB plans
+// on (mover_mask.hpp: each counts once, predicted along the band), head-on, overtaking and
+// standing ones stay in it (its feasibility check keeps the band off where they are), and the
+// decision limits the commanded speed: slow down to
 // pass behind a crossing pedestrian, or wait at the stand-off. While the robot waits on a mover,
 // a band that is infeasible because of it is answered with a zero command (wait), not with a
 // failure that would start the executive's recovery (stop, back off, replan): the recovery stays
