@@ -71,6 +71,19 @@ const std::vector<Parameter>& Registry() {
                 }},
       Number("nav.max_vel_x", "m/s, TEB forward limit", F(nav.local_planner.max_vel_x), 0.01, 2.0),
       Number("nav.max_vel_x_backwards", "m/s, TEB backward limit", F(nav.local_planner.max_vel_x_backwards), 0.0, 1.0),
+      // Sidestepping as in teb_local_planner: max_vel_y > 0 makes the band omnidirectional
+      // (then lower weight_kinematics_nh, e.g. 1). Limited to the walkers' lateral 0.3 m/s.
+      Parameter{"nav.max_vel_y", Kind::kNumber, "m/s, TEB lateral limit; > 0 turns sidestepping on (walkers: at most 0.3)",
+                [](const sim::RunOptions& o) { return Show(o.nav.local_planner.max_vel_y); },
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  if (const auto v = sim::yaml::ReadNumberIn(f, 0.0, 0.3, "", diag)) {
+                    o.nav.local_planner.max_vel_y = *v;
+                    o.nav.local_planner.drive_mode = *v > 0.0 ? planning::DriveMode::kOmnidirectional
+                                                              : planning::DriveMode::kDifferential;
+                  }
+                }},
+      Number("nav.acc_lim_y", "m/s^2, TEB lateral acceleration limit (walkers: at most 0.5)", F(nav.local_planner.acc_lim_y), 0.01, 0.5),
+      Number("nav.weight_kinematics_nh", "TEB weight of the non-holonomic arc constraint (sidestepping: small, e.g. 1)", F(nav.local_planner.weight_kinematics_nh), 0.0, 10000.0),
       Number("nav.max_vel_theta", "rad/s, TEB yaw-rate limit", F(nav.local_planner.max_vel_theta), 0.01, 3.0),
       Number("nav.acc_lim_x", "m/s^2, TEB acceleration limit", F(nav.local_planner.acc_lim_x), 0.01, 5.0),
       Number("nav.acc_lim_theta", "rad/s^2, TEB angular acceleration limit", F(nav.local_planner.acc_lim_theta), 0.01, 10.0),
