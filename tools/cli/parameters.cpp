@@ -54,9 +54,6 @@ Parameter Flag(const char* key, const char* help, std::function<bool&(sim::RunOp
                    }};
 }
 
-// The names of sim::RayBackend in enum order (this library does not link the sensors).
-constexpr const char* kRayBackends[] = {"embree", "culled", "mujoco"};
-
 #define F(expr) [](sim::RunOptions& o) -> auto& { return o.expr; }
 
 const std::vector<Parameter>& Registry() {
@@ -141,11 +138,11 @@ const std::vector<Parameter>& Registry() {
       Number("nav.localizer.mover_margin", "m around tracked movers whose LiDAR returns LOAM ignores", F(nav.localizer.mover_margin), 0.0, 2.0),
       Parameter{"sensors.ray_backend", Kind::kText,
                 "embree (BVH, exact primitives; default) | culled (sphere culling + mju_rayGeom) | mujoco (mj_ray per ray)",
-                [](const sim::RunOptions& o) { return std::string(kRayBackends[static_cast<int>(o.simulation.sensors.ray_backend)]); },
+                [](const sim::RunOptions& o) { return std::string(sim::ToString(o.simulation.sensors.ray_backend)); },
                 [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
-                  static const std::vector<std::string> kChoices(std::begin(kRayBackends), std::end(kRayBackends));
+                  static const std::vector<std::string> kChoices = {"embree", "culled", "mujoco"};
                   if (const auto i = sim::yaml::ReadChoice(f, kChoices, diag)) {
-                    o.simulation.sensors.ray_backend = static_cast<sim::RayBackend>(*i);
+                    o.simulation.sensors.ray_backend = *sim::ParseRayBackend(kChoices[*i]);
                   }
                 }},
       Flag("sensors.lidar.enabled", "simulate the VLP-16", F(simulation.sensors.lidar.enabled)),
