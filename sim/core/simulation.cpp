@@ -107,7 +107,7 @@ void Simulation::PoseWorld(double t) {
   const BaseState state = controller_->State();
   const Pose2D planar = controller_->PlanarPose();
   crowd_->Advance(t, Eigen::Vector2d(planar.x, planar.y), RobotPlanarVelocity());
-  world_->SetObstacleStates(crowd_->states());
+  world_->SetObstacleStates(crowd_->states(), t);
   world_->SetRobotPose(state.base_in_world, gait_->JointAngles());
   world_->Forward();
 }

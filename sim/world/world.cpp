@@ -83,11 +83,11 @@ World::~World() {
 void World::SetObstacleTime(double t) {
   std::vector<ObstacleState> states(scenario_.obstacles.size());
   for (std::size_t i = 0; i < states.size(); ++i) states[i] = StateAt(scenario_.obstacles[i], t);
-  data_->time = t;
-  SetObstacleStates(states);
+  SetObstacleStates(states, t);
 }
 
-void World::SetObstacleStates(const std::vector<ObstacleState>& states) {
+void World::SetObstacleStates(const std::vector<ObstacleState>& states, double t) {
+  data_->time = t;
   obstacle_states_ = states;
   for (std::size_t i = 0; i < obstacle_mocap_.size() && i < states.size(); ++i) {
     const int mocap = obstacle_mocap_[i];

@@ -39,8 +39,9 @@ class World {
 
   /// Poses every obstacle at sim time t (the states of their schedules, StateAt).
   void SetObstacleTime(double t);
-  /// Poses every obstacle in the given states (scenario order; e.g. reactive pedestrians).
-  void SetObstacleStates(const std::vector<ObstacleState>& states);
+  /// Poses every obstacle in the given states (scenario order; e.g. reactive pedestrians) at
+  /// sim time t (the data's time, which the renderers read).
+  void SetObstacleStates(const std::vector<ObstacleState>& states, double t);
   /// The obstacles' current states (scenario order), as last set.
   const std::vector<ObstacleState>& obstacle_states() const { return obstacle_states_; }
   /// Poses the robot: base (pelvis) pose in the world and named joint angles (rad).
