@@ -9,6 +9,8 @@
 //     refit by least squares (ransac_ground_segmenter.hpp) and far depth ranges pass a 3x3
 //     median (depth_median_filter.hpp); together they raise the global map's IoU against the
 //     ground truth from 0.77 to 0.95 in paper sim 1 (tests/integration/mapping_in_sim_test.cpp);
+//   - TEB walks like the paper's differential robot; setting nav.max_vel_y > 0 (the parameter
+//     registry) switches it to omnidirectional, as teb_local_planner does for holonomic robots;
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
 //   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check;
 //   - localisation is proprioceptive odometry fused with degeneracy-aware LOAM
@@ -18,6 +20,7 @@
 
 #include "nav/executive/executive_config.hpp"
 #include "nav/mapping/map_builder.hpp"
+#include "nav/navigator/teb_local_planner.hpp"
 #include "nav/localization/localizer.hpp"
 #include "nav/odometry/localization_source.hpp"
 #include "nav/planning/dstar/dstar_lite.hpp"
@@ -41,6 +44,9 @@ struct NavigatorConfig {
   planning::PathSmootherConfig path_smoother;
   planning::TebConfig local_planner = DefaultTeb();
   planning::CostGridObstacleConfig local_obstacles;
+  // Time-aware passing of tracked movers (teb_local_planner.hpp); the decision's robot radius,
+  // cruise speed and acceleration are taken from footprint_radius and TEB's max_vel_x, acc_lim_x.
+  TimeAwarePassingConfig passing;
   ExecutiveConfig executive;
 
   // TEB's own goal check stays inside the executive's, which decides when the goal is reached.
@@ -48,6 +54,7 @@ struct NavigatorConfig {
     planning::TebConfig t;
     t.xy_goal_tolerance = 0.05;
     t.yaw_goal_tolerance = 0.05;
+    t.max_vel_y = 0.0;  // differential (the paper's model); nav.max_vel_y > 0 turns sidestepping on
     return t;
   }
 

@@ -78,19 +78,36 @@ Result<std::unique_ptr<Simulation>> Simulation::Create(const Scenario& scenario,
   if (!gait) return MakeError(gait.error());
   sim->gait_.emplace(*gait);
   sim->safety_ = std::make_unique<SafetyMonitor>(*sim->world_);
+  sim->crowd_ = std::make_unique<PedestrianCrowd>(sim->world_->scenario(), scenario.seed, kRobotFootprintRadius);
   try {
     sim->PoseWorld(sim->time_);
   } catch (const MujocoError& e) {
     return MakeError(e.what());
   }
   sim->last_lidar_pose_ = sim->world_->SitePose(sim->lidar_site_);
-  sim->safety_->Sample(*sim->world_, sim->time_, sim->controller_->PlanarPose());
+  sim->social_ = std::make_unique<SocialMetricsMonitor>(sim->world_->scenario(), kRobotFootprintRadius);
+  sim->SampleSafety(0.0);
   return sim;
+}
+
+Eigen::Vector2d Simulation::RobotPlanarVelocity() const {
+  const double yaw = controller_->PlanarPose().yaw;
+  const Twist2D& v = controller_->State().velocity;  // body frame
+  return Eigen::Vector2d(std::cos(yaw) * v.vx - std::sin(yaw) * v.vy, std::sin(yaw) * v.vx + std::cos(yaw) * v.vy);
+}
+
+void Simulation::SampleSafety(double dt) {
+  const Pose2D p = controller_->PlanarPose();
+  const Eigen::Vector2d velocity = RobotPlanarVelocity();
+  safety_->Sample(*world_, time_, p, velocity);
+  social_->Sample(dt, Eigen::Vector2d(p.x, p.y), velocity, world_->obstacle_states());
 }
 
 void Simulation::PoseWorld(double t) {
   const BaseState state = controller_->State();
-  world_->SetObstacleTime(t);
+  const Pose2D planar = controller_->PlanarPose();
+  crowd_->Advance(t, Eigen::Vector2d(planar.x, planar.y), RobotPlanarVelocity());
+  world_->SetObstacleStates(crowd_->states(), t);
   world_->SetRobotPose(state.base_in_world, gait_->JointAngles());
   world_->Forward();
 }
@@ -114,7 +131,7 @@ SensorOutput Simulation::Step(const Twist2D& command) {
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     if (cameras_[i].Due(t1)) out.depth.push_back(cameras_[i].Capture(t1, world_->SitePose(camera_sites_[i]), *caster_));
   }
-  safety_->Sample(*world_, t1, controller_->PlanarPose());
+  SampleSafety(t1 - t0);
   for (auto& w : TakeMujocoWarnings()) warnings_.push_back(std::move(w));
   return out;
 }

@@ -1,5 +1,5 @@
 // The simulation loop on a fixed step of sim time: the walking controller moves the robot, the
-// world poses obstacles from their schedules and runs collision detection, the sensors fire at
+// world poses obstacles from their schedules and the social-force pedestrians (pedestrian_crowd.hpp) and runs collision detection, the sensors fire at
 // their rates (the LiDAR continuously over its sweep, the depth cameras per frame), and the safety
 // monitor samples the result. The same scenario, seed and commands give bit-identical sensor data.
 #pragma once
@@ -11,7 +11,9 @@
 
 #include "nav/common/sensor_data.hpp"
 #include "sim/controller/walking_controller.hpp"
+#include "sim/pedestrians/pedestrian_crowd.hpp"
 #include "sim/safety/safety_monitor.hpp"
+#include "sim/safety/social_metrics.hpp"
 #include "sim/sensors/depth_camera_sim.hpp"
 #include "sim/sensors/lidar_sim.hpp"
 #include "sim/sensors/proprioceptive_odometry_sim.hpp"
@@ -59,6 +61,8 @@ class Simulation {
   const ControllerStatus& controller_status() const { return controller_status_; }
   WalkingController& controller() { return *controller_; }
   const SafetyMonitor& safety() const { return *safety_; }
+  /// Distances, time to collision and proxemic times around the pedestrians.
+  const PedestrianMetrics& pedestrian_metrics() const { return social_->metrics(); }
   const World& world() const { return *world_; }
   /// MuJoCo warnings raised so far (global handler and data counters).
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -68,6 +72,8 @@ class Simulation {
  private:
   Simulation() = default;
   void PoseWorld(double t);
+  void SampleSafety(double dt);
+  Eigen::Vector2d RobotPlanarVelocity() const;  // world frame, m/s  // safety and social monitors, at time_ after PoseWorld
 
   SimulationConfig config_;
   std::unique_ptr<World> world_;
@@ -79,6 +85,8 @@ class Simulation {
   std::vector<int> camera_sites_;
   std::optional<GaitAnimator> gait_;
   std::unique_ptr<SafetyMonitor> safety_;
+  std::unique_ptr<SocialMetricsMonitor> social_;
+  std::unique_ptr<PedestrianCrowd> crowd_;  // obstacle states: schedules and social-force pedestrians
   ControllerStatus controller_status_;
   std::vector<std::string> warnings_;
   Eigen::Isometry3d lidar_in_base_ = Eigen::Isometry3d::Identity();

@@ -69,10 +69,28 @@ const std::vector<Parameter>& Registry() {
                 }},
       Number("nav.max_vel_x", "m/s, TEB forward limit", F(nav.local_planner.max_vel_x), 0.01, 2.0),
       Number("nav.max_vel_x_backwards", "m/s, TEB backward limit", F(nav.local_planner.max_vel_x_backwards), 0.0, 1.0),
+      // Sidestepping as in teb_local_planner: max_vel_y > 0 makes the band omnidirectional
+      // (then lower weight_kinematics_nh, e.g. 1). Limited to the walkers' lateral 0.3 m/s.
+      Parameter{"nav.max_vel_y", Kind::kNumber, "m/s, TEB lateral limit; > 0 turns sidestepping on (walkers: at most 0.3)",
+                [](const sim::RunOptions& o) { return Show(o.nav.local_planner.max_vel_y); },
+                [](const Field& f, Diagnostics& diag, sim::RunOptions& o) {
+                  if (const auto v = sim::yaml::ReadNumberIn(f, 0.0, 0.3, "", diag)) {
+                    o.nav.local_planner.max_vel_y = *v;
+                    o.nav.local_planner.drive_mode = *v > 0.0 ? planning::DriveMode::kOmnidirectional
+                                                              : planning::DriveMode::kDifferential;
+                  }
+                }},
+      Number("nav.acc_lim_y", "m/s^2, TEB lateral acceleration limit (walkers: at most 0.5)", F(nav.local_planner.acc_lim_y), 0.01, 0.5),
+      Number("nav.weight_kinematics_nh", "TEB weight of the non-holonomic arc constraint (sidestepping: small, e.g. 1)", F(nav.local_planner.weight_kinematics_nh), 0.0, 10000.0),
       Number("nav.max_vel_theta", "rad/s, TEB yaw-rate limit", F(nav.local_planner.max_vel_theta), 0.01, 3.0),
       Number("nav.acc_lim_x", "m/s^2, TEB acceleration limit", F(nav.local_planner.acc_lim_x), 0.01, 5.0),
       Number("nav.acc_lim_theta", "rad/s^2, TEB angular acceleration limit", F(nav.local_planner.acc_lim_theta), 0.01, 10.0),
       Number("nav.dynamic_feasibility_horizon", "s of band time tracked moving obstacles must leave clear", F(nav.local_planner.dynamic_feasibility_horizon), 0.0, 30.0),
+      Flag("nav.time_aware_passing", "pass in front of / behind / yield to tracked movers by time to collision (false: spatial avoidance only)", F(nav.passing.enabled)),
+      Number("nav.passing.stand_off", "m kept between the footprint and a crossing pedestrian when passing behind or yielding", F(nav.passing.decision.stand_off), 0.0, 3.0),
+      Number("nav.passing.ttc_threshold", "s; conflicts with movers that begin later are not acted on yet", F(nav.passing.decision.ttc_threshold), 0.5, 60.0),
+      Number("nav.passing.time_margin", "s the robot must have left a mover's track before the mover arrives to pass in front", F(nav.passing.decision.time_margin), 0.0, 10.0),
+      Number("nav.passing.hysteresis", "s added to / taken from time_margin before a front/behind choice changes", F(nav.passing.decision.hysteresis), 0.0, 10.0),
       Number("nav.global_map_mover_margin", "m around tracked movers kept out of the global map (negative: off)", F(nav.mapping.global_map_mover_margin), -1.0, 2.0),
       Number("nav.weight_dynamic_obstacle", "TEB weight of the moving-obstacle separation", F(nav.local_planner.weight_dynamic_obstacle), 0.0, 10000.0),
       Number("nav.min_obstacle_dist", "m, TEB minimum separation from obstacles (rho_min)", F(nav.local_planner.min_obstacle_dist), 0.0, 2.0),
