@@ -1,4 +1,4 @@
-// Scenario -> YAML text in the scenario file form (DESIGN.md §3.1), byte for byte the same for
+// Scenario -> YAML text in the scenario file form (docs/scenario-format.md), byte for byte the same for
 // the same scenario: numbers in fixed notation rounded to millimetres / milliseconds /
 // milliradians (3 decimals, trailing zeros dropped, no "-0"), keys in a fixed order, one obstacle
 // per line (flow style) except dynamic ones (block style with their motion on one line).

@@ -27,6 +27,20 @@ TEST(Wilson, MatchesNewcombesTable) {
   EXPECT_EQ(none.upper, 1.0);
 }
 
+TEST(Wilson, BoundsNeverOnTheWrongSideOfTheRate) {
+  // Exactly 0 and 1 at the ends (0/12 once gave a lower bound of 3e-17, above the rate), and the
+  // interval always holds the rate.
+  for (int n = 1; n <= 300; ++n) {
+    EXPECT_EQ(Wilson(0, n).lower, 0.0) << n;
+    EXPECT_EQ(Wilson(n, n).upper, 1.0) << n;
+    for (int k = 0; k <= n; ++k) {
+      const Proportion p = Wilson(k, n);
+      EXPECT_LE(p.lower, p.value) << k << "/" << n;
+      EXPECT_GE(p.upper, p.value) << k << "/" << n;
+    }
+  }
+}
+
 TEST(McNemar, ExactBinomialTails) {
   EXPECT_DOUBLE_EQ(McNemarExactP(0, 0), 1.0);
   EXPECT_NEAR(McNemarExactP(0, 5), 2.0 / 32.0, 1e-12);                  // 2 * (1/2)^5

@@ -16,8 +16,10 @@ Proportion Wilson(int k, int n, double z) {
   const double centre = (phat + z2 / (2.0 * n)) / denominator;
   const double half = z / denominator * std::sqrt(phat * (1.0 - phat) / n + z2 / (4.0 * n * static_cast<double>(n)));
   p.value = phat;
-  p.lower = std::max(0.0, centre - half);
-  p.upper = std::min(1.0, centre + half);
+  // The interval contains phat; rounding must not put a bound on its wrong side (k = 0 gave a
+  // lower bound of 3e-17 above the rate, which matplotlib refuses as a negative error bar).
+  p.lower = k == 0 ? 0.0 : std::min(phat, std::max(0.0, centre - half));
+  p.upper = k == n ? 1.0 : std::max(phat, std::min(1.0, centre + half));
   return p;
 }
 

@@ -1,4 +1,4 @@
-// The sweep manifest (DESIGN.md §3.4): which scenarios, seeds and parameter grid a sweep runs.
+// The sweep manifest (docs/experiments.md): which scenarios, seeds and parameter grid a sweep runs.
 // YAML, validated as strictly as scenario files: every problem is reported as
 // `FILE:LINE: KEY.PATH: what is wrong`, unknown and duplicated keys included.
 //

@@ -1,4 +1,4 @@
-// Where a sweep's results live and how they are read back (DESIGN.md §3.4).
+// Where a sweep's results live and how they are read back (docs/experiments.md).
 //
 // One JSON object per line, one line per finished run, appended atomically (os::AppendLine):
 //   OUT/results.jsonl                  a sweep without --shard
