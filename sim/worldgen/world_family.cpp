@@ -1,5 +1,7 @@
 #include "sim/worldgen/world_family.hpp"
 
+#include "sim/input/printable.hpp"
+
 namespace bipednav::sim {
 
 const char* ToString(WorldFamily family) {
@@ -24,7 +26,8 @@ Result<WorldFamily> ParseWorldFamily(const std::string& name) {
     if (name == ToString(f)) return f;
     names += (names.empty() ? "" : ", ") + std::string(ToString(f));
   }
-  return MakeError("unknown scenario family '" + name + "' (families: " + names + ")");
+  // The name may come from a user's file: escaped and cut, so the message stays one short line.
+  return MakeError("unknown scenario family '" + input::Printable(name, 60) + "' (families: " + names + ")");
 }
 
 }  // namespace bipednav::sim
