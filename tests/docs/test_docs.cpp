@@ -4,10 +4,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -180,20 +180,32 @@ TEST(Docs, MetricsDocNamesEveryKey) {
   EXPECT_TRUE(missing.empty()) << "docs/metrics.md does not document these metrics keys:\n" << Lines(missing);
 }
 
+// The targets of the markdown links `](target)` in `prose` (no whitespace or ')' inside; plain
+// parsing: GCC 12's <regex> does not build under the sanitizer job's -Werror).
+std::vector<std::string> LinkTargets(const std::string& prose) {
+  std::vector<std::string> targets;
+  for (std::size_t at = prose.find("]("); at != std::string::npos; at = prose.find("](", at + 2)) {
+    const std::size_t begin = at + 2;
+    std::size_t end = begin;
+    while (end < prose.size() && prose[end] != ')' && !std::isspace(static_cast<unsigned char>(prose[end]))) ++end;
+    if (end > begin && end < prose.size() && prose[end] == ')') targets.push_back(prose.substr(begin, end - begin));
+  }
+  return targets;
+}
+
 TEST(Docs, RelativeLinksBetweenDocumentsResolve) {
-  static const std::regex kLink(R"(\]\(([^)\s]+)\))");
   std::vector<std::string> broken;
   int links = 0;
   for (const std::string& file : RepositoryFiles()) {
     if (fs::path(file).extension() != ".md") continue;
     const std::string prose = docs::OutsideFencedBlocks(docs::ReadTextFile(kSourceDir + "/" + file));
-    for (auto m = std::sregex_iterator(prose.begin(), prose.end(), kLink); m != std::sregex_iterator(); ++m) {
-      std::string target = (*m)[1].str();
+    for (const std::string& link : LinkTargets(prose)) {
+      std::string target = link;
       if (target.find("://") != std::string::npos || target.rfind("mailto:", 0) == 0 || target[0] == '#') continue;
       target = target.substr(0, target.find('#'));
       ++links;
       const fs::path resolved = fs::path(kSourceDir) / fs::path(file).parent_path() / target;
-      if (!fs::exists(resolved)) broken.push_back(file + ": " + (*m)[1].str());
+      if (!fs::exists(resolved)) broken.push_back(file + ": " + link);
     }
   }
   EXPECT_GT(links, 20);
