@@ -19,7 +19,7 @@ struct NavStatus {
   std::string recovery_phase;  // nav::ToString(RecoveryPhase)
   int goal_index = -1;
   Twist2D command;   // body frame
-  Twist2D measured;  // body frame
+  Twist2D measured;  // body (heading) frame: the proprioceptive odometry reading
   double clearance_m = 0.0;
   double min_clearance_m = 0.0;
   double localization_error_m = 0.0;

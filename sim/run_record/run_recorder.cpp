@@ -128,7 +128,7 @@ void RunRecorder::Status(const StepView& v, double t) {
     s.recovery_phase = nav::ToString(v.exec.recovery_phase);
     s.goal_index = v.goal_index;
     s.command = v.exec.command;
-    s.measured = truth.velocity;
+    s.measured = v.sensors.odometry.velocity;  // what the robot measured (proprioceptive odometry)
     s.clearance_m = v.sim.safety().current_clearance();
     s.min_clearance_m = v.sim.safety().min_clearance();
     s.localization_error_m = Distance(estimate, ToPose2D(truth.base_in_world));
