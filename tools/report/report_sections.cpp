@@ -20,13 +20,15 @@ std::string Spread(const Distribution& d, int decimals) {
   return Fixed(d.median, decimals) + " (" + Fixed(d.p10, decimals) + "-" + Fixed(d.p90, decimals) + ")";
 }
 
-std::vector<Cell> Outcomes(const GroupStats& g) {
-  return {{std::to_string(g.runs)},
-          {RateText(g.success)},
-          {RateText(g.collision)},
-          {RateText(g.timeout)},
-          {std::to_string(g.failed) + " / " + std::to_string(g.crashed)},
-          {g.scored > 0 ? Fixed(g.score_mean, 3) : "-"}};
+/// A table row: the `leading` cells (the group's labels), then its outcome columns (kOutcomeHeader).
+std::vector<Cell> OutcomeRow(std::vector<Cell> leading, const GroupStats& g) {
+  leading.insert(leading.end(), {{std::to_string(g.runs)},
+                                 {RateText(g.success)},
+                                 {RateText(g.collision)},
+                                 {RateText(g.timeout)},
+                                 {std::to_string(g.failed) + " / " + std::to_string(g.crashed)},
+                                 {g.scored > 0 ? Fixed(g.score_mean, 3) : "-"}});
+  return leading;
 }
 
 const std::vector<std::string> kOutcomeHeader = {"runs", "success", "collision", "timeout", "failed / crashed",
@@ -47,14 +49,8 @@ Section Headline(const Summary& s, const std::string& dir) {
   sec.paragraphs.push_back(recorded + " in " + dir + " (revision " + revisions + ").");
   if (s.revisions.size() > 1) sec.paragraphs.push_back("Warning: the runs come from more than one revision.");
   Table t{With({"family"}, kOutcomeHeader), {}};
-  std::vector<Cell> all{{"all"}};
-  for (Cell& c : Outcomes(s.all)) all.push_back(c);
-  t.rows.push_back(all);
-  for (const GroupStats& g : s.families) {
-    std::vector<Cell> row{{g.label}};
-    for (Cell& c : Outcomes(g)) row.push_back(c);
-    t.rows.push_back(row);
-  }
+  t.rows.push_back(OutcomeRow({{"all"}}, s.all));
+  for (const GroupStats& g : s.families) t.rows.push_back(OutcomeRow({{g.label}}, g));
   sec.tables.push_back(t);
   sec.plots = {"rates.png"};
   sec.captions = {"Success, collision and timeout rates per family with Wilson 95 % intervals"};
@@ -67,15 +63,9 @@ Section ByDifficulty(const Summary& s) {
   Table t{With({"family", "difficulty"}, kOutcomeHeader), {}};
   for (const GroupStats& g : s.family_difficulties) {
     const std::size_t space = g.label.rfind(' ');
-    std::vector<Cell> row{{g.label.substr(0, space)}, {g.label.substr(space + 1)}};
-    for (Cell& c : Outcomes(g)) row.push_back(c);
-    t.rows.push_back(row);
+    t.rows.push_back(OutcomeRow({{g.label.substr(0, space)}, {g.label.substr(space + 1)}}, g));
   }
-  for (const GroupStats& g : s.difficulties) {
-    std::vector<Cell> row{{"all"}, {g.label}};
-    for (Cell& c : Outcomes(g)) row.push_back(c);
-    t.rows.push_back(row);
-  }
+  for (const GroupStats& g : s.difficulties) t.rows.push_back(OutcomeRow({{"all"}, {g.label}}, g));
   sec.tables.push_back(t);
   sec.plots = {"difficulty.png"};
   sec.captions = {"Success rate against difficulty per family (Wilson 95 %)"};
@@ -87,9 +77,7 @@ Section ByParameters(const Summary& s) {
   sec.heading = "By parameter set";
   Table t{With({"parameters", "hash"}, kOutcomeHeader), {}};
   for (const GroupStats& g : s.parameter_sets) {
-    std::vector<Cell> row{{g.label, true}, {g.hash.substr(0, 8)}};
-    for (Cell& c : Outcomes(g)) row.push_back(c);
-    t.rows.push_back(row);
+    t.rows.push_back(OutcomeRow({{g.label, true}, {g.hash.substr(0, 8)}}, g));
   }
   sec.tables.push_back(t);
   if (s.parameter_sets.size() > 1) {
