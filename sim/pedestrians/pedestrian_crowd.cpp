@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/scenario/obstacle_geometry.hpp"
+
 namespace bipednav::sim {
 namespace {
 
@@ -13,8 +15,6 @@ double Gaussian(std::mt19937_64& rng) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
 }
 
-double PlanarRadius(const Obstacle& o) { return o.shape == ObstacleShape::kCylinder ? o.radius : 0.5 * o.size.norm(); }
-
 // Nearest point of a static obstacle's surface (or its inside) to p.
 Eigen::Vector2d NearestSurfacePoint(const Obstacle& o, const ObstacleState& s, const Eigen::Vector2d& p) {
   const Eigen::Vector2d c(s.x, s.y);
@@ -23,12 +23,7 @@ Eigen::Vector2d NearestSurfacePoint(const Obstacle& o, const ObstacleState& s, c
     const double n = d.norm();
     return n > o.radius ? Eigen::Vector2d(c + o.radius * d / n) : p;
   }
-  const double cy = std::cos(s.yaw), sy = std::sin(s.yaw);
-  const Eigen::Vector2d d = p - c;
-  const Eigen::Vector2d local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y());
-  const Eigen::Vector2d q(std::clamp(local.x(), -0.5 * o.size.x(), 0.5 * o.size.x()),
-                          std::clamp(local.y(), -0.5 * o.size.y(), 0.5 * o.size.y()));
-  return c + Eigen::Vector2d(cy * q.x() - sy * q.y(), sy * q.x() + cy * q.y());
+  return NearestPointOfBox(o, s, p);
 }
 
 }  // namespace

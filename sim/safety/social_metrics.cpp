@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/scenario/obstacle_geometry.hpp"
+
 namespace bipednav::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFaultClosingSpeed = 0.02;  // m/s
-
-double PlanarRadius(const Obstacle& o) { return o.shape == ObstacleShape::kCylinder ? o.radius : 0.5 * o.size.norm(); }
 
 // Nearest point of obstacle `o` (state s) to p.
 Eigen::Vector2d NearestPoint(const Obstacle& o, const ObstacleState& s, const Eigen::Vector2d& p) {
@@ -18,12 +18,7 @@ Eigen::Vector2d NearestPoint(const Obstacle& o, const ObstacleState& s, const Ei
     const Eigen::Vector2d d = p - c;
     return d.norm() > 1e-12 ? Eigen::Vector2d(c + o.radius * d.normalized()) : c;
   }
-  const double cy = std::cos(s.yaw), sy = std::sin(s.yaw);
-  const Eigen::Vector2d d = p - c;
-  const Eigen::Vector2d local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y());
-  const Eigen::Vector2d clamped(std::clamp(local.x(), -0.5 * o.size.x(), 0.5 * o.size.x()),
-                                std::clamp(local.y(), -0.5 * o.size.y(), 0.5 * o.size.y()));
-  return c + Eigen::Vector2d(cy * clamped.x() - sy * clamped.y(), sy * clamped.x() + cy * clamped.y());
+  return NearestPointOfBox(o, s, p);
 }
 
 }  // namespace
