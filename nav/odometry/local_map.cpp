@@ -21,7 +21,29 @@ Result<LocalMap> LocalMap::Create(const LocalMapConfig& c) {
   return LocalMap(c);
 }
 
-std::size_t LocalMap::Carve(const Carving& k, float leaf, Layer* layer, ParallelFor* pool) const {
+template <typename Keep>
+std::size_t LocalMap::Layer::RemoveUnless(const Keep& keep) {
+  // (Erasing the removed points' keys leaves the same set as rebuilding it from the kept ones:
+  // a voxel holds at most one point.)
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!keep(i)) {
+      occupied.erase(keys[i]);
+      continue;
+    }
+    points[kept] = points[i];
+    stamps[kept] = stamps[i];
+    keys[kept] = keys[i];
+    ++kept;
+  }
+  const std::size_t removed = points.size() - kept;
+  points.resize(kept);
+  stamps.resize(kept);
+  keys.resize(kept);
+  return removed;
+}
+
+std::size_t LocalMap::Carve(const Carving& k, Layer* layer, ParallelFor* pool) const {
   const Eigen::Isometry3f to_lidar = k.lidar_in_map.inverse().cast<float>();
   const Eigen::Vector3f sensor = k.lidar_in_map.translation().cast<float>();
   const float min_z = std::isnan(k.ground_z) ? sensor.z() : static_cast<float>(k.ground_z + config_.carve_min_height);
@@ -43,48 +65,27 @@ std::size_t LocalMap::Carve(const Carving& k, float leaf, Layer* layer, Parallel
   } else {
     test(0, n);
   }
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < layer->points.size(); ++i) {
-    if (carve[i]) continue;
-    layer->points[kept] = layer->points[i];
-    layer->stamps[kept] = layer->stamps[i];
-    ++kept;
-  }
-  const std::size_t carved = layer->points.size() - kept;
-  layer->points.resize(kept);
-  layer->stamps.resize(kept);
-  if (carved > 0) {  // carved voxels are free again for the new sweep's points
-    layer->occupied.clear();
-    for (const FeaturePoint& p : layer->points) layer->occupied.insert(VoxelKey(p.position, leaf));
-  }
-  return carved;
+  // Carved voxels are free again for the new sweep's points.
+  return layer->RemoveUnless([&](std::size_t i) { return !carve[i]; });
 }
 
 void LocalMap::Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d& centre, double stamp, Layer* layer) const {
   for (const FeaturePoint& p : add) {
-    if (!layer->occupied.insert(VoxelKey(p.position, leaf)).second) continue;
+    const std::int64_t key = VoxelKey(p.position, leaf);
+    if (!layer->occupied.insert(key).second) continue;
     layer->points.push_back(p);
     layer->stamps.push_back(stamp);
+    layer->keys.push_back(key);
   }
   // Crop to the box around the sensor and to max_points (oldest first).
   const Eigen::Vector3f c = centre.cast<float>();
   const float hxy = static_cast<float>(config_.crop_half_size_xy);
   const float hz = static_cast<float>(config_.crop_half_size_z);
   const std::size_t excess = layer->points.size() > config_.max_points ? layer->points.size() - config_.max_points : 0;
-  std::size_t kept = 0;
-  for (std::size_t i = excess; i < layer->points.size(); ++i) {
+  layer->RemoveUnless([&](std::size_t i) {
     const Eigen::Vector3f d = layer->points[i].position - c;
-    if (!(std::fabs(d.x()) <= hxy && std::fabs(d.y()) <= hxy && std::fabs(d.z()) <= hz)) continue;
-    layer->points[kept] = layer->points[i];
-    layer->stamps[kept] = layer->stamps[i];
-    ++kept;
-  }
-  if (kept != layer->points.size()) {
-    layer->points.resize(kept);
-    layer->stamps.resize(kept);
-    layer->occupied.clear();
-    for (const FeaturePoint& p : layer->points) layer->occupied.insert(VoxelKey(p.position, leaf));
-  }
+    return i >= excess && std::fabs(d.x()) <= hxy && std::fabs(d.y()) <= hxy && std::fabs(d.z()) <= hz;
+  });
   layer->mature.cloud.clear();
   for (std::size_t i = 0; i < layer->points.size(); ++i) {
     if (stamp - layer->stamps[i] >= config_.min_age - 1e-9) layer->mature.cloud.push_back(layer->points[i]);
@@ -96,7 +97,7 @@ std::size_t LocalMap::Insert(const FeatureCloud& edges, const FeatureCloud& plan
                              double stamp, const Carving* carving, ParallelFor* pool) {
   const float edge_leaf = static_cast<float>(config_.edge_voxel), plane_leaf = static_cast<float>(config_.plane_voxel);
   std::size_t carved = 0;
-  if (carving && config_.carve) carved = Carve(*carving, edge_leaf, &edges_, pool) + Carve(*carving, plane_leaf, &planes_, pool);
+  if (carving && config_.carve) carved = Carve(*carving, &edges_, pool) + Carve(*carving, &planes_, pool);
   Update(edges, edge_leaf, sensor_position, stamp, &edges_);
   Update(planes, plane_leaf, sensor_position, stamp, &planes_);
   return carved;

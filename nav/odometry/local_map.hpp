@@ -70,11 +70,15 @@ class LocalMap {
   struct Layer {
     FeatureCloud points;
     std::vector<double> stamps;  // when each point entered the map, s
+    std::vector<std::int64_t> keys;  // each point's voxel (VoxelKey); occupied holds exactly these
     std::unordered_set<std::int64_t> occupied;
+    /// Keeps the points i with keep(i) (in order) and frees the others' voxels; returns how many left.
+    template <typename Keep>
+    std::size_t RemoveUnless(const Keep& keep);
     IndexedCloud mature;
   };
   explicit LocalMap(const LocalMapConfig& c) : config_(c) {}
-  std::size_t Carve(const Carving& carving, float leaf, Layer* layer, ParallelFor* pool) const;
+  std::size_t Carve(const Carving& carving, Layer* layer, ParallelFor* pool) const;
   void Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d& centre, double stamp, Layer* layer) const;
 
   LocalMapConfig config_;

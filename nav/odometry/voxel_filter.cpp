@@ -1,7 +1,9 @@
 #include "nav/odometry/voxel_filter.hpp"
 
 #include <cmath>
-#include <unordered_map>
+#include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace bipednav::odometry {
 
@@ -17,39 +19,34 @@ std::int64_t VoxelKey(const Eigen::Vector3f& p, float leaf) {
 
 FeatureCloud VoxelDownsample(const FeatureCloud& cloud, float leaf) {
   if (leaf <= 0.0f || cloud.empty()) return cloud;
-  struct Acc {
+  // Points grouped by voxel through one sort by (key, index) (no hash map: no allocation per
+  // voxel); within a voxel they stay in index order, so its sum and its nearest-to-mean choice
+  // (first index on ties) are what an in-order pass gives.
+  std::vector<std::pair<std::int64_t, std::uint32_t>> order(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) order[i] = {VoxelKey(cloud[i].position, leaf), static_cast<std::uint32_t>(i)};
+  std::sort(order.begin(), order.end());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> chosen;  // (first index of the voxel, chosen index)
+  for (std::size_t b = 0; b < order.size();) {
+    std::size_t e = b;
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    int count = 0;
-    std::size_t first = 0;
-  };
-  std::unordered_map<std::int64_t, std::size_t> slot;
-  std::vector<Acc> acc;
-  std::vector<std::size_t> member(cloud.size());
-  slot.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const auto key = VoxelKey(cloud[i].position, leaf);
-    auto it = slot.find(key);
-    if (it == slot.end()) {
-      it = slot.emplace(key, acc.size()).first;
-      acc.push_back(Acc{Eigen::Vector3f::Zero(), 0, i});
+    for (; e < order.size() && order[e].first == order[b].first; ++e) sum += cloud[order[e].second].position;
+    const Eigen::Vector3f mean = sum / static_cast<float>(e - b);
+    std::uint32_t best = order[b].second;
+    float best_d = INFINITY;
+    for (std::size_t j = b; j < e; ++j) {
+      const float d = (cloud[order[j].second].position - mean).squaredNorm();
+      if (d < best_d) {
+        best_d = d;
+        best = order[j].second;
+      }
     }
-    acc[it->second].sum += cloud[i].position;
-    acc[it->second].count += 1;
-    member[i] = it->second;
+    chosen.emplace_back(order[b].second, best);
+    b = e;
   }
-  std::vector<std::size_t> best(acc.size());
-  std::vector<float> best_d(acc.size(), INFINITY);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Acc& a = acc[member[i]];
-    const float d = (cloud[i].position - a.sum / static_cast<float>(a.count)).squaredNorm();
-    if (d < best_d[member[i]]) {
-      best_d[member[i]] = d;
-      best[member[i]] = i;
-    }
-  }
+  std::sort(chosen.begin(), chosen.end());  // voxels in order of their first point
   FeatureCloud out;
-  out.reserve(acc.size());
-  for (std::size_t v = 0; v < acc.size(); ++v) out.push_back(cloud[best[v]]);
+  out.reserve(chosen.size());
+  for (const auto& [first, best] : chosen) out.push_back(cloud[best]);
   return out;
 }
 
