@@ -25,7 +25,11 @@ struct Interpolator {
     }
   }
   Eigen::Vector3f Apply(const Eigen::Vector3f& p, double s) const {
-    const long i = std::lround(std::clamp(s, 0.0, 1.0) * kBins);
+    // std::lround of x in [0, kBins] (halves away from zero), without the library call:
+    // x - trunc(x) is exact here.
+    const double x = std::clamp(s, 0.0, 1.0) * kBins;
+    long i = static_cast<long>(x);
+    if (x - static_cast<double>(i) >= 0.5) ++i;
     return R[static_cast<std::size_t>(i)] * p + t[static_cast<std::size_t>(i)];
   }
 };

@@ -6,20 +6,6 @@
 #include "nav/odometry/voxel_filter.hpp"
 
 namespace bipednav::odometry {
-namespace {
-
-// Sorts the next chunk of `order` past `sorted_end` (twice the sorted part, at least 32) into
-// place by `before`; returns the new end of the sorted part. For a total order the elements
-// visited in turn are the same as after a full sort.
-template <typename Before>
-std::size_t SortNextChunk(std::vector<int>* order, std::size_t sorted_end, const Before& before) {
-  const std::size_t next = std::min(order->size(), std::max<std::size_t>(2 * sorted_end, 32));
-  std::partial_sort(order->begin() + static_cast<long>(sorted_end), order->begin() + static_cast<long>(next), order->end(),
-                    before);
-  return next;
-}
-
-}  // namespace
 
 Result<FeatureExtractor> FeatureExtractor::Create(const FeatureExtractorConfig& c) {
   if (!(c.min_range >= 0.0) || !(c.max_range > c.min_range))
@@ -149,17 +135,13 @@ void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, c
     const int e = K + (n - 2 * K) * (s + 1) / S;
     if (e <= b) continue;
     const auto less = [&](int a, int c) { return curv[a] != curv[c] ? curv[a] < curv[c] : a < c; };
-    // Edge candidates, strongest first; as for the planar ones below, only the head of the
-    // order is visited, so it is sorted in growing chunks (the order is total: same sequence).
+    // Edge candidates, strongest first.
     order.clear();
     for (int i = b; i < e; ++i)
       if (!picked[i] && !ground[static_cast<std::size_t>(i)] && curv[i] > edge_t) order.push_back(i);
-    const auto more = [&](int a, int c) { return less(c, a); };
+    std::sort(order.begin(), order.end(), [&](int a, int c) { return less(c, a); });
     int count = 0;
-    std::size_t sorted_end = 0;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      if (k == sorted_end) sorted_end = SortNextChunk(&order, sorted_end, more);
-      const int i = order[k];
+    for (const int i : order) {
       if (picked[i]) continue;
       ++count;
       if (count > config_.max_less_sharp_per_sector) break;
@@ -174,9 +156,14 @@ void FeatureExtractor::ExtractRing(const std::vector<const LidarPoint*>& ring, c
     for (int i = b; i < e; ++i)
       if (!picked[i] && curv[i] < flat_t) order.push_back(i);
     count = 0;
-    sorted_end = 0;
+    std::size_t sorted_end = 0;
     for (std::size_t k = 0; k < order.size() && count < config_.max_flat_per_sector; ++k) {
-      if (k == sorted_end) sorted_end = SortNextChunk(&order, sorted_end, less);
+      if (k == sorted_end) {
+        const std::size_t next = std::min(order.size(), std::max<std::size_t>(2 * sorted_end, 32));
+        std::partial_sort(order.begin() + static_cast<long>(sorted_end), order.begin() + static_cast<long>(next),
+                          order.end(), less);
+        sorted_end = next;
+      }
       const int i = order[k];
       if (picked[i]) continue;
       ++count;

@@ -98,6 +98,11 @@ int NeighbourGrid::KnnWithin(const Eigen::Vector3f& q, int k, double radius, std
     }
   }
   std::sort(cells.begin(), cells.end());
+  // (double)d > r2 for a float d is d > the largest float not above r2: one float compare.
+  float r2_below = static_cast<float>(r2);
+  if (static_cast<double>(r2_below) > r2) r2_below = std::nextafter(r2_below, -INFINITY);
+  float limit = r2_below;
+  const float qx = q.x(), qy = q.y(), qz = q.z();
   int count = 0;
   indices->resize(static_cast<std::size_t>(k));
   sq_dists->resize(static_cast<std::size_t>(k));
@@ -108,13 +113,13 @@ int NeighbourGrid::KnnWithin(const Eigen::Vector3f& q, int k, double radius, std
     const std::uint32_t end = start_[c + 1];
     for (std::uint32_t j = start_[c]; j < end; ++j) {
       const Entry& e = points_[j];
-      const float dx = e.x - q.x(), dy = e.y - q.y(), dz = e.z - q.z();
+      const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
       float d = 0.0f;
       d += dx * dx;
       d += dy * dy;
       d += dz * dz;
-      if (static_cast<double>(d) > r2) continue;
-      if (count == k && (d > best_d[k - 1] || (d == best_d[k - 1] && e.index > best_i[k - 1]))) continue;
+      if (d > limit) continue;  // beyond the radius, or (k found) beyond the k-th
+      if (count == k && d == best_d[k - 1] && e.index > best_i[k - 1]) continue;
       int pos = count < k ? count++ : k - 1;
       while (pos > 0 && (best_d[pos - 1] > d || (best_d[pos - 1] == d && best_i[pos - 1] > e.index))) {
         best_d[pos] = best_d[pos - 1];
@@ -123,6 +128,7 @@ int NeighbourGrid::KnnWithin(const Eigen::Vector3f& q, int k, double radius, std
       }
       best_d[pos] = d;
       best_i[pos] = e.index;
+      if (count == k) limit = best_d[k - 1];  // (<= r2_below: every point kept passed it)
     }
   }
   indices->resize(static_cast<std::size_t>(count));
