@@ -157,8 +157,10 @@ Result<std::unique_ptr<WsClient>> WsClient::Connect(const WsConnectOptions& opti
   lock.unlock();
   if (stopped && !finished) return MakeError("stopped while connecting to " + self->uri);
   if (!finished) {
-    return MakeError("no WebSocket connection to " + self->uri + " within " +
-                     FormatSeconds(options.timeout_s) + " (host unreachable or not answering)");
+    // websocketpp's own open-handshake timer (same length) usually fires first ("timed out");
+    // when this loop's deadline wins the race the message must say the same thing.
+    return MakeError("connecting to " + self->uri + " timed out after " + FormatSeconds(options.timeout_s) +
+                     " (host unreachable or not answering)");
   }
   if (phase != Impl::Phase::kOpen) return MakeError("cannot connect to " + self->uri + ": " + reason);
   const std::string selected = con->get_response_header("Sec-WebSocket-Protocol");

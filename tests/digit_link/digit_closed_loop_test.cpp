@@ -192,7 +192,13 @@ TEST(DigitClosedLoop, SignalDuringTheHandshakeEndsItAtOnceWithMetrics) {
   FakeDigit fake;
   fake.SetPrivilegeMode(FakeDigit::PrivilegeMode::kSilent);  // the handshake would wait 3 s
   DigitRun run(fake.port(), "handshake_signal");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Signalled once the run is inside the privilege request (not after a fixed delay: on a
+  // loaded machine the program may not have reached the handshake yet).
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  while (fake.PrivilegeRequests() == 0 && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(fake.PrivilegeRequests(), 0) << "the run never asked for the privilege";
   run.child.Signal(SIGTERM);
   ExpectFailedWithMetrics(run, "stopped during the privilege request (stopped by SIGTERM)");
 }
