@@ -42,12 +42,12 @@ double RobustProblemCost(const RegistrationProblem& problem, const Vector6d& x, 
 }
 
 LmSummary SolveLm(const RegistrationProblem& problem, const Vector6d& x0, const LmConfig& config,
-                  const Matrix6d& projection) {
+                  const Matrix6d& projection, const NormalEquations* at_x0) {
   LmSummary out;
   out.x = x0;
   if (problem.size() == 0) return out;
   double lambda = config.initial_lambda;
-  NormalEquations ne = BuildNormalEquations(problem, out.x, config);
+  NormalEquations ne = at_x0 ? *at_x0 : BuildNormalEquations(problem, out.x, config);
   out.initial_cost = ne.cost;
   double cost = ne.cost;
   for (int it = 0; it < config.max_iterations; ++it) {
@@ -62,7 +62,7 @@ LmSummary SolveLm(const RegistrationProblem& problem, const Vector6d& x0, const 
       out.x = x_new;
       cost = new_cost;
       lambda *= config.lambda_decrease;
-      if (dx.norm() < config.min_step) break;
+      if (dx.norm() < config.min_step || it + 1 == config.max_iterations) break;  // (no step uses ne again)
       ne = BuildNormalEquations(problem, out.x, config);
     } else {
       lambda *= config.lambda_increase;

@@ -49,8 +49,9 @@ NormalEquations BuildNormalEquations(const RegistrationProblem& problem, const V
 /// Robust cost only (for step acceptance).
 double RobustProblemCost(const RegistrationProblem& problem, const Vector6d& x, const LmConfig& config);
 
-/// Minimises the robust cost from x0; each step dx is replaced by projection * dx.
+/// Minimises the robust cost from x0; each step dx is replaced by projection * dx. `at_x0`: the
+/// normal equations at x0 when the caller has built them already (the result is the same).
 LmSummary SolveLm(const RegistrationProblem& problem, const Vector6d& x0, const LmConfig& config,
-                  const Matrix6d& projection = Matrix6d::Identity());
+                  const Matrix6d& projection = Matrix6d::Identity(), const NormalEquations* at_x0 = nullptr);
 
 }  // namespace bipednav::odometry

@@ -55,8 +55,8 @@ Eigen::Vector3d AlignedInformation(const RegistrationProblem& problem, const Vec
 
 }  // namespace
 
-Localizability AnalyseLocalizability(const RegistrationProblem& problem, const Vector6d& x, const Eigen::Vector3d& up_in,
-                                     const LmConfig& lm, const LocalizabilityConfig& config) {
+Localizability AnalyseLocalizability(const RegistrationProblem& problem, const Vector6d& x, const Matrix6d& H,
+                                     const Eigen::Vector3d& up_in, const LmConfig& lm, const LocalizabilityConfig& config) {
   Localizability out;
   out.up = up_in.normalized();
   // Levelled LiDAR axes (the LiDAR's x axis projected on the horizontal plane).
@@ -65,8 +65,7 @@ Localizability AnalyseLocalizability(const RegistrationProblem& problem, const V
   out.h1 = h1.normalized();
   out.h2 = out.up.cross(out.h1);
 
-  // 1. Normal matrix (robust weights), as the LM step uses it.
-  const Matrix6d H = BuildNormalEquations(problem, x, lm).H;
+  // 1. H: the normal matrix (robust weights), as the LM step uses it.
 
   // 2. Gravity-aligned, length-scaled coordinates.
   const Matrix6d B = Basis(out.h1, out.h2, out.up, config.rotation_length_scale);

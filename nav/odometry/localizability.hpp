@@ -55,9 +55,11 @@ struct Localizability {
   Eigen::Vector3d h1 = Eigen::Vector3d::UnitX(), h2 = Eigen::Vector3d::UnitY(), up = Eigen::Vector3d::UnitZ();  // source frame
 };
 
-/// Analyses `problem` linearised at increment x; `up` is gravity's up in the source frame.
-Localizability AnalyseLocalizability(const RegistrationProblem& problem, const Vector6d& x, const Eigen::Vector3d& up,
-                                     const LmConfig& lm, const LocalizabilityConfig& config);
+/// Analyses `problem` linearised at increment x, given its robust normal matrix there
+/// (H = BuildNormalEquations(problem, x, lm).H, which the LM solve's first step shares); `up` is
+/// gravity's up in the source frame.
+Localizability AnalyseLocalizability(const RegistrationProblem& problem, const Vector6d& x, const Matrix6d& H,
+                                     const Eigen::Vector3d& up, const LmConfig& lm, const LocalizabilityConfig& config);
 
 /// The result for a registration with too few correspondences: nothing observable.
 Localizability FewFeatures(int found, const LocalizabilityConfig& config);

@@ -22,8 +22,9 @@ RegistrationResult Register(const CorrespondenceFn& find, const Eigen::Isometry3
       return out;
     }
     const Eigen::Vector3d up = out.transform.linear().transpose() * up_in_target;  // in the source frame
-    out.localizability = AnalyseLocalizability(problem, Vector6d::Zero(), up, config.lm, config.localizability);
-    const LmSummary lm = SolveLm(problem, Vector6d::Zero(), config.lm, out.localizability.projection);
+    const NormalEquations at_zero = BuildNormalEquations(problem, Vector6d::Zero(), config.lm);  // (analysis and first step)
+    out.localizability = AnalyseLocalizability(problem, Vector6d::Zero(), at_zero.H, up, config.lm, config.localizability);
+    const LmSummary lm = SolveLm(problem, Vector6d::Zero(), config.lm, out.localizability.projection, &at_zero);
     out.final_cost = lm.final_cost;
     out.transform = out.transform * IncrementToIsometry(lm.x);
     if (lm.x.head<3>().norm() < config.convergence_rotation && lm.x.tail<3>().norm() < config.convergence_translation)
