@@ -1,8 +1,6 @@
 #include "nav/odometry/voxel_filter.hpp"
 
 #include <cmath>
-#include <algorithm>
-#include <utility>
 #include <vector>
 
 namespace bipednav::odometry {
@@ -19,34 +17,49 @@ std::int64_t VoxelKey(const Eigen::Vector3f& p, float leaf) {
 
 FeatureCloud VoxelDownsample(const FeatureCloud& cloud, float leaf) {
   if (leaf <= 0.0f || cloud.empty()) return cloud;
-  // Points grouped by voxel through one sort by (key, index) (no hash map: no allocation per
-  // voxel); within a voxel they stay in index order, so its sum and its nearest-to-mean choice
-  // (first index on ties) are what an in-order pass gives.
-  std::vector<std::pair<std::int64_t, std::uint32_t>> order(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) order[i] = {VoxelKey(cloud[i].position, leaf), static_cast<std::uint32_t>(i)};
-  std::sort(order.begin(), order.end());
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> chosen;  // (first index of the voxel, chosen index)
-  for (std::size_t b = 0; b < order.size();) {
-    std::size_t e = b;
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    for (; e < order.size() && order[e].first == order[b].first; ++e) sum += cloud[order[e].second].position;
-    const Eigen::Vector3f mean = sum / static_cast<float>(e - b);
-    std::uint32_t best = order[b].second;
-    float best_d = INFINITY;
-    for (std::size_t j = b; j < e; ++j) {
-      const float d = (cloud[order[j].second].position - mean).squaredNorm();
-      if (d < best_d) {
-        best_d = d;
-        best = order[j].second;
-      }
+  // Voxels numbered in order of their first point through an open-addressing table (linear
+  // probing, at most half full; no allocation per voxel); the table is only a lookup, so the
+  // result does not depend on it: sums in index order, the point nearest the mean (first index
+  // on ties), voxels in order of first appearance.
+  std::size_t size = 64;
+  while (size < 2 * cloud.size()) size *= 2;
+  const int shift = 64 - __builtin_ctzll(size);
+  struct Slot {
+    std::int64_t key;
+    std::uint32_t voxel;  // kEmpty: unused
+  };
+  constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  std::vector<Slot> table(size, Slot{0, kEmpty});
+  std::vector<Eigen::Vector3f> sum;
+  std::vector<std::uint32_t> count;
+  std::vector<std::uint32_t> member(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const std::int64_t key = VoxelKey(cloud[i].position, leaf);
+    std::size_t h = static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> shift);
+    while (table[h].voxel != kEmpty && table[h].key != key) h = (h + 1) & (size - 1);
+    if (table[h].voxel == kEmpty) {
+      table[h] = Slot{key, static_cast<std::uint32_t>(sum.size())};
+      sum.push_back(Eigen::Vector3f::Zero());
+      count.push_back(0);
     }
-    chosen.emplace_back(order[b].second, best);
-    b = e;
+    const std::uint32_t v = table[h].voxel;
+    sum[v] += cloud[i].position;
+    ++count[v];
+    member[i] = v;
   }
-  std::sort(chosen.begin(), chosen.end());  // voxels in order of their first point
+  std::vector<std::uint32_t> best(sum.size());
+  std::vector<float> best_d(sum.size(), INFINITY);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const std::uint32_t v = member[i];
+    const float d = (cloud[i].position - sum[v] / static_cast<float>(count[v])).squaredNorm();
+    if (d < best_d[v]) {
+      best_d[v] = d;
+      best[v] = static_cast<std::uint32_t>(i);
+    }
+  }
   FeatureCloud out;
-  out.reserve(chosen.size());
-  for (const auto& [first, best] : chosen) out.push_back(cloud[best]);
+  out.reserve(sum.size());
+  for (const std::uint32_t i : best) out.push_back(cloud[i]);
   return out;
 }
 
