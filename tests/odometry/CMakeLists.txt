@@ -14,5 +14,6 @@ bipednav_test(NAME test_odometry
     test_sequence.cpp
     test_metrics_config.cpp
     test_neighbour_grid.cpp
+    test_voxel_filter.cpp
   DEPS bipednav_nav_odometry bipednav_odometry_testscene
   LABELS unit)
