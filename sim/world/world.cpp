@@ -1,6 +1,5 @@
 #include "sim/world/world.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -71,6 +70,17 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
       world_colliders_.push_back(Collider{g, m->geom_contype[g], m->geom_conaffinity[g]});
     }
   }
+  // Whether a robot collider's bits match those of any geom other than the world colliders
+  // (another robot geom, a plane): then contacts are possible without a world collider near.
+  std::vector<char> toggled(static_cast<std::size_t>(m->ngeom), 0);
+  for (const Collider& c : world_colliders_) toggled[static_cast<std::size_t>(c.geom)] = 1;
+  for (int r : robot_colliders_) {
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (g == r || toggled[static_cast<std::size_t>(g)]) continue;
+      if ((m->geom_contype[r] & m->geom_conaffinity[g]) || (m->geom_contype[g] & m->geom_conaffinity[r]))
+        only_world_touches_robot_ = false;
+    }
+  }
   const int joint = mj_name2id(m, mjOBJ_JOINT, "base_free");
   base_qpos_ = joint >= 0 ? m->jnt_qposadr[joint] : 0;
 }
@@ -124,12 +134,17 @@ void World::SetRobotPose(const Eigen::Isometry3d& base, const std::vector<std::p
 
 void World::Forward() {
   mj_kinematics(model_, data_);
-  EnableNearColliders();
-  mj_collision(model_, data_);
+  // With no world collider near, no contact is possible (when only world colliders can touch
+  // the robot): MuJoCo's pass over every geom pair, which grows with the world, is skipped.
+  if (EnableNearColliders() || !only_world_touches_robot_) {
+    mj_collision(model_, data_);
+  } else {
+    data_->ncon = 0;
+  }
 }
 
-void World::EnableNearColliders() {
-  if (robot_colliders_.empty()) return;
+bool World::EnableNearColliders() {
+  if (robot_colliders_.empty()) return !world_colliders_.empty();
   // Box around the robot geoms' bounding spheres (with margins), then the sphere around the box.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   double margin = 0.0;
@@ -139,6 +154,7 @@ void World::EnableNearColliders() {
     hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(model_->geom_rbound[g]));
     margin = std::max(margin, model_->geom_margin[g]);
   }
+  bool any_near = false;
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double radius = 0.5 * (hi - lo).norm() + margin;
   for (const Collider& c : world_colliders_) {
@@ -147,7 +163,9 @@ void World::EnableNearColliders() {
     const bool near = (p - centre).squaredNorm() <= reach * reach;
     model_->geom_contype[c.geom] = near ? c.contype : 0;
     model_->geom_conaffinity[c.geom] = near ? c.conaffinity : 0;
+    any_near = any_near || near;
   }
+  return any_near;
 }
 
 bool World::BodyPresent(int body) const {

@@ -46,7 +46,8 @@ class World {
   const std::vector<ObstacleState>& obstacle_states() const { return obstacle_states_; }
   /// Poses the robot: base (pelvis) pose in the world and named joint angles (rad).
   void SetRobotPose(const Eigen::Isometry3d& base_in_world, const std::vector<std::pair<std::string, double>>& joints);
-  /// Kinematics and collision detection; throws MujocoError on a MuJoCo error.
+  /// Kinematics and collision detection (skipped, with no contacts, while no world collider is
+  /// near the robot and nothing else can touch it); throws MujocoError on a MuJoCo error.
   void Forward();
 
   /// World pose of a site (sensor mount), after Forward().
@@ -76,7 +77,9 @@ class World {
   };
   std::vector<Collider> world_colliders_;  // group-0 geoms (not planes) that can touch the robot
   std::vector<int> robot_colliders_;       // geoms of other groups with collision bits
-  void EnableNearColliders();
+  bool only_world_touches_robot_ = true;   // no robot collider matches a geom outside world_colliders_
+  /// Enables the collision bits of the world colliders near the robot only; whether any is.
+  bool EnableNearColliders();
   int base_qpos_ = 0;                // qpos address of the base free joint
 };
 
