@@ -11,6 +11,13 @@ endif()
 
 option(BIPEDNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BIPEDNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Unity build: each target's sources compiled in batches of 8 (one translation unit per batch),
+# so the heavy headers (Eigen, PCL, GoogleTest, nlohmann-json, websocketpp) are parsed once per
+# batch instead of once per file: a clean build takes about half the CPU time. Turn it OFF for
+# quicker incremental rebuilds while editing one file. Names local to a .cpp must therefore be
+# unique within their target (see CONTRIBUTING.md).
+option(BIPEDNAV_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${BIPEDNAV_UNITY_BUILD})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BipednavDependencies)

@@ -22,23 +22,19 @@ namespace ws = record::ws;
 using Server = websocketpp::server<websocketpp::config::asio>;
 using Hdl = websocketpp::connection_hdl;
 
-namespace {
-
-struct Outgoing {
-  bool is_time = false;
-  std::uint32_t subscription = 0;
-  std::uint64_t time_ns = 0;
-  std::shared_ptr<const std::string> payload;  // shared by every client that gets it
-};
-
-struct Client {
-  std::map<std::uint32_t, std::size_t> subscriptions;  // subscription id -> channel
-  std::deque<Outgoing> queue;
-};
-
-}  // namespace
-
 struct FoxgloveServer::Impl {
+  struct Outgoing {
+    bool is_time = false;
+    std::uint32_t subscription = 0;
+    std::uint64_t time_ns = 0;
+    std::shared_ptr<const std::string> payload;  // shared by every client that gets it
+  };
+
+  struct Client {
+    std::map<std::uint32_t, std::size_t> subscriptions;  // subscription id -> channel
+    std::deque<Outgoing> queue;
+  };
+
   FoxgloveServerConfig config;
   std::vector<record::ChannelSpec> channels;
   std::string server_info, advertise;
@@ -251,7 +247,7 @@ void FoxgloveServer::Publish(std::size_t channel, std::uint64_t time_ns, const s
     std::lock_guard<std::mutex> lock(impl_->mu);
     for (auto& [hdl, c] : impl_->clients) {
       for (const auto& [id, ch] : c.subscriptions) {
-        if (ch == channel) impl_->Push(c, Outgoing{false, id, time_ns, shared});
+        if (ch == channel) impl_->Push(c, Impl::Outgoing{false, id, time_ns, shared});
       }
     }
   }
@@ -262,7 +258,7 @@ void FoxgloveServer::SetTime(std::uint64_t time_ns) {
   {
     std::lock_guard<std::mutex> lock(impl_->mu);
     if (impl_->stopped || impl_->clients.empty()) return;
-    for (auto& [hdl, c] : impl_->clients) impl_->Push(c, Outgoing{true, 0, time_ns, nullptr});
+    for (auto& [hdl, c] : impl_->clients) impl_->Push(c, Impl::Outgoing{true, 0, time_ns, nullptr});
   }
   impl_->WakeDrain();
 }

@@ -183,7 +183,7 @@ Json Log() {
                  {"line", Count("source line (0)")}});
 }
 
-Json NavStatus() {
+Json NavStatusSchema() {
   const Json twist = Object(nullptr, "planar body-frame velocity",
                             {{"vx", Num("forward, m/s")}, {"vy", Num("left, m/s")}, {"wz", Num("yaw rate, rad/s")}});
   Json timing{{"type", "object"},
@@ -226,7 +226,7 @@ std::string SchemaText(MessageType type) {
     case MessageType::kGrid: return Grid().dump();
     case MessageType::kSceneUpdate: return SceneUpdate().dump();
     case MessageType::kLog: return Log().dump();
-    case MessageType::kNavStatus: return NavStatus().dump();
+    case MessageType::kNavStatus: return NavStatusSchema().dump();
   }
   return "{}";
 }

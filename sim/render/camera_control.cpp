@@ -5,12 +5,6 @@
 #include <string>
 
 namespace bipednav::sim::render {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
-
-}  // namespace
 
 mjvCamera CameraView::ToMjvCamera() const {
   mjvCamera cam;

@@ -19,6 +19,9 @@
 
 namespace bipednav::sim::render {
 
+/// Degrees per radian: MuJoCo's camera angles are in degrees, ours in radians.
+inline constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
 /// Free-camera parameters (MuJoCo convention, see above).
 struct CameraView {
   Eigen::Vector3d lookat = Eigen::Vector3d::Zero();  // m, world

@@ -8,8 +8,6 @@
 namespace bipednav::sim::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kGuardMargin = 0.05;  // m left in front of a hit by the last guard
 
 double WrapDeg(double a) {

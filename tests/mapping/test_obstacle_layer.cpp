@@ -11,7 +11,7 @@
 namespace bipednav::mapping {
 namespace {
 
-GridGeometry Geometry() {
+GridGeometry LayerGeometry() {
   GridGeometry g;
   g.resolution = 0.1;
   g.origin_x = -2.0;
@@ -22,7 +22,7 @@ GridGeometry Geometry() {
 }
 
 struct Fixture {
-  LayeredCostmap map{Geometry(), cost::kFree};
+  LayeredCostmap map{LayerGeometry(), cost::kFree};
   ObstacleLayer* layer = nullptr;
   explicit Fixture(ObstacleLayerConfig c = {}) {
     layer = static_cast<ObstacleLayer*>(map.AddLayer(ObstacleLayer::Create(c).value()));
@@ -125,7 +125,7 @@ TEST(ObstacleLayer, RandomObservationsMatchReference) {
   c.obstacle_max_range = 2.0;
   c.raytrace_max_range = 2.5;
   Fixture f(c);
-  std::vector<std::uint8_t> state(Geometry().size(), cost::kNoInformation);
+  std::vector<std::uint8_t> state(LayerGeometry().size(), cost::kNoInformation);
   for (int update = 0; update < 30; ++update) {
     std::vector<Observation> batch;
     const int n_obs = 1 + update % 3;
@@ -139,9 +139,9 @@ TEST(ObstacleLayer, RandomObservationsMatchReference) {
     }
     const CostGrid before = f.map.grid();
     const MapChange ch = f.map.Update(Pose2D{});
-    reference::ApplyObservations(Geometry(), c, batch, &state);
+    reference::ApplyObservations(LayerGeometry(), c, batch, &state);
     ASSERT_EQ(f.layer->states(), state) << "update " << update;
-    const CostGrid want = reference::Compose(Geometry(), state, cost::kFree, nullptr);
+    const CostGrid want = reference::Compose(LayerGeometry(), state, cost::kFree, nullptr);
     ASSERT_EQ(f.map.grid().cells, want.cells);
     EXPECT_FALSE(ch.geometry_changed);
     EXPECT_TRUE(reference::SameCells(ch.changed_cells, reference::WorldDiff(before, f.map.grid(), cost::kFree)));

@@ -42,9 +42,9 @@ SweepManifest Manifest(const std::filesystem::path& dir) {
   return m;
 }
 
-struct Fixture {
+struct RunPlanFixture {
   std::filesystem::path dir = FreshDir();
-  Fixture() {
+  RunPlanFixture() {
     WriteText(dir / "paper" / "b_room.yaml", Room("b_room"));
     WriteText(dir / "paper" / "a_room.yaml", Room("a_room"));
     WriteText(dir / "extra" / "c_room.yaml", Room("c_room"));
@@ -52,7 +52,7 @@ struct Fixture {
 };
 
 TEST(RunPlan, OrderGridSeedsAndFamilies) {
-  Fixture f;
+  RunPlanFixture f;
   const std::filesystem::path out = f.dir / "out";
   auto plan = PlanSweep(Manifest(f.dir), out);
   ASSERT_TRUE(plan) << plan.error();
@@ -83,7 +83,7 @@ TEST(RunPlan, OrderGridSeedsAndFamilies) {
 }
 
 TEST(RunPlan, SeedsOverrideAndGeneratedFilesAreTheGeneratorsBytes) {
-  Fixture f;
+  RunPlanFixture f;
   SweepManifest m = Manifest(f.dir);
   m.seeds = {1, 2};
   m.parameters.clear();
@@ -104,7 +104,7 @@ TEST(RunPlan, SeedsOverrideAndGeneratedFilesAreTheGeneratorsBytes) {
 }
 
 TEST(RunPlan, InvalidFilesAndRepeatedNamesAreErrors) {
-  Fixture f;
+  RunPlanFixture f;
   WriteText(f.dir / "extra" / "d_room.yaml", Room("a_room"));       // a second a_room
   WriteText(f.dir / "extra" / "e_broken.yaml", "name: e\nduration: -1\n");
   auto plan = PlanSweep(Manifest(f.dir), f.dir / "out");

@@ -8,7 +8,8 @@
 namespace bipednav::sweep {
 namespace {
 
-std::string Quote(const std::string& word) {
+/// The word in single quotes for bash (a quote inside becomes '\'').
+std::string ShellQuote(const std::string& word) {
   std::string q = "'";
   for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -35,7 +36,7 @@ std::string SbatchScript(const SlurmJob& j) {
   if (!j.partition.empty()) s << "#SBATCH --partition=" << j.partition << "\n";
   if (!j.time_limit.empty()) s << "#SBATCH --time=" << j.time_limit << "\n";
   s << "set -euo pipefail\n"
-    << "exec " << Quote(j.program) << " sweep " << Quote(j.manifest) << " --out " << Quote(j.out_dir)
+    << "exec " << ShellQuote(j.program) << " sweep " << ShellQuote(j.manifest) << " --out " << ShellQuote(j.out_dir)
     << " --shard \"${SLURM_ARRAY_TASK_ID}/" << j.shards << "\" --jobs " << j.cpus_per_task;
   if (j.run_timeout_s > 0.0) s << " --run-timeout " << Number(j.run_timeout_s);
   s << "\n";
