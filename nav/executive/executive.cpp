@@ -125,7 +125,8 @@ void Executive::Cancel() {
   Finish(ExecutiveState::kIdle, Outcome::kCanceled, "canceled");
 }
 
-ExecutiveOutput Executive::Tick(double now, const Pose2D& pose, const Twist2D& velocity) {
+ExecutiveOutput Executive::Tick(double now, const Pose2D& pose, const Twist2D& velocity,
+                                const PlanningInputs& world) {
   ExecutiveOutput out;
   now_ = now;
   if (Active()) {
@@ -143,13 +144,13 @@ ExecutiveOutput Executive::Tick(double now, const Pose2D& pose, const Twist2D& v
                  " rad");
     }
   }
-  if (Active() && planner_gate_.Due(now)) RunPlanner(now, pose, out);
+  if (Active() && planner_gate_.Due(now)) RunPlanner(now, pose, world, out);
   if (state_ == ExecutiveState::kPlanning) {
     held_command_ = Twist2D{};
   } else if (state_ == ExecutiveState::kFollowing) {
-    RunFollowing(now, pose, velocity, out);
+    RunFollowing(now, pose, velocity, world, out);
   } else if (state_ == ExecutiveState::kRecovering) {
-    RunRecovery(now, pose, velocity, out);
+    RunRecovery(now, pose, velocity, world, out);
   }
   if (!Active()) held_command_ = Twist2D{};
   out.command = held_command_;
@@ -161,10 +162,10 @@ ExecutiveOutput Executive::Tick(double now, const Pose2D& pose, const Twist2D& v
   return out;
 }
 
-void Executive::RunPlanner(double now, const Pose2D& pose, ExecutiveOutput& out) {
+void Executive::RunPlanner(double now, const Pose2D& pose, const PlanningInputs& world, ExecutiveOutput& out) {
   out.planner_ran = true;
   ++counters_.planner_calls;
-  GlobalPlan plan = global_->Plan(pose);
+  GlobalPlan plan = global_->Plan(pose, world);
   if (plan.status == GlobalPlanStatus::kOk && !plan.path.empty()) {
     ++counters_.plans_ok;
     if (!first_plan_of_goal_ &&
@@ -217,14 +218,14 @@ void Executive::StartRecoveryOrStop(double now, const Pose2D& pose, const std::s
   SetPhase(RecoveryPhase::kStopping, now, why);
 }
 
-bool Executive::FinalApproach(const Pose2D& pose, Twist2D& command) {
+bool Executive::FinalApproach(const Pose2D& pose, const PlanningInputs& world, Twist2D& command) {
   const double distance = Distance(pose, goal_.pose);
   if (!(config_.approach_distance > 0.0) || distance > config_.approach_distance || distance <= 1e-6) return false;
   // The straight line robot -> goal, as "behind" a pose just beyond the goal facing away.
   const double bearing = std::atan2(goal_.pose.y - pose.y, goal_.pose.x - pose.x);
   const double beyond = 0.05;
   const Pose2D past_goal{goal_.pose.x + beyond * std::cos(bearing), goal_.pose.y + beyond * std::sin(bearing), bearing};
-  if (!oracle_->IsFreeBehind(past_goal, distance + beyond)) return false;
+  if (!oracle_->IsFreeBehind(past_goal, distance + beyond, world)) return false;
   const double error = AngleDiff(bearing, pose.yaw);
   const double wz = std::clamp(config_.rotate_gain * error, -config_.max_rotate_vel, config_.max_rotate_vel);
   const double vx = std::abs(error) < config_.approach_max_bearing ? std::min(config_.approach_speed, distance) : 0.0;
@@ -232,8 +233,8 @@ bool Executive::FinalApproach(const Pose2D& pose, Twist2D& command) {
   return true;
 }
 
-bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twist2D& command,
-                               ExecutiveOutput& out, std::string& failure) {
+bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, const PlanningInputs& world,
+                               Twist2D& command, ExecutiveOutput& out, std::string& failure) {
   out.controller_ran = true;
   if (config_.rotate_in_place_at_goal && Distance(pose, goal_.pose) <= goal_.xy_tolerance) {
     const double error = AngleDiff(goal_.pose.yaw, pose.yaw);
@@ -243,9 +244,9 @@ bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twis
     command = Twist2D{0.0, 0.0, wz};
     return true;
   }
-  if (FinalApproach(pose, command)) return true;
+  if (FinalApproach(pose, world, command)) return true;
   ++counters_.controller_calls;
-  const LocalPlan plan = local_->Compute(pose, velocity, path_, goal_.pose);
+  const LocalPlan plan = local_->Compute(pose, velocity, path_, goal_.pose, world);
   const bool valid = (plan.status == LocalPlanStatus::kOk ||
                       plan.status == LocalPlanStatus::kGoalReached) &&
                      Finite(plan.command);
@@ -259,7 +260,7 @@ bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twis
 }
 
 void Executive::RunFollowing(double now, const Pose2D& pose, const Twist2D& velocity,
-                             ExecutiveOutput& out) {
+                             const PlanningInputs& world, ExecutiveOutput& out) {
   if (!controller_gate_.Due(now)) return;  // hold the last command between controller ticks
   if (!path_valid_) {
     held_command_ = Twist2D{};
@@ -267,7 +268,7 @@ void Executive::RunFollowing(double now, const Pose2D& pose, const Twist2D& velo
   }
   Twist2D command;
   std::string failure;
-  if (ComputeCommand(pose, velocity, command, out, failure)) {
+  if (ComputeCommand(pose, velocity, world, command, out, failure)) {
     held_command_ = command;
     last_cmd_ok_time_ = now;
     return;
@@ -283,7 +284,7 @@ void Executive::RunFollowing(double now, const Pose2D& pose, const Twist2D& velo
 }
 
 void Executive::RunRecovery(double now, const Pose2D& pose, const Twist2D& velocity,
-                            ExecutiveOutput& out) {
+                            const PlanningInputs& world, ExecutiveOutput& out) {
   held_command_ = Twist2D{};
   if (phase_ == RecoveryPhase::kStopping) {
     if (now - phase_start_time_ + 1e-9 < config_.recovery_stop_duration) return;
@@ -293,7 +294,7 @@ void Executive::RunRecovery(double now, const Pose2D& pose, const Twist2D& veloc
   if (controller_gate_.Due(now) && path_valid_ && phase_ != RecoveryPhase::kStopping) {
     Twist2D command;
     std::string failure;
-    if (ComputeCommand(pose, velocity, command, out, failure)) {
+    if (ComputeCommand(pose, velocity, world, command, out, failure)) {
       phase_ = RecoveryPhase::kNone;
       held_command_ = command;
       last_cmd_ok_time_ = now;
@@ -316,7 +317,7 @@ void Executive::RunRecovery(double now, const Pose2D& pose, const Twist2D& veloc
       done = "backed off " + Fmt(travelled) + " m";
     } else if (now - phase_start_time_ > max_time) {
       done = "back-off time limit (" + Fmt(max_time) + " s)";
-    } else if (!oracle_->IsFreeBehind(pose, config_.recovery_backoff_check_distance)) {
+    } else if (!oracle_->IsFreeBehind(pose, config_.recovery_backoff_check_distance, world)) {
       done = "not free behind";
     }
     if (done.empty()) {

@@ -6,7 +6,8 @@
 // Usage (one call per simulation/control tick, `now` non-decreasing, seconds):
 //   auto exec = Executive::Create(config, global, local, oracle).value();
 //   exec.SetGoal(goal, 0.2, 0.2);                       // any time: preempts the current goal
-//   ExecutiveOutput out = exec.Tick(now, pose, velocity);  // world-frame pose, body-frame velocity
+//   ExecutiveOutput out = exec.Tick(now, pose, velocity, world);  // world-frame pose, body-frame
+//                                                   // velocity, this cycle's PlanningInputs
 //   walker.Command(out.command);                          // held between controller ticks
 //   if (out.state == ExecutiveState::kSucceeded || out.state == ExecutiveState::kFailed) ...
 //
@@ -66,8 +67,9 @@ class Executive {
   void Cancel();
 
   /// Advances the executive to sim time `now` (s) with the robot's world-frame pose and measured
-  /// body-frame velocity; returns the command to send and the state.
-  ExecutiveOutput Tick(double now, const Pose2D& pose, const Twist2D& velocity);
+  /// body-frame velocity; returns the command to send and the state. `world` is handed to every
+  /// planner and oracle call of this tick (planner_interfaces.hpp) and not kept.
+  ExecutiveOutput Tick(double now, const Pose2D& pose, const Twist2D& velocity, const PlanningInputs& world);
 
   ExecutiveState state() const { return state_; }
   RecoveryPhase recovery_phase() const { return phase_; }
@@ -87,15 +89,17 @@ class Executive {
   void Transition(ExecutiveState to, std::string reason);
   void Finish(ExecutiveState to, Outcome outcome, std::string reason);
   void StartRecoveryOrStop(double now, const Pose2D& pose, const std::string& why);
-  void RunPlanner(double now, const Pose2D& pose, ExecutiveOutput& out);
-  void RunFollowing(double now, const Pose2D& pose, const Twist2D& velocity, ExecutiveOutput& out);
-  void RunRecovery(double now, const Pose2D& pose, const Twist2D& velocity, ExecutiveOutput& out);
+  void RunPlanner(double now, const Pose2D& pose, const PlanningInputs& world, ExecutiveOutput& out);
+  void RunFollowing(double now, const Pose2D& pose, const Twist2D& velocity, const PlanningInputs& world,
+                    ExecutiveOutput& out);
+  void RunRecovery(double now, const Pose2D& pose, const Twist2D& velocity, const PlanningInputs& world,
+                   ExecutiveOutput& out);
   // Calls the local planner (or rotates in place); true when it produced a valid command.
   /// The executive's own straight approach near the goal (approach_distance); false when it
   /// does not apply (too far, or the straight line is not free).
-  bool FinalApproach(const Pose2D& pose, Twist2D& command);
-  bool ComputeCommand(const Pose2D& pose, const Twist2D& velocity, Twist2D& command,
-                      ExecutiveOutput& out, std::string& failure);
+  bool FinalApproach(const Pose2D& pose, const PlanningInputs& world, Twist2D& command);
+  bool ComputeCommand(const Pose2D& pose, const Twist2D& velocity, const PlanningInputs& world,
+                      Twist2D& command, ExecutiveOutput& out, std::string& failure);
   void SetPhase(RecoveryPhase phase, double now, const std::string& reason);
 
   ExecutiveConfig config_;

@@ -5,9 +5,10 @@
 
 namespace bipednav::nav {
 
-bool CostmapFreeSpace::IsFreeBehind(const Pose2D& pose, double distance) {
-  if (!grid_ || !(distance >= 0.0)) return false;
-  const GridGeometry& g = grid_->geometry;
+bool CostmapFreeSpace::IsFreeBehind(const Pose2D& pose, double distance, const PlanningInputs& world) {
+  const CostGrid* grid = world.local_costmap;
+  if (!grid || !(distance >= 0.0)) return false;
+  const GridGeometry& g = grid->geometry;
   const double step = 0.5 * g.resolution;
   const int samples = static_cast<int>(std::ceil(distance / step));
   const double radius = std::max(0.0, footprint_radius_ - g.resolution);
@@ -21,7 +22,7 @@ bool CostmapFreeSpace::IsFreeBehind(const Pose2D& pose, double distance) {
         const Cell c{c0.i + di, c0.j + dj};
         if (std::hypot(g.CellCenterX(c.i) - cx, g.CellCenterY(c.j) - cy) > radius) continue;
         if (!g.Contains(c)) return false;
-        const std::uint8_t v = grid_->At(c);
+        const std::uint8_t v = grid->At(c);
         if (v == cost::kNoInformation || v == cost::kLethal) return false;
       }
     }

@@ -1,4 +1,4 @@
-// FreeSpaceOracle (executive interface) on the local costmap: backing off is allowed when the
+// FreeSpaceOracle (executive interface) on the tick's local costmap (PlanningInputs): backing off is allowed when the
 // robot's footprint circle, swept straight back by the asked distance, covers no lethal cell and
 // no never-observed cell (cost 255, when the map keeps unknown cells apart). The circle is shrunk
 // by one cell so that the lattice does not flag a footprint that only grazes an obstacle.
@@ -12,11 +12,10 @@ namespace bipednav::nav {
 class CostmapFreeSpace final : public FreeSpaceOracle {
  public:
   explicit CostmapFreeSpace(double footprint_radius) : footprint_radius_(footprint_radius) {}
-  void SetCostmap(const CostGrid* grid) { grid_ = grid; }
-  bool IsFreeBehind(const Pose2D& pose, double distance) override;
+  /// False without a local costmap in `world`.
+  bool IsFreeBehind(const Pose2D& pose, double distance, const PlanningInputs& world) override;
 
  private:
-  const CostGrid* grid_ = nullptr;
   double footprint_radius_;
 };
 

@@ -30,7 +30,7 @@ void DStarGlobalPlanner::SetGoal(const Pose2D& goal) {
   if (have_map_) planner_.SetGoal(goal.x, goal.y);
 }
 
-GlobalPlan DStarGlobalPlanner::Plan(const Pose2D& start) {
+GlobalPlan DStarGlobalPlanner::Plan(const Pose2D& start, const PlanningInputs& /*world*/) {
   const auto t0 = std::chrono::steady_clock::now();
   GlobalPlan plan = PlanUntimed(start);
   last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -22,7 +22,8 @@ class DStarGlobalPlanner final : public GlobalPlanner {
   void OnMapUpdate(const CostGrid& map, const MapChange& change);
 
   void SetGoal(const Pose2D& goal) override;
-  GlobalPlan Plan(const Pose2D& start) override;
+  /// D* Lite plans on its own copy of the global map (fed by OnMapUpdate); `world` is unused.
+  GlobalPlan Plan(const Pose2D& start, const PlanningInputs& world) override;
 
   const planning::PlanResult& last_result() const { return last_; }
   /// Wall time of the last Plan() call (search + smoothing), ms.

@@ -44,17 +44,15 @@ Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& give
   auto free_space = std::make_shared<CostmapFreeSpace>(c.footprint_radius);
   auto exec = Executive::Create(c.executive, *global, *local, free_space);
   if (!exec) return MakeError("nav.executive: " + exec.error());
-  return std::unique_ptr<Navigator>(new Navigator(c, std::move(*maps), std::move(*localizer), *global, *local,
-                                                  free_space, std::move(*exec), start, start_time));
+  return std::unique_ptr<Navigator>(
+      new Navigator(c, std::move(*maps), std::move(*localizer), *global, *local, std::move(*exec), start, start_time));
 }
 
 Navigator::Navigator(const NavigatorConfig& c, mapping::MapBuilder maps, localization::Localizer localizer,
                      std::shared_ptr<DStarGlobalPlanner> global, std::shared_ptr<TebLocalPlanner> local,
-                     std::shared_ptr<CostmapFreeSpace> free_space, Executive exec, const Eigen::Isometry3d& start,
-                     double t)
+                     Executive exec, const Eigen::Isometry3d& start, double t)
     : config_(c), maps_(std::move(maps)), localizer_(std::move(localizer)), global_(std::move(global)),
-      local_(std::move(local)), free_space_(std::move(free_space)), executive_(std::move(exec)), base_(start),
-      start_time_(t) {}
+      local_(std::move(local)), executive_(std::move(exec)), base_(start), start_time_(t) {}
 
 bool Navigator::SetGoal(const Pose2D& goal, double xy_tolerance, double yaw_tolerance) {
   // The goal may lie beyond the explored map: grow the map over it before the executive plans.
@@ -102,15 +100,14 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
     maps_.UpdateLocalMap(pose);
     Time("local_costmap", MsSince(t0));
   }
-  local_->SetLocalCostmap(&maps_.local_map().grid());
-  std::vector<planning::Mover> movers;
+  PlanningInputs world;
+  world.local_costmap = &maps_.local_map().grid();
   for (const perception::TrackedObstacle& t : maps_.moving_obstacles()) {
-    movers.push_back(planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
+    world.movers.push_back(
+        planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
   }
-  local_->SetMovers(std::move(movers));
-  free_space_->SetCostmap(&maps_.local_map().grid());
   const long local_calls = local_->calls();
-  ExecutiveOutput out = executive_.Tick(now, pose, velocity);
+  ExecutiveOutput out = executive_.Tick(now, pose, velocity, world);
   if (out.planner_ran) Time("global_planner", global_->last_plan_ms());
   if (local_->calls() != local_calls) Time("local_planner", local_->last_compute_ms());
   return out;

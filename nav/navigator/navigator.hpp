@@ -67,8 +67,8 @@ class Navigator {
 
  private:
   Navigator(const NavigatorConfig& c, mapping::MapBuilder maps, localization::Localizer localizer,
-            std::shared_ptr<DStarGlobalPlanner> global, std::shared_ptr<TebLocalPlanner> local,
-            std::shared_ptr<CostmapFreeSpace> free_space, Executive exec, const Eigen::Isometry3d& start, double t);
+            std::shared_ptr<DStarGlobalPlanner> global, std::shared_ptr<TebLocalPlanner> local, Executive exec,
+            const Eigen::Isometry3d& start, double t);
   void Time(const char* stage, double ms) { timings_.push_back(StageTiming{stage, ms}); }
 
   NavigatorConfig config_;
@@ -76,7 +76,6 @@ class Navigator {
   localization::Localizer localizer_;
   std::shared_ptr<DStarGlobalPlanner> global_;
   std::shared_ptr<TebLocalPlanner> local_;
-  std::shared_ptr<CostmapFreeSpace> free_space_;
   Executive executive_;
   Eigen::Isometry3d base_;  // the navigator's base pose (localiser or ground truth), odometry frame
   localization::SweepReport last_sweep_;

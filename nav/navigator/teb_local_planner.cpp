@@ -22,7 +22,8 @@ Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning:
 }
 
 LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
-                                   const Pose2D& goal) {
+                                   const Pose2D& goal, const PlanningInputs& world) {
+  const std::vector<planning::Mover>& movers = world.movers;
   const auto t0 = std::chrono::steady_clock::now();
   ++calls_;
   planning::TebInputs in;
@@ -32,20 +33,20 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   in.global_path.reserve(global_path.size());
   for (const Pose2D& p : global_path) in.global_path.emplace_back(p.x, p.y);
   last_passing_ = planning::PassingResult{};
-  const CostGrid* grid = costmap_;
+  const CostGrid* grid = world.local_costmap;
   if (config_.enabled) {
     bool is_final = false;
     const std::vector<Eigen::Vector2d> route =
         planning::LocalPlan(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
-    last_passing_ = passing_.Decide(route, std::hypot(velocity.vx, velocity.vy), movers_);
+    last_passing_ = passing_.Decide(route, std::hypot(velocity.vx, velocity.vy), movers);
     // Crossing movers are planned around by time; the others (head-on, overtaking, standing)
     // stay in the costmap too, whose feasibility check keeps the band off where they are.
     std::vector<planning::Mover> crossing;
-    for (std::size_t i = 0; i < movers_.size(); ++i) {
-      if (last_passing_.decisions[i].mode != planning::PassingMode::kPassSide) crossing.push_back(movers_[i]);
+    for (std::size_t i = 0; i < movers.size(); ++i) {
+      if (last_passing_.decisions[i].mode != planning::PassingMode::kPassSide) crossing.push_back(movers[i]);
     }
-    if (costmap_) {
-      masked_ = *costmap_;
+    if (world.local_costmap) {
+      masked_ = *world.local_costmap;
       ClearMovers(masked_, crossing, config_.mask);
       grid = &masked_;
     }
@@ -53,7 +54,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   if (grid) in.obstacles = extractor_.Extract(*grid, pose);
   // With time-aware passing the local planner keeps a social margin from movers (head-on, overtaking).
   const double margin = config_.enabled ? config_.decision.social_margin : 0.0;
-  for (const planning::Mover& m : movers_) {
+  for (const planning::Mover& m : movers) {
     in.obstacles.push_back(planning::Obstacle{m.position, m.radius + margin, m.velocity});
   }
   in.local_costmap = grid;

@@ -1,7 +1,7 @@
 // LocalPlanner (executive interface) on the Timed-Elastic-Band planner over the local costmap:
 // obstacles are the local map's lethal cells near the robot (CostGridObstacleExtractor) plus the
-// tracked moving obstacles with their velocities (SetMovers), the local costmap itself serves
-// the feasibility check, and the band follows the global path.
+// tracked moving obstacles with their velocities (both from the tick's PlanningInputs), the
+// local costmap itself serves the feasibility check, and the band follows the global path.
 // With time-aware passing (the default) the passing decision (nav/planning/passing/
 // passing_decision.hpp) runs first; crossing movers are taken out of the costmap copy TEB plans
 // on (mover_mask.hpp: each counts once, predicted along the band), head-on, overtaking and
@@ -37,13 +37,9 @@ class TebLocalPlanner final : public LocalPlanner {
                                                          const planning::CostGridObstacleConfig& obstacles,
                                                          const TimeAwarePassingConfig& passing);
 
-  /// The local costmap the next Compute() plans on (must outlive the call).
-  void SetLocalCostmap(const CostGrid* grid) { costmap_ = grid; }
-  /// Tracked movers for the next Compute() (positions at the Compute() time, velocity set).
-  void SetMovers(std::vector<planning::Mover> movers) { movers_ = std::move(movers); }
-
+  /// Plans on world.local_costmap (no costmap: obstacles from the movers only) with world.movers.
   LocalPlan Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
-                    const Pose2D& goal) override;
+                    const Pose2D& goal, const PlanningInputs& world) override;
   void Reset() override {
     teb_.Reset();
     passing_.Reset();
@@ -64,9 +60,7 @@ class TebLocalPlanner final : public LocalPlanner {
   planning::CostGridObstacleExtractor extractor_;
   planning::PassingDecider passing_;
   TimeAwarePassingConfig config_;
-  const CostGrid* costmap_ = nullptr;
-  CostGrid masked_;  // the costmap without the movers (time-aware passing)
-  std::vector<planning::Mover> movers_;
+  CostGrid masked_;  // the costmap without the movers (time-aware passing), reused buffer
   planning::TebPlan last_;
   planning::PassingResult last_passing_;
   long calls_ = 0;

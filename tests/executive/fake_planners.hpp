@@ -20,7 +20,7 @@ class FakeGlobalPlanner : public GlobalPlanner {
     goal_ = goal;
     ++set_goal_calls;
   }
-  GlobalPlan Plan(const Pose2D& start) override {
+  GlobalPlan Plan(const Pose2D& start, const PlanningInputs& /*world*/) override {
     const int call = calls++;
     last_start = start;
     goal_at_last_plan = goal_;
@@ -63,7 +63,8 @@ class FakeGlobalPlanner : public GlobalPlanner {
 class FakeLocalPlanner : public LocalPlanner {
  public:
   LocalPlan Compute(const Pose2D& pose, const Twist2D& /*velocity*/,
-                    const std::vector<Pose2D>& path, const Pose2D& goal) override {
+                    const std::vector<Pose2D>& path, const Pose2D& goal,
+                    const PlanningInputs& /*world*/) override {
     ++calls;
     last_path_size = static_cast<int>(path.size());
     last_goal = goal;
@@ -105,7 +106,7 @@ class FakeLocalPlanner : public LocalPlanner {
 
 class FakeOracle : public FreeSpaceOracle {
  public:
-  bool IsFreeBehind(const Pose2D& pose, double distance) override {
+  bool IsFreeBehind(const Pose2D& pose, double distance, const PlanningInputs& /*world*/) override {
     ++calls;
     last_distance = distance;
     asked.push_back(distance);
@@ -140,7 +141,7 @@ struct Harness {
 
   /// One tick at the current time, then the robot moves for dt and time advances.
   ExecutiveOutput Step() {
-    ExecutiveOutput out = executive.Tick(now, robot.pose, robot.velocity);
+    ExecutiveOutput out = executive.Tick(now, robot.pose, robot.velocity, PlanningInputs{});
     robot.Step(out.command, dt);
     ++ticks;
     now = ticks * dt;
