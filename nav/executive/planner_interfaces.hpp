@@ -12,6 +12,7 @@
 
 #include "nav/common/cost_grid.hpp"
 #include "nav/common/pose2d.hpp"
+#include "nav/common/stage_timer.hpp"
 #include "nav/planning/passing/passing_decision.hpp"
 
 namespace bipednav::nav {
@@ -22,6 +23,7 @@ namespace bipednav::nav {
 struct PlanningInputs {
   const CostGrid* local_costmap = nullptr;  // odometry frame; null before the first local map
   std::vector<planning::Mover> movers;      // tracked movers, positions predicted to the tick's time
+  StageTimings* timings = nullptr;          // where the planners time themselves (StageTimer); null: untimed
 };
 
 enum class GlobalPlanStatus {

@@ -1,14 +1,8 @@
 #include "nav/mapping/map_builder.hpp"
 
-#include <chrono>
-
 namespace bipednav::mapping {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double MsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 // Stamp of the first frame (the frames of one call share their pose and time).
 double FirstStamp(const std::vector<const DepthCloud*>& depth) {
   for (const DepthCloud* d : depth) {
@@ -70,16 +64,20 @@ void MapBuilder::AddObservation(const Observation& observation) {
 }
 
 SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud*>& depth, const LidarSweep* lidar,
-                                              const Eigen::Isometry3d& base_in_odom) {
+                                              const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings) {
   SensorFrameReport report;
   if (config_.use_depth_cameras && !depth.empty()) {
-    Clock::time_point t0 = Clock::now();
-    perception::FilteredCloud cloud = filter_.Filter(depth, base_in_odom);
-    report.filter_ms = MsSince(t0);
+    perception::FilteredCloud cloud;
+    {
+      const nav::StageTimer timer(timings, "filtering");
+      cloud = filter_.Filter(depth, base_in_odom);
+    }
     report.filter = cloud.stats;
-    t0 = Clock::now();
-    perception::GroundSegmentation seg = segmenter_.Segment(cloud.points);
-    report.segmentation_ms = MsSince(t0);
+    perception::GroundSegmentation seg;
+    {
+      const nav::StageTimer timer(timings, "segmentation");
+      seg = segmenter_.Segment(cloud.points);
+    }
     report.ground_points = seg.ground.size();
     report.obstacle_points = seg.obstacles.size();
     report.below_ground_points = seg.below_ground;
@@ -109,9 +107,11 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
   }
   const bool track_lidar = config_.tracking_source == TrackingSource::kLidar;
   if ((config_.use_lidar || track_lidar) && lidar != nullptr) {
-    const Clock::time_point t0 = Clock::now();
-    perception::LidarObstacles lo = lidar_.Extract(*lidar, base_in_odom);
-    report.lidar_ms = MsSince(t0);
+    perception::LidarObstacles lo;
+    {
+      const nav::StageTimer timer(timings, "lidar_obstacles");
+      lo = lidar_.Extract(*lidar, base_in_odom);
+    }
     report.lidar_obstacle_points = lo.obstacles.size();
     if (track_lidar) {
       tracker_.Update(lo.obstacles, lidar->stamp + 0.5 * lidar->period, Eigen::Vector2d(lo.origin.x(), lo.origin.y()));
@@ -127,11 +127,11 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
 }
 
 SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<DepthCloud>& depth, const LidarSweep* lidar,
-                                              const Eigen::Isometry3d& base_in_odom) {
+                                              const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings) {
   std::vector<const DepthCloud*> ptrs;
   ptrs.reserve(depth.size());
   for (const DepthCloud& d : depth) ptrs.push_back(&d);
-  return AddSensorFrames(ptrs, lidar, base_in_odom);
+  return AddSensorFrames(ptrs, lidar, base_in_odom, timings);
 }
 
 }  // namespace bipednav::mapping

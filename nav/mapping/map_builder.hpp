@@ -8,8 +8,8 @@
 // and buffers one Observation per source for both maps; the caller then runs
 // UpdateGlobalMap() at global_map.update_frequency (2 Hz) and UpdateLocalMap() at
 // local_map.update_frequency (10 Hz). Everything is in the odometry frame; `base_in_odom` is
-// the base (pelvis) pose at the frames' time. Stage durations are measured with
-// std::chrono::steady_clock for the metrics' timing_ms.
+// the base (pelvis) pose at the frames' time. Given a StageTimings list, AddSensorFrames times
+// its stages into it (nav/common/stage_timer.hpp: filtering, segmentation, lidar_obstacles).
 //
 // Typical loop:
 //   auto mb = mapping::MapBuilder::Create({}).value();
@@ -24,6 +24,7 @@
 #include "nav/common/pose2d.hpp"
 #include "nav/common/result.hpp"
 #include "nav/common/sensor_data.hpp"
+#include "nav/common/stage_timer.hpp"
 #include "nav/mapping/global_map.hpp"
 #include "nav/mapping/local_map.hpp"
 #include "nav/perception/cloud_filter.hpp"
@@ -70,9 +71,6 @@ struct SensorFrameReport {
   bool ground_plane_found = false;     // false: the segmenter's fallback rule was used
   std::size_t lidar_obstacle_points = 0;  // extracted for the maps (use_lidar) and/or the tracker
   std::size_t points_on_movers = 0;       // depth obstacle points kept out of the global map
-  double filter_ms = 0.0;              // CloudFilter
-  double segmentation_ms = 0.0;        // RANSAC
-  double lidar_ms = 0.0;               // LiDAR extraction
 };
 
 class MapBuilder {
@@ -82,10 +80,11 @@ class MapBuilder {
 
   /// Processes frames taken at one base pose and buffers the observations for both maps.
   /// `depth` may be empty; `lidar` may be null; each is ignored when its source is switched off.
+  /// Each stage that runs appends its duration to `timings` when given.
   SensorFrameReport AddSensorFrames(const std::vector<const DepthCloud*>& depth, const LidarSweep* lidar,
-                                    const Eigen::Isometry3d& base_in_odom);
+                                    const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings = nullptr);
   SensorFrameReport AddSensorFrames(const std::vector<DepthCloud>& depth, const LidarSweep* lidar,
-                                    const Eigen::Isometry3d& base_in_odom);
+                                    const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings = nullptr);
 
   /// Buffers an already-built observation for both maps (tests, other sources).
   void AddObservation(const Observation& observation);

@@ -1,6 +1,5 @@
 #include "nav/navigator/dstar_global_planner.hpp"
 
-#include <chrono>
 #include <cmath>
 
 namespace bipednav::nav {
@@ -30,14 +29,8 @@ void DStarGlobalPlanner::SetGoal(const Pose2D& goal) {
   if (have_map_) planner_.SetGoal(goal.x, goal.y);
 }
 
-GlobalPlan DStarGlobalPlanner::Plan(const Pose2D& start, const PlanningInputs& /*world*/) {
-  const auto t0 = std::chrono::steady_clock::now();
-  GlobalPlan plan = PlanUntimed(start);
-  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return plan;
-}
-
-GlobalPlan DStarGlobalPlanner::PlanUntimed(const Pose2D& start) {
+GlobalPlan DStarGlobalPlanner::Plan(const Pose2D& start, const PlanningInputs& world) {
+  const StageTimer timer(world.timings, "global_planner");
   GlobalPlan plan;
   if (!have_map_ || !have_goal_) {
     plan.status = GlobalPlanStatus::kNoPath;

@@ -22,24 +22,21 @@ class DStarGlobalPlanner final : public GlobalPlanner {
   void OnMapUpdate(const CostGrid& map, const MapChange& change);
 
   void SetGoal(const Pose2D& goal) override;
-  /// D* Lite plans on its own copy of the global map (fed by OnMapUpdate); `world` is unused.
+  /// D* Lite plans on its own copy of the global map (fed by OnMapUpdate); of `world` only the
+  /// timings are used (stage "global_planner": search + smoothing).
   GlobalPlan Plan(const Pose2D& start, const PlanningInputs& world) override;
 
   const planning::PlanResult& last_result() const { return last_; }
-  /// Wall time of the last Plan() call (search + smoothing), ms.
-  double last_plan_ms() const { return last_ms_; }
 
  private:
   DStarGlobalPlanner(planning::DStarLite planner, planning::PathSmoother smoother)
       : planner_(std::move(planner)), smoother_(std::move(smoother)) {}
-  GlobalPlan PlanUntimed(const Pose2D& start);
   planning::DStarLite planner_;
   planning::PathSmoother smoother_;
   bool have_map_ = false;
   bool have_goal_ = false;
   Pose2D goal_;
   planning::PlanResult last_;
-  double last_ms_ = 0.0;
 };
 
 }  // namespace bipednav::nav

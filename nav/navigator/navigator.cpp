@@ -1,14 +1,11 @@
 #include "nav/navigator/navigator.hpp"
 
-#include <chrono>
 #include <cmath>
+
+#include "nav/common/stage_timer.hpp"
 
 namespace bipednav::nav {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The stage counter k runs when now >= start + k / f (absorbs float drift like RateGate).
 bool Due(double now, double start, double frequency, long& count) {
@@ -67,22 +64,16 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
   const bool use_loam = config_.localization == odometry::LocalizationSource::kLoam;
   const LidarSweep* sweep_for_loam = use_loam ? in.lidar : nullptr;
   {
-    const auto t0 = std::chrono::steady_clock::now();
+    const StageTimer timer(sweep_for_loam ? &timings_ : nullptr, "odometry");  // timed when LOAM ran
     const localization::SweepReport r = localizer_.Update(in.odometry, sweep_for_loam, maps_.moving_obstacles());
-    if (sweep_for_loam) {
-      Time("odometry", MsSince(t0));
-      last_sweep_ = r;
-    }
+    if (sweep_for_loam) last_sweep_ = r;
   }
   base_ = use_loam || !in.true_base ? localizer_.Base() : *in.true_base;
   if (in.lidar && (config_.mapping.use_lidar || config_.mapping.tracking_source == mapping::TrackingSource::kLidar)) {
-    const mapping::SensorFrameReport r = maps_.AddSensorFrames(std::vector<const DepthCloud*>{}, in.lidar, base_);
-    Time("lidar_obstacles", r.lidar_ms);
+    maps_.AddSensorFrames(std::vector<const DepthCloud*>{}, in.lidar, base_, &timings_);
   }
   if (in.depth && !in.depth->empty() && config_.mapping.use_depth_cameras) {
-    const mapping::SensorFrameReport r = maps_.AddSensorFrames(*in.depth, nullptr, base_);
-    Time("filtering", r.filter_ms);
-    Time("segmentation", r.segmentation_ms);
+    maps_.AddSensorFrames(*in.depth, nullptr, base_, &timings_);
   }
 
   const Pose2D pose = ToPose2D(base_);
@@ -90,15 +81,16 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
   const bool global_due = Due(now, start_time_, config_.global_map_frequency, global_updates_);
   if (global_due || force_global_update_) {
     force_global_update_ = false;
-    const auto t0 = std::chrono::steady_clock::now();
-    const MapChange change = maps_.UpdateGlobalMap(pose);
-    Time("global_costmap", MsSince(t0));
+    MapChange change;
+    {
+      const StageTimer timer(&timings_, "global_costmap");
+      change = maps_.UpdateGlobalMap(pose);
+    }
     global_->OnMapUpdate(maps_.global_map().grid(), change);
   }
   if (Due(now, start_time_, config_.local_map_frequency, local_updates_)) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const StageTimer timer(&timings_, "local_costmap");
     maps_.UpdateLocalMap(pose);
-    Time("local_costmap", MsSince(t0));
   }
   PlanningInputs world;
   world.local_costmap = &maps_.local_map().grid();
@@ -106,15 +98,12 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
     world.movers.push_back(
         planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
   }
-  const long local_calls = local_->calls();
-  ExecutiveOutput out = executive_.Tick(now, pose, velocity, world);
-  if (out.planner_ran) Time("global_planner", global_->last_plan_ms());
-  if (local_->calls() != local_calls) Time("local_planner", local_->last_compute_ms());
-  return out;
+  world.timings = &timings_;  // the planners time themselves ("global_planner", "local_planner")
+  return executive_.Tick(now, pose, velocity, world);
 }
 
-std::vector<StageTiming> Navigator::TakeTimings() {
-  std::vector<StageTiming> out;
+StageTimings Navigator::TakeTimings() {
+  StageTimings out;
   out.swap(timings_);
   return out;
 }

@@ -7,8 +7,10 @@
 //   global map at 2 Hz → D* Lite changes; local map at 10 Hz;
 //   Executive: D* Lite at 5 Hz, TEB at 10 Hz, recovery, goal checks.
 // Frame: the odometry frame, which the caller anchors by the initial base pose (give the start
-// pose in the world to work in world coordinates, as bipednav run does). Each stage's duration is
-// measured on a monotonic clock and handed out with TakeTimings() (no logging in here).
+// pose in the world to work in world coordinates, as bipednav run does). Each stage that runs is
+// timed by a StageTimer (nav/common/stage_timer.hpp) into the navigator's list, handed out with
+// TakeTimings() (no logging in here): odometry (LOAM, on sweeps), lidar_obstacles, filtering,
+// segmentation, global_costmap, local_costmap, global_planner, local_planner.
 #pragma once
 
 #include <memory>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "nav/common/planar_projection.hpp"
+#include "nav/common/stage_timer.hpp"
 #include "nav/executive/executive.hpp"
 #include "nav/navigator/costmap_free_space.hpp"
 #include "nav/navigator/dstar_global_planner.hpp"
@@ -34,11 +37,6 @@ struct NavigatorInputs {
   const Eigen::Isometry3d* true_base = nullptr;
 };
 
-struct StageTiming {
-  std::string stage;  // sensor pipeline stage name (metrics timing_ms keys)
-  double ms = 0.0;
-};
-
 class Navigator {
  public:
   static Result<std::unique_ptr<Navigator>> Create(const NavigatorConfig& config,
@@ -49,8 +47,8 @@ class Navigator {
   /// One control cycle: localisation, sensor frames into the maps, maps and executive.
   ExecutiveOutput Step(const NavigatorInputs& inputs);
 
-  /// Stage timings since the last call.
-  std::vector<StageTiming> TakeTimings();
+  /// Stage timings since the last call, in the order the stages ran.
+  StageTimings TakeTimings();
 
   Pose2D EstimatedPose() const { return ToPose2D(base_); }
   const Eigen::Isometry3d& EstimatedBase() const { return base_; }
@@ -69,7 +67,6 @@ class Navigator {
   Navigator(const NavigatorConfig& c, mapping::MapBuilder maps, localization::Localizer localizer,
             std::shared_ptr<DStarGlobalPlanner> global, std::shared_ptr<TebLocalPlanner> local, Executive exec,
             const Eigen::Isometry3d& start, double t);
-  void Time(const char* stage, double ms) { timings_.push_back(StageTiming{stage, ms}); }
 
   NavigatorConfig config_;
   mapping::MapBuilder maps_;
@@ -82,7 +79,7 @@ class Navigator {
   long global_updates_ = 0, local_updates_ = 0;
   bool force_global_update_ = false;
   double start_time_ = 0.0;
-  std::vector<StageTiming> timings_;
+  StageTimings timings_;
 };
 
 }  // namespace bipednav::nav

@@ -1,6 +1,5 @@
 #include "nav/navigator/teb_local_planner.hpp"
 
-#include <chrono>
 #include <cmath>
 
 namespace bipednav::nav {
@@ -23,9 +22,8 @@ Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning:
 
 LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
                                    const Pose2D& goal, const PlanningInputs& world) {
+  const StageTimer timer(world.timings, "local_planner");
   const std::vector<planning::Mover>& movers = world.movers;
-  const auto t0 = std::chrono::steady_clock::now();
-  ++calls_;
   planning::TebInputs in;
   in.start = pose;
   in.start_velocity = velocity;
@@ -78,7 +76,6 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       out.command = Twist2D{f * out.command.vx, f * out.command.vy, f * out.command.wz};
     }
   }
-  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

@@ -37,7 +37,8 @@ class TebLocalPlanner final : public LocalPlanner {
                                                          const planning::CostGridObstacleConfig& obstacles,
                                                          const TimeAwarePassingConfig& passing);
 
-  /// Plans on world.local_costmap (no costmap: obstacles from the movers only) with world.movers.
+  /// Plans on world.local_costmap (no costmap: obstacles from the movers only) with world.movers;
+  /// times itself into world.timings (stage "local_planner").
   LocalPlan Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
                     const Pose2D& goal, const PlanningInputs& world) override;
   void Reset() override {
@@ -48,9 +49,6 @@ class TebLocalPlanner final : public LocalPlanner {
   const planning::TebPlan& last_plan() const { return last_; }
   /// The passing decision of the last Compute() (empty when time-aware passing is off).
   const planning::PassingResult& last_passing() const { return last_passing_; }
-  /// Number of Compute() calls and the wall time of the last one (ms).
-  long calls() const { return calls_; }
-  double last_compute_ms() const { return last_ms_; }
 
  private:
   TebLocalPlanner(planning::TebPlanner teb, planning::CostGridObstacleExtractor extractor,
@@ -63,8 +61,6 @@ class TebLocalPlanner final : public LocalPlanner {
   CostGrid masked_;  // the costmap without the movers (time-aware passing), reused buffer
   planning::TebPlan last_;
   planning::PassingResult last_passing_;
-  long calls_ = 0;
-  double last_ms_ = 0.0;
 };
 
 }  // namespace bipednav::nav

@@ -2,10 +2,11 @@
 // a pipeline stage, measured on a monotonic clock, in milliseconds.
 #pragma once
 
-#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "nav/common/stage_timer.hpp"
 
 namespace bipednav::sim {
 
@@ -17,28 +18,15 @@ struct TimingSummary {
 class TimingStats {
  public:
   void Add(const std::string& stage, double milliseconds) { samples_[stage].push_back(milliseconds); }
+  /// Every sample of a StageTimer list (nav/common/stage_timer.hpp).
+  void Add(const nav::StageTimings& timings) {
+    for (const nav::StageTiming& t : timings) Add(t.stage, t.ms);
+  }
   /// Summary per stage; percentiles by the nearest-rank method.
   std::map<std::string, TimingSummary> Summaries() const;
 
  private:
   std::map<std::string, std::vector<double>> samples_;
-};
-
-/// Times a scope on std::chrono::steady_clock and adds it to a TimingStats stage.
-class ScopedTimer {
- public:
-  ScopedTimer(TimingStats& stats, std::string stage)
-      : stats_(stats), stage_(std::move(stage)), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    stats_.Add(stage_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
-  }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  TimingStats& stats_;
-  std::string stage_;
-  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace bipednav::sim

@@ -88,8 +88,12 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       }
       SensorOutput out;
       {
-        ScopedTimer st(timing, "sensor_simulation");
-        out = sim_->Step(command);
+        nav::StageTimings sensor_ms;
+        {
+          const nav::StageTimer timer(&sensor_ms, "sensor_simulation");
+          out = sim_->Step(command);
+        }
+        timing.Add(sensor_ms);
       }
       if (!sim_->controller_status().ok) {
         finish(RunOutcome::kFailed, "walking controller: " + sim_->controller_status().message);
@@ -110,8 +114,8 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       if (options_.nav.localization == odometry::LocalizationSource::kGroundTruth) inputs.true_base = &truth;
       const nav::ExecutiveOutput exec = navigator_->Step(inputs);
       if (out.lidar) loc.Add(navigator_->EstimatedPose(), ToPose2D(truth));
-      const std::vector<nav::StageTiming> stage_ms = navigator_->TakeTimings();
-      for (const nav::StageTiming& s : stage_ms) timing.Add(s.stage, s.ms);
+      const nav::StageTimings stage_ms = navigator_->TakeTimings();
+      timing.Add(stage_ms);
       command = exec.command;
       if (observer) observer(StepView{*sim_, *navigator_, exec, goal_index, out, stage_ms});
 

@@ -2,8 +2,10 @@
 // nearest rank against hand-computed values; non-finite numbers become null, never invalid JSON.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <limits>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "sim/metrics/run_metrics.hpp"
@@ -20,6 +22,30 @@ TEST(TimingStats, NearestRankPercentiles) {
   EXPECT_DOUBLE_EQ(s.p50, 100.0);
   EXPECT_DOUBLE_EQ(s.p99, 198.0);
   EXPECT_DOUBLE_EQ(s.max, 200.0);
+}
+
+// The one stage timer (nav/common/stage_timer.hpp): one sample per timed scope, bounded by a clock
+// read around it (lower bound: the scope sleeps 2 ms), none without a list; TimingStats takes the list.
+TEST(StageTimer, OneSamplePerTimedScopeNoneWithoutAList) {
+  using Clock = std::chrono::steady_clock;
+  nav::StageTimings timings;
+  const Clock::time_point outer_start = Clock::now();
+  {
+    const nav::StageTimer timer(&timings, "filtering");
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const double outer_ms = std::chrono::duration<double, std::milli>(Clock::now() - outer_start).count();
+  { const nav::StageTimer untimed(nullptr, "segmentation"); }
+  ASSERT_EQ(timings.size(), 1u);
+  EXPECT_EQ(timings[0].stage, "filtering");
+  EXPECT_GE(timings[0].ms, 2.0);
+  EXPECT_LE(timings[0].ms, outer_ms);
+  TimingStats stats;
+  stats.Add(timings);
+  const auto summaries = stats.Summaries();
+  ASSERT_EQ(summaries.size(), 1u);
+  EXPECT_EQ(summaries.at("filtering").count, 1);
+  EXPECT_DOUBLE_EQ(summaries.at("filtering").max, timings[0].ms);
 }
 
 TEST(RunMetrics, JsonHasEveryContractKey) {
