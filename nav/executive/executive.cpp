@@ -24,12 +24,19 @@ bool Finite(const Twist2D& t) {
   return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.wz);
 }
 
-Outcome PlannerFailureOutcome(GlobalPlanStatus status) {
+Outcome PlannerFailureOutcome(PlanStatus status) {
   switch (status) {
-    case GlobalPlanStatus::kStartBlocked: return Outcome::kBlockedStart;
-    case GlobalPlanStatus::kGoalBlocked: return Outcome::kBlockedGoal;
-    default: return Outcome::kNoPathFound;
+    case PlanStatus::kOk:
+    case PlanStatus::kNoPath: return Outcome::kNoPathFound;
+    case PlanStatus::kStartBlocked: return Outcome::kBlockedStart;
+    case PlanStatus::kGoalBlocked: return Outcome::kBlockedGoal;
+    case PlanStatus::kStartOutsideMap: return Outcome::kStartOutsideMap;
+    case PlanStatus::kGoalOutsideMap: return Outcome::kGoalOutsideMap;
+    case PlanStatus::kNoGoal:
+    case PlanStatus::kNoStart:
+    case PlanStatus::kNoMap: return Outcome::kNotInitialized;
   }
+  return Outcome::kNoPathFound;
 }
 
 }  // namespace
@@ -38,8 +45,7 @@ Result<Executive> Executive::Create(const ExecutiveConfig& config,
                                     std::shared_ptr<GlobalPlanner> global_planner,
                                     std::shared_ptr<LocalPlanner> local_planner,
                                     std::shared_ptr<FreeSpaceOracle> free_space) {
-  std::string error = ValidateExecutiveConfig(config);
-  if (!error.empty()) return MakeError(error);
+  if (Result<void> valid = Validate(config); !valid) return MakeError(valid.error());
   if (!global_planner) return MakeError("Executive: global planner is null");
   if (!local_planner) return MakeError("Executive: local planner is null");
   if (!free_space) return MakeError("Executive: free-space oracle is null");
@@ -166,7 +172,7 @@ void Executive::RunPlanner(double now, const Pose2D& pose, const PlanningInputs&
   out.planner_ran = true;
   ++counters_.planner_calls;
   GlobalPlan plan = global_->Plan(pose, world);
-  if (plan.status == GlobalPlanStatus::kOk && !plan.path.empty()) {
+  if (plan.status == PlanStatus::kOk && !plan.path.empty()) {
     ++counters_.plans_ok;
     if (!first_plan_of_goal_ &&
         MaxDeviationFromPolyline(plan.path, path_) > config_.replan_route_change_distance) {
@@ -177,7 +183,7 @@ void Executive::RunPlanner(double now, const Pose2D& pose, const PlanningInputs&
     path_ = std::move(plan.path);
     path_valid_ = true;
     last_plan_ok_time_ = now;
-    last_plan_status_ = GlobalPlanStatus::kOk;
+    last_plan_status_ = PlanStatus::kOk;
     out.replanned = true;
     if (state_ == ExecutiveState::kPlanning) {
       Transition(ExecutiveState::kFollowing,
@@ -187,8 +193,7 @@ void Executive::RunPlanner(double now, const Pose2D& pose, const PlanningInputs&
     }
     return;
   }
-  const GlobalPlanStatus status =
-      plan.status == GlobalPlanStatus::kOk ? GlobalPlanStatus::kNoPath : plan.status;
+  const PlanStatus status = plan.status == PlanStatus::kOk ? PlanStatus::kNoPath : plan.status;
   last_plan_status_ = status;
   path_valid_ = false;
   const std::string why = std::string("global planner: ") + ToString(status);

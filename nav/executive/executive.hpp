@@ -17,7 +17,8 @@
 //  2. global planner at planner_frequency, or at once after SetGoal or when a recovery enters
 //     its replanning phase. A failed plan invalidates the current path; in kFollowing it starts a
 //     recovery. No valid plan for planner_patience since the goal started or the last valid plan
-//     → kFailed with NO_PATH_FOUND / BLOCKED_START / BLOCKED_GOAL (by the last planner status).
+//     → kFailed with the outcome of the last planner status (NO_PATH_FOUND, BLOCKED_START,
+//     BLOCKED_GOAL, START_OUTSIDE_MAP, GOAL_OUTSIDE_MAP, NOT_INITIALIZED; executive_types.hpp).
 //  3. control stage at controller_frequency (and at once when a path first becomes available):
 //     within xy tolerance with rotate_in_place_at_goal → rotate in place; otherwise the local
 //     planner. An invalid command (kNoFeasibleTrajectory / kInvalidInput) starts a recovery
@@ -117,7 +118,7 @@ class Executive {
   std::vector<Pose2D> path_;
   bool path_valid_ = false;
   bool first_plan_of_goal_ = true;
-  GlobalPlanStatus last_plan_status_ = GlobalPlanStatus::kOk;
+  PlanStatus last_plan_status_ = PlanStatus::kOk;
   double last_plan_ok_time_ = 0.0;
   double last_cmd_ok_time_ = 0.0;
   int goal_recoveries_ = 0;

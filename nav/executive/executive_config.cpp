@@ -10,7 +10,7 @@ bool NonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
-std::string ValidateExecutiveConfig(const ExecutiveConfig& c) {
+Result<void> Validate(const ExecutiveConfig& c) {
   struct Check {
     bool ok;
     const char* message;
@@ -36,7 +36,7 @@ std::string ValidateExecutiveConfig(const ExecutiveConfig& c) {
       {Positive(c.replan_route_change_distance), "replan_route_change_distance must be > 0"},
   };
   for (const Check& check : checks) {
-    if (!check.ok) return std::string("ExecutiveConfig: ") + check.message;
+    if (!check.ok) return MakeError(std::string("ExecutiveConfig: ") + check.message);
   }
   return {};
 }

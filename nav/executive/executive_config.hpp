@@ -3,7 +3,7 @@
 // move_base / teb_local_planner (xy_goal_tolerance, yaw_goal_tolerance). Units: s, Hz, m, rad.
 #pragma once
 
-#include <string>
+#include "nav/common/result.hpp"
 
 namespace bipednav::nav {
 
@@ -55,7 +55,7 @@ struct ExecutiveConfig {
   double replan_route_change_distance = 0.3;  // m
 };
 
-/// Empty string when valid, otherwise a message naming the first bad field.
-std::string ValidateExecutiveConfig(const ExecutiveConfig& config);
+/// Ok, or an error naming the first bad field.
+Result<void> Validate(const ExecutiveConfig& config);
 
 }  // namespace bipednav::nav

@@ -33,19 +33,12 @@ const char* ToString(Outcome outcome) {
     case Outcome::kNoPathFound: return "NO_PATH_FOUND";
     case Outcome::kBlockedStart: return "BLOCKED_START";
     case Outcome::kBlockedGoal: return "BLOCKED_GOAL";
+    case Outcome::kStartOutsideMap: return "START_OUTSIDE_MAP";
+    case Outcome::kGoalOutsideMap: return "GOAL_OUTSIDE_MAP";
+    case Outcome::kNotInitialized: return "NOT_INITIALIZED";
     case Outcome::kNoValidCmd: return "NO_VALID_CMD";
   }
   return "UNKNOWN";
-}
-
-const char* ToString(GlobalPlanStatus status) {
-  switch (status) {
-    case GlobalPlanStatus::kOk: return "ok";
-    case GlobalPlanStatus::kNoPath: return "no_path";
-    case GlobalPlanStatus::kStartBlocked: return "start_blocked";
-    case GlobalPlanStatus::kGoalBlocked: return "goal_blocked";
-  }
-  return "unknown";
 }
 
 const char* ToString(LocalPlanStatus status) {

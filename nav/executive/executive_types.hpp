@@ -33,16 +33,19 @@ enum class Outcome {
   kSuccess,      // "SUCCESS": within xy and yaw tolerance
   kCanceled,     // "CANCELED": Cancel() was called while the goal was active
   kInvalidGoal,  // "INVALID_GOAL": non-finite goal pose or non-positive tolerances
-  kNoPathFound,  // "NO_PATH_FOUND": planner_patience exceeded, last planner status kNoPath
-  kBlockedStart, // "BLOCKED_START": planner_patience exceeded, last planner status kStartBlocked
-  kBlockedGoal,  // "BLOCKED_GOAL": planner_patience exceeded, last planner status kGoalBlocked
+  // planner_patience exceeded: one outcome per failing PlanStatus (the last one seen)
+  kNoPathFound,     // "NO_PATH_FOUND": kNoPath
+  kBlockedStart,    // "BLOCKED_START": kStartBlocked
+  kBlockedGoal,     // "BLOCKED_GOAL": kGoalBlocked
+  kStartOutsideMap, // "START_OUTSIDE_MAP": kStartOutsideMap
+  kGoalOutsideMap,  // "GOAL_OUTSIDE_MAP": kGoalOutsideMap
+  kNotInitialized,  // "NOT_INITIALIZED": kNoMap, kNoGoal, kNoStart (the planner had nothing to plan on)
   kNoValidCmd,   // "NO_VALID_CMD": controller_patience exceeded without a valid local command
 };
 
 const char* ToString(ExecutiveState state);
 const char* ToString(RecoveryPhase phase);
 const char* ToString(Outcome outcome);
-const char* ToString(GlobalPlanStatus status);
 const char* ToString(LocalPlanStatus status);
 
 /// A state transition (or a notable non-transition such as a preemption), for the integrator

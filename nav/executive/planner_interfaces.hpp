@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "nav/common/cost_grid.hpp"
+#include "nav/common/plan_status.hpp"
 #include "nav/common/pose2d.hpp"
 #include "nav/common/stage_timer.hpp"
 #include "nav/planning/passing/passing_decision.hpp"
@@ -26,15 +27,10 @@ struct PlanningInputs {
   StageTimings* timings = nullptr;          // where the planners time themselves (StageTimer); null: untimed
 };
 
-enum class GlobalPlanStatus {
-  kOk,            // path holds at least one pose from (near) the start to the goal
-  kNoPath,        // the goal cannot be reached from the start
-  kStartBlocked,  // the start lies in a lethal cell (and cannot be snapped out of it)
-  kGoalBlocked,   // the goal lies in a lethal cell
-};
-
 struct GlobalPlan {
-  GlobalPlanStatus status = GlobalPlanStatus::kNoPath;
+  // kOk: path holds at least one pose from (near) the start to the goal; every other status
+  // (nav/common/plan_status.hpp) says why there is none and reaches the executive's outcome.
+  PlanStatus status = PlanStatus::kNoPath;
   std::vector<Pose2D> path;  // world frame, start first, goal last; empty unless kOk
   double cost = 0.0;         // planner-specific path cost (informational only)
 };

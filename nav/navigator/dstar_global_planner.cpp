@@ -33,28 +33,21 @@ GlobalPlan DStarGlobalPlanner::Plan(const Pose2D& start, const PlanningInputs& w
   const StageTimer timer(world.timings, "global_planner");
   GlobalPlan plan;
   if (!have_map_ || !have_goal_) {
-    plan.status = GlobalPlanStatus::kNoPath;
+    plan.status = have_map_ ? PlanStatus::kNoGoal : PlanStatus::kNoMap;
     return plan;
   }
   planner_.SetStart(start.x, start.y);
   last_ = planner_.ComputePlan();
-  switch (last_.status) {
-    case planning::PlanStatus::kOk: break;
-    case planning::PlanStatus::kStartBlocked:
-    case planning::PlanStatus::kStartOutsideMap: plan.status = GlobalPlanStatus::kStartBlocked; return plan;
-    case planning::PlanStatus::kGoalBlocked:
-    case planning::PlanStatus::kGoalOutsideMap: plan.status = GlobalPlanStatus::kGoalBlocked; return plan;
-    default: plan.status = GlobalPlanStatus::kNoPath; return plan;
-  }
+  plan.status = last_.status;  // D* Lite's status, passed on as it is
+  if (plan.status != PlanStatus::kOk) return plan;
   std::vector<Eigen::Vector2d> points = smoother_.Smooth(planner_.map(), last_.cells);
   if (points.empty()) {
-    plan.status = GlobalPlanStatus::kNoPath;
+    plan.status = PlanStatus::kNoPath;
     return plan;
   }
   // The path runs from the robot's own position (not its cell centre) to the exact goal.
   points.front() = Eigen::Vector2d(start.x, start.y);
   if (!last_.goal_snapped) points.back() = Eigen::Vector2d(goal_.x, goal_.y);
-  plan.status = GlobalPlanStatus::kOk;
   plan.cost = last_.cost;
   for (std::size_t i = 0; i < points.size(); ++i) {
     Pose2D p{points[i].x(), points[i].y(), goal_.yaw};

@@ -26,7 +26,7 @@ bool IsZero(const Twist2D& t) { return t.vx == 0.0 && t.vy == 0.0 && t.wz == 0.0
 }  // namespace
 
 Result<std::unique_ptr<DigitLink>> DigitLink::Create(const DigitLinkConfig& config, const std::atomic<bool>* stop) {
-  auto valid = ValidateDigitLinkConfig(config);
+  const Result<void> valid = Validate(config);
   if (!valid.ok()) return MakeError(valid.error());
   auto session = OpenDigitSession(config, stop);
   if (!session.ok()) return MakeError(session.error());

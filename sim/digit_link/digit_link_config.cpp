@@ -12,7 +12,7 @@ bool NonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
-Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& c) {
+Result<void> Validate(const DigitLinkConfig& c) {
   auto bad = [](const std::string& field, auto value, const std::string& want) {
     return MakeError("DigitLinkConfig." + field + " = " + std::to_string(value) + ": " + want);
   };
@@ -50,7 +50,7 @@ Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& c) {
     }
     if (c.reconnect_max_attempts < 1) return bad("reconnect_max_attempts", c.reconnect_max_attempts, "must be >= 1");
   }
-  return c;
+  return {};
 }
 
 Result<DigitLinkConfig> DigitLinkConfigForHost(const std::string& host_port, DigitLinkConfig base) {
@@ -59,7 +59,8 @@ Result<DigitLinkConfig> DigitLinkConfigForHost(const std::string& host_port, Dig
   if (!hp.ok()) return MakeError(hp.error());
   base.host = hp->host;
   base.port = hp->port;
-  return ValidateDigitLinkConfig(base);
+  if (Result<void> valid = Validate(base); !valid) return MakeError(valid.error());
+  return base;
 }
 
 }  // namespace bipednav::sim

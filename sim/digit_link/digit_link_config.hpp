@@ -40,8 +40,8 @@ struct DigitLinkConfig {
   int reconnect_max_attempts = 5;          // failed attempts before the link gives up
 };
 
-/// The config itself, or what is wrong with it (names the field and the bad value).
-Result<DigitLinkConfig> ValidateDigitLinkConfig(const DigitLinkConfig& config);
+/// Ok, or what is wrong with the config (names the field and the bad value).
+Result<void> Validate(const DigitLinkConfig& config);
 
 /// `base` with host and port taken from a `--digit-host HOST[:PORT]` argument (port defaults to
 /// base.port), validated; errors quote the argument (the caller names the option).

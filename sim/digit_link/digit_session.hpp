@@ -30,7 +30,7 @@ struct DigitSession {
   std::vector<std::string> warnings;                               // errors that were not fatal
 };
 
-/// `config` must have passed ValidateDigitLinkConfig(). Errors name host:port and the step that
+/// `config` must have passed Validate(const DigitLinkConfig&). Errors name host:port and the step that
 /// failed (resolve, connect, subprotocol, privilege, first pose, or "stopped").
 Result<DigitSession> OpenDigitSession(const DigitLinkConfig& config, const std::atomic<bool>* stop = nullptr);
 

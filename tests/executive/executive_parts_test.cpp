@@ -45,7 +45,7 @@ TEST(ExecutiveRouteChange, DeviationMatchesAnalyticDistance) {
 
 TEST(ExecutiveConfig, DefaultsAreValidAndMatchTheBrief) {
   const ExecutiveConfig c;
-  EXPECT_EQ(ValidateExecutiveConfig(c), "");
+  EXPECT_TRUE(Validate(c).ok());
   EXPECT_DOUBLE_EQ(c.planner_frequency, 5.0);
   EXPECT_DOUBLE_EQ(c.controller_frequency, 10.0);
   EXPECT_DOUBLE_EQ(c.xy_goal_tolerance, 0.2);
@@ -57,8 +57,9 @@ TEST(ExecutiveConfig, RejectsBadValues) {
   auto bad = [](auto mutate, const std::string& field) {
     ExecutiveConfig c;
     mutate(c);
-    const std::string error = ValidateExecutiveConfig(c);
-    EXPECT_NE(error.find(field), std::string::npos) << error;
+    const Result<void> valid = Validate(c);
+    ASSERT_FALSE(valid.ok()) << field;
+    EXPECT_NE(valid.error().find(field), std::string::npos) << valid.error();
     auto created = Executive::Create(c, std::make_shared<testing::FakeGlobalPlanner>(),
                                      std::make_shared<testing::FakeLocalPlanner>(),
                                      std::make_shared<testing::FakeOracle>());
@@ -89,16 +90,17 @@ TEST(ExecutiveTypes, OutcomeNamesAreDistinctMbfStyle) {
   std::set<std::string> names;
   for (Outcome o : {Outcome::kNone, Outcome::kSuccess, Outcome::kCanceled, Outcome::kInvalidGoal,
                     Outcome::kNoPathFound, Outcome::kBlockedStart, Outcome::kBlockedGoal,
+                    Outcome::kStartOutsideMap, Outcome::kGoalOutsideMap, Outcome::kNotInitialized,
                     Outcome::kNoValidCmd}) {
     const std::string name = ToString(o);
     EXPECT_NE(name, "UNKNOWN");
     for (char ch : name) EXPECT_TRUE((ch >= 'A' && ch <= 'Z') || ch == '_') << name;
     names.insert(name);
   }
-  EXPECT_EQ(names.size(), 8u);
+  EXPECT_EQ(names.size(), 11u);
   EXPECT_STREQ(ToString(ExecutiveState::kRecovering), "recovering");
   EXPECT_STREQ(ToString(RecoveryPhase::kBackingOff), "backing_off");
-  EXPECT_STREQ(ToString(GlobalPlanStatus::kGoalBlocked), "goal_blocked");
+  EXPECT_STREQ(ToString(PlanStatus::kGoalBlocked), "goal_blocked");
   EXPECT_STREQ(ToString(LocalPlanStatus::kNoFeasibleTrajectory), "no_feasible_trajectory");
 }
 

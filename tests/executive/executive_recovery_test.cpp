@@ -139,7 +139,7 @@ TEST(ExecutiveRecovery, PathBlockedInGlobalPlannerTriggersRecovery) {
   Harness h;
   // Global planner finds no path on calls 10..19 (2 s at 5 Hz), then the way is clear again.
   h.global->status_for_call = [](int call) {
-    return call >= 10 && call < 20 ? GlobalPlanStatus::kNoPath : GlobalPlanStatus::kOk;
+    return call >= 10 && call < 20 ? PlanStatus::kNoPath : PlanStatus::kOk;
   };
   h.executive.SetGoal(Pose2D{4.0, 0.0, 0.0});
   bool recovering = false;
@@ -208,7 +208,7 @@ TEST(ExecutivePatience, UnreachableGoalFailsWithNoPathAfterPlannerPatience) {
   ExecutiveConfig config;
   config.planner_patience = 4.0;
   Harness h(config);
-  h.global->status_for_call = [](int) { return GlobalPlanStatus::kNoPath; };
+  h.global->status_for_call = [](int) { return PlanStatus::kNoPath; };
   h.executive.SetGoal(Pose2D{4.0, 0.0, 0.0});
   ExecutiveOutput out;
   while (h.now < 60.0) {
@@ -226,10 +226,17 @@ TEST(ExecutivePatience, UnreachableGoalFailsWithNoPathAfterPlannerPatience) {
   EXPECT_EQ(h.local->calls, 0);
 }
 
-TEST(ExecutivePatience, BlockedStartAndGoalOutcomes) {
+// Every failing planner status reaches its own outcome (none folded into another).
+TEST(ExecutivePatience, EachPlannerStatusHasItsOutcome) {
   for (auto [status, outcome] :
-       {std::pair{GlobalPlanStatus::kStartBlocked, Outcome::kBlockedStart},
-        std::pair{GlobalPlanStatus::kGoalBlocked, Outcome::kBlockedGoal}}) {
+       {std::pair{PlanStatus::kNoPath, Outcome::kNoPathFound},
+        std::pair{PlanStatus::kStartBlocked, Outcome::kBlockedStart},
+        std::pair{PlanStatus::kGoalBlocked, Outcome::kBlockedGoal},
+        std::pair{PlanStatus::kStartOutsideMap, Outcome::kStartOutsideMap},
+        std::pair{PlanStatus::kGoalOutsideMap, Outcome::kGoalOutsideMap},
+        std::pair{PlanStatus::kNoMap, Outcome::kNotInitialized},
+        std::pair{PlanStatus::kNoGoal, Outcome::kNotInitialized},
+        std::pair{PlanStatus::kNoStart, Outcome::kNotInitialized}}) {
     Harness h;
     h.global->status_for_call = [status = status](int) { return status; };
     h.executive.SetGoal(Pose2D{4.0, 0.0, 0.0});
@@ -241,7 +248,7 @@ TEST(ExecutivePatience, PatienceRestartsWithEachGoal) {
   ExecutiveConfig config;
   config.planner_patience = 3.0;
   Harness h(config);
-  h.global->status_for_call = [](int) { return GlobalPlanStatus::kNoPath; };
+  h.global->status_for_call = [](int) { return PlanStatus::kNoPath; };
   h.executive.SetGoal(Pose2D{4.0, 0.0, 0.0});
   h.RunUntil(2.5);
   h.executive.SetGoal(Pose2D{0.0, 4.0, 0.0});  // preempt before the patience runs out

@@ -25,8 +25,8 @@ class FakeGlobalPlanner : public GlobalPlanner {
     last_start = start;
     goal_at_last_plan = goal_;
     GlobalPlan plan;
-    plan.status = status_for_call ? status_for_call(call) : GlobalPlanStatus::kOk;
-    if (plan.status != GlobalPlanStatus::kOk) return plan;
+    plan.status = status_for_call ? status_for_call(call) : PlanStatus::kOk;
+    if (plan.status != PlanStatus::kOk) return plan;
     if (use_detour) {
       AppendLine(start, detour, plan.path);
       AppendLine(detour, goal_, plan.path);
@@ -41,7 +41,7 @@ class FakeGlobalPlanner : public GlobalPlanner {
   int set_goal_calls = 0;
   Pose2D last_start;
   Pose2D goal_at_last_plan;
-  std::function<GlobalPlanStatus(int)> status_for_call;
+  std::function<PlanStatus(int)> status_for_call;
   bool use_detour = false;
   Pose2D detour;
 

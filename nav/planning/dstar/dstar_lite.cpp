@@ -8,21 +8,6 @@
 
 namespace bipednav::planning {
 
-const char* ToString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kStartBlocked: return "start_blocked";
-    case PlanStatus::kGoalBlocked: return "goal_blocked";
-    case PlanStatus::kNoGoal: return "no_goal";
-    case PlanStatus::kNoStart: return "no_start";
-    case PlanStatus::kNoMap: return "no_map";
-    case PlanStatus::kStartOutsideMap: return "start_outside_map";
-    case PlanStatus::kGoalOutsideMap: return "goal_outside_map";
-  }
-  return "unknown";
-}
-
 Result<DStarLite> DStarLite::Create(const DStarLiteConfig& config) {
   auto model = TraversalCostModel::Create(config.cost);
   if (!model) return MakeError("DStarLiteConfig.cost: " + model.error());

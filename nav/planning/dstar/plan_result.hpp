@@ -1,4 +1,4 @@
-// What one global-planner call returns: a status, the path as cells and world waypoints, its cost
+// What one global-planner call returns: a status (nav/common/plan_status.hpp), the path as cells and world waypoints, its cost
 // and work statistics. Frame: the map (odometry) frame of the CostGrid, metres.
 #pragma once
 
@@ -8,23 +8,10 @@
 #include <Eigen/Core>
 
 #include "nav/common/grid_geometry.hpp"
+#include "nav/common/plan_status.hpp"
 #include "nav/planning/dstar/traversal_cost.hpp"
 
 namespace bipednav::planning {
-
-enum class PlanStatus {
-  kOk,               // a path was found
-  kNoPath,           // start and goal are valid but not connected (the executive should recover)
-  kStartBlocked,     // the start cell is untraversable and no traversable cell within max_snap_distance
-  kGoalBlocked,      // the goal cell is untraversable and no traversable cell within max_snap_distance
-  kNoGoal,           // SetGoal was never called
-  kNoStart,          // SetStart was never called
-  kNoMap,            // SetMap was never called
-  kStartOutsideMap,  // the start position lies outside the map
-  kGoalOutsideMap,   // the goal position lies outside the map
-};
-
-const char* ToString(PlanStatus status);
 
 struct PlanStats {
   std::size_t expansions = 0;        // D* Lite vertex expansions (queue pops) in this call

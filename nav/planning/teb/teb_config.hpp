@@ -12,6 +12,8 @@
 //  - The local costmap is 4 m × 4 m centred on the robot, so the band looks 2 m ahead.
 #pragma once
 
+#include "nav/common/result.hpp"
+
 namespace bipednav::planning {
 
 enum class DriveMode {
@@ -99,7 +101,7 @@ struct TebConfig {
                                            //    the robot fits through: 2 × min_obstacle_dist)
 };
 
-/// nullptr if valid, otherwise a message naming the bad parameter (used by TebPlanner::Create).
-const char* ValidateTebConfig(const TebConfig& c);
+/// Ok, or an error naming the bad parameter (used by TebPlanner::Create).
+Result<void> Validate(const TebConfig& c);
 
 }  // namespace bipednav::planning

@@ -134,7 +134,7 @@ std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig
 }
 
 Result<TebPlanner> TebPlanner::Create(const TebConfig& config) {
-  if (const char* err = ValidateTebConfig(config)) return MakeError(std::string("TebConfig: ") + err);
+  if (Result<void> valid = Validate(config); !valid) return MakeError("TebConfig: " + valid.error());
   return TebPlanner(config);
 }
 
