@@ -226,11 +226,11 @@ void Executive::StartRecoveryOrStop(double now, const Pose2D& pose, const std::s
 bool Executive::FinalApproach(const Pose2D& pose, const PlanningInputs& world, Twist2D& command) {
   const double distance = Distance(pose, goal_.pose);
   if (!(config_.approach_distance > 0.0) || distance > config_.approach_distance || distance <= 1e-6) return false;
-  // The straight line robot -> goal, as "behind" a pose just beyond the goal facing away.
+  // The straight line robot -> goal, and 5 cm beyond it.
   const double bearing = std::atan2(goal_.pose.y - pose.y, goal_.pose.x - pose.x);
   const double beyond = 0.05;
-  const Pose2D past_goal{goal_.pose.x + beyond * std::cos(bearing), goal_.pose.y + beyond * std::sin(bearing), bearing};
-  if (!oracle_->IsFreeBehind(past_goal, distance + beyond, world)) return false;
+  const Eigen::Vector2d past_goal(goal_.pose.x + beyond * std::cos(bearing), goal_.pose.y + beyond * std::sin(bearing));
+  if (!oracle_->IsSegmentFree(Eigen::Vector2d(pose.x, pose.y), past_goal, world)) return false;
   const double error = AngleDiff(bearing, pose.yaw);
   const double wz = std::clamp(config_.rotate_gain * error, -config_.max_rotate_vel, config_.max_rotate_vel);
   const double vx = std::abs(error) < config_.approach_max_bearing ? std::min(config_.approach_speed, distance) : 0.0;

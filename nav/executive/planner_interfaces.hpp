@@ -70,7 +70,7 @@ class LocalPlanner {
   virtual void Reset() {}
 };
 
-/// What the back-off recovery needs to know about the map.
+/// What the back-off recovery and the final approach need to know about the map.
 class FreeSpaceOracle {
  public:
   virtual ~FreeSpaceOracle() = default;
@@ -78,6 +78,9 @@ class FreeSpaceOracle {
   /// −x of its body frame) through KNOWN free space (unknown space counts as not free), on
   /// this tick's map in `world`.
   virtual bool IsFreeBehind(const Pose2D& pose, double distance, const PlanningInputs& world) = 0;
+  /// True when the robot's footprint moved straight from `from` to `to` (world frame, both ends
+  /// included) stays in KNOWN free space on this tick's map (the final approach's question).
+  virtual bool IsSegmentFree(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const PlanningInputs& world) = 0;
 };
 
 }  // namespace bipednav::nav

@@ -72,8 +72,8 @@ TEST(ExecutiveRecovery, StopsBacksOffReplansAndGoesOn) {
   EXPECT_TRUE(replanned_in_replanning_phase);  // forced plan right after the back-off
   EXPECT_EQ(h.executive.counters().recoveries, 1);
   EXPECT_GT(h.oracle->calls, 0);
-  // The back-off asked for recovery_backoff_check_distance (the straight final approach asks too).
-  EXPECT_NE(std::find(h.oracle->asked.begin(), h.oracle->asked.end(), 0.3), h.oracle->asked.end());
+  // The back-off asked for recovery_backoff_check_distance, and only that.
+  for (double d : h.oracle->asked) EXPECT_DOUBLE_EQ(d, 0.3);
 }
 
 TEST(ExecutiveRecovery, ShortBlockageEndsDuringBackOff) {

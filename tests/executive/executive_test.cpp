@@ -109,9 +109,11 @@ TEST(ExecutiveFollow, StraightApproachTakesOverFromAStalledLocalPlanner) {
   for (const bool free : {true, false}) {
     Harness h;
     h.local->stall = [&](const Pose2D& p) { return Distance(p, goal) < 0.35; };
-    h.oracle->free_behind = [&](const Pose2D& p) {
-      // Asked for the line robot -> goal as "behind" a pose just past the goal facing away.
-      EXPECT_NEAR(Distance(p, goal), 0.05, 1e-9);
+    h.oracle->segment_free = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+      // Asked for the line from the robot to 5 cm past the goal, straight through it.
+      const Eigen::Vector2d g(goal.x, goal.y);
+      EXPECT_NEAR((to - g).norm(), 0.05, 1e-9);
+      EXPECT_NEAR((to - from).norm(), (g - from).norm() + 0.05, 1e-9);
       return free;
     };
     ASSERT_TRUE(h.executive.SetGoal(goal, 0.2, 0.2));
@@ -130,7 +132,7 @@ TEST(ExecutiveFollow, StraightApproachTakesOverFromAStalledLocalPlanner) {
   h.local->stall = [&](const Pose2D& p) { return Distance(p, goal) < 0.35; };
   ASSERT_TRUE(h.executive.SetGoal(goal, 0.2, 0.2));
   EXPECT_NE(h.RunUntil(40.0).state, ExecutiveState::kSucceeded);
-  EXPECT_EQ(h.oracle->calls, 0);
+  EXPECT_EQ(h.oracle->segment_calls, 0);
 }
 
 TEST(ExecutivePreemption, NewGoalIsPlannedAtOnce) {

@@ -112,10 +112,17 @@ class FakeOracle : public FreeSpaceOracle {
     asked.push_back(distance);
     return free_behind ? free_behind(pose) : true;
   }
+  bool IsSegmentFree(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                     const PlanningInputs& /*world*/) override {
+    ++segment_calls;
+    return segment_free ? segment_free(from, to) : true;
+  }
   int calls = 0;
   double last_distance = 0.0;
   std::vector<double> asked;  // every distance asked, in order
   std::function<bool(const Pose2D&)> free_behind;
+  int segment_calls = 0;
+  std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> segment_free;
 };
 
 /// Unicycle robot: integrates the body-frame command exactly as sent (velocity = command).

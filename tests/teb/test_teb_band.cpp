@@ -141,7 +141,14 @@ TEST(Feasibility, CostmapFootprint) {
   EXPECT_FALSE(FootprintFree(grid, 1.0, 1.0, 0.33));
   grid.At(Cell{20, 20}) = cost::kInscribed;  // centre cell inscribed: collision
   EXPECT_FALSE(FootprintFree(grid, 1.01, 1.01, 0.0));
-  EXPECT_TRUE(FootprintFree(grid, 3.0, 3.0, 0.3));  // partly outside the map: unknown is free
+  // One footprint rule (nav/common/swept_circle.hpp): partly outside the map, or over a
+  // never-observed cell, is not free; an inscribed cell under the circle (not the centre) is.
+  EXPECT_FALSE(FootprintFree(grid, 1.9, 1.9, 0.3));
+  EXPECT_TRUE(FootprintFree(grid, 1.6, 1.6, 0.3));  // 0.3 m from the edge at 2.0: cells all inside
+  grid.At(Cell{30, 30}) = cost::kNoInformation;      // centre (1.525, 1.525)
+  EXPECT_FALSE(FootprintFree(grid, 1.6, 1.6, 0.3));
+  grid.At(Cell{30, 30}) = cost::kInscribed;
+  EXPECT_TRUE(FootprintFree(grid, 1.6, 1.6, 0.3));
   // Band check: a band into the lethal cell fails at its first pose that touches it …
   const Band into = Band::FromPoses({{0.5, 1.025, 0}, {0.8, 1.025, 0}, {1.1, 1.025, 0}}, {0.5, 0.5});
   EXPECT_EQ(FirstCostmapCollision(grid, into, 5, 0.3), 2);

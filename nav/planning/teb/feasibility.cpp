@@ -42,18 +42,8 @@ bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double f
 }
 
 bool FootprintFree(const CostGrid& grid, double x, double y, double r) {
-  const GridGeometry& g = grid.geometry;
-  if (const auto c = g.WorldToCell(x, y); c && cost::IsLethal(grid.At(*c))) return false;
-  const Cell lo = g.WorldToCellUnchecked(x - r, y - r);
-  const Cell hi = g.WorldToCellUnchecked(x + r, y + r);
-  for (int j = std::max(lo.j, 0); j <= std::min(hi.j, g.height - 1); ++j) {
-    for (int i = std::max(lo.i, 0); i <= std::min(hi.i, g.width - 1); ++i) {
-      if (grid.At(Cell{i, j}) != cost::kLethal) continue;
-      const double dx = g.CellCenterX(i) - x, dy = g.CellCenterY(j) - y;
-      if (dx * dx + dy * dy <= r * r) return false;
-    }
-  }
-  return true;
+  if (const auto c = grid.geometry.WorldToCell(x, y); c && cost::IsLethal(grid.At(*c))) return false;
+  return CircleFree(grid, Eigen::Vector2d(x, y), r);
 }
 
 int FirstCostmapCollision(const CostGrid& grid, const Band& band, int num_poses, double r) {
@@ -62,11 +52,9 @@ int FirstCostmapCollision(const CostGrid& grid, const Band& band, int num_poses,
   if (!FootprintFree(grid, band.X(0), band.Y(0), r)) return -1;
   for (int k = 1; k <= last; ++k) {
     const Eigen::Vector2d a = band.Position(k - 1), b = band.Position(k);
-    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-    for (int i = 1; i <= pieces; ++i) {
-      const Eigen::Vector2d p = a + (static_cast<double>(i) / pieces) * (b - a);
-      if (!FootprintFree(grid, p.x(), p.y(), r)) return k;
-    }
+    const bool free = AllSweptSamples(a, b, step, /*include_start=*/false,
+                                      [&](const Eigen::Vector2d& p) { return FootprintFree(grid, p.x(), p.y(), r); });
+    if (!free) return k;
   }
   return -1;
 }

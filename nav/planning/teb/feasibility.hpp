@@ -14,14 +14,16 @@
 //    scenarios/crossing_pedestrians.yaml, seeds 11-13: horizon 0 succeeds with 0.22-0.27 m
 //    clearance, horizons 1-3 s collide each time (the robot stops in the walking lane).
 //  - Against the local costmap (teb_local_planner's feasibility_check_no_poses): the footprint
-//    circle of the first poses (and points between them) must not touch a lethal cell, and the
-//    centre must not be in an inscribed/lethal cell. Cells outside the map count as free.
+//    circle swept over the first poses must be free by the one footprint rule of
+//    nav/common/swept_circle.hpp (no lethal or never-observed cell under it; cells outside the
+//    map count as never observed), and the centre must not be in an inscribed/lethal cell.
 #pragma once
 
 #include <limits>
 #include <vector>
 
 #include "nav/common/cost_grid.hpp"
+#include "nav/common/swept_circle.hpp"
 #include "nav/common/pose2d.hpp"
 #include "nav/planning/teb/band.hpp"
 #include "nav/planning/teb/obstacle.hpp"
@@ -42,7 +44,8 @@ double BandClearance(const Band& band, const ObstacleList& obstacles, double ste
 bool BandCollisionFree(const Band& band, const ObstacleList& obstacles, double footprint_radius,
                        double dynamic_horizon = std::numeric_limits<double>::infinity());
 
-/// Whether a footprint circle centred at (x, y) is free in the grid.
+/// Whether a footprint circle centred at (x, y) is free in the grid: CircleFree (swept_circle.hpp)
+/// and the centre cell, when in the map, neither inscribed nor lethal.
 bool FootprintFree(const CostGrid& grid, double x, double y, double footprint_radius);
 
 /// Index of the first of poses 1 … num_poses (and points between) whose footprint is not free,
