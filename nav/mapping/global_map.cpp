@@ -14,7 +14,6 @@ Result<GlobalMap> GlobalMap::Create(const GlobalMapConfig& c) {
   if (!(c.max_size >= c.width && c.max_size >= c.height)) {
     return MakeError("GlobalMapConfig: max_size must be >= width and height");
   }
-  if (!(c.update_frequency > 0.0)) return MakeError("GlobalMapConfig: update_frequency must be > 0");
   auto obstacle = ObstacleLayer::Create(c.obstacle);
   if (!obstacle) return MakeError(obstacle.error());
   const GridGeometry g = LatticeGeometry(c.resolution, c.origin_x + 0.5 * c.resolution, c.origin_y + 0.5 * c.resolution,

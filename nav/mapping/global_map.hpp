@@ -6,8 +6,8 @@
 // The map grows as the robot explores: before an update, if the robot or any buffered point
 // (within raytrace range) lies closer than `grow_margin` to the edge, the grid is re-allocated on
 // the same world lattice with `grow_margin` of room beyond it, keeping every world-fixed cell.
-// The update rate is the caller's (the executive's) business; the paper's rate is
-// `update_frequency` = 2 Hz. Each Update() returns the MapChange for the D* Lite planner.
+// The update rate is the caller's: the navigator's `global_map_frequency` (paper: 2 Hz,
+// nav/navigator/navigator_config.hpp). Each Update() returns the MapChange for the D* Lite planner.
 // Frame: odometry; the lattice is aligned to multiples of `resolution` from the frame origin.
 #pragma once
 
@@ -28,7 +28,6 @@ struct GlobalMapConfig {
   double height = 10.0;          // m, initial size along y (grows)
   double grow_margin = 2.0;      // m of room kept beyond the robot and the points when growing
   double max_size = 500.0;       // m, the map never grows beyond this along x or y
-  double update_frequency = 2.0; // Hz, documentation for the caller (paper: 2 Hz)
   ObstacleLayerConfig obstacle;  // unknown_cost must stay free for the paper's 2-state map
   bool inflate = false;          // add an inflation layer (not in the paper's global map)
   InflationLayerConfig inflation;

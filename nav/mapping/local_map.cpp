@@ -13,7 +13,6 @@ Result<LocalMap> LocalMap::Create(const LocalMapConfig& c) {
   if (CellsAlong(c.width, c.resolution) < 2 || CellsAlong(c.height, c.resolution) < 2) {
     return MakeError("LocalMapConfig: width and height must be at least 2 cells");
   }
-  if (!(c.update_frequency > 0.0)) return MakeError("LocalMapConfig: update_frequency must be > 0");
   auto obstacle = ObstacleLayer::Create(c.obstacle);
   if (!obstacle) return MakeError(obstacle.error());
   auto inflation = InflationLayer::Create(c.inflation);

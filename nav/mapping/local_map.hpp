@@ -6,7 +6,7 @@
 // (origin = (round(robot / resolution) − cells / 2) · resolution), so cells keep their world
 // squares; cells that enter the window start as never observed (cost `obstacle.unknown_cost`,
 // free by default). A move reports MapChange.geometry_changed (see layered_costmap.hpp).
-// The update rate is the caller's; the paper's is `update_frequency` = 10 Hz.
+// The update rate is the caller's: the navigator's `local_map_frequency` (paper: 10 Hz).
 // Frame: odometry.
 #pragma once
 
@@ -23,7 +23,6 @@ struct LocalMapConfig {
   double resolution = 0.05;        // m per cell (paper)
   double width = 6.0;              // m along x; holds the 2.9 m camera crop ahead and behind
   double height = 6.0;             // m along y
-  double update_frequency = 10.0;  // Hz, documentation for the caller (paper: 10 Hz)
   ObstacleLayerConfig obstacle;
   InflationLayerConfig inflation;
 };

@@ -6,8 +6,8 @@
 //   obstacle points of one source (LiDAR by default: it sees all around, where the cameras have
 //   side blind spots) → MovingObstacleTracker (tracks with velocities, for TEB)
 // and buffers one Observation per source for both maps; the caller then runs
-// UpdateGlobalMap() at global_map.update_frequency (2 Hz) and UpdateLocalMap() at
-// local_map.update_frequency (10 Hz). Everything is in the odometry frame; `base_in_odom` is
+// UpdateGlobalMap() at its global map rate (the navigator's global_map_frequency, 2 Hz) and
+// UpdateLocalMap() at its local map rate (local_map_frequency, 10 Hz). Everything is in the odometry frame; `base_in_odom` is
 // the base (pelvis) pose at the frames' time. Given a StageTimings list, AddSensorFrames times
 // its stages into it (nav/common/stage_timer.hpp: filtering, segmentation, lidar_obstacles).
 //

@@ -26,7 +26,6 @@ class DStarGlobalPlanner final : public GlobalPlanner {
   /// timings are used (stage "global_planner": search + smoothing).
   GlobalPlan Plan(const Pose2D& start, const PlanningInputs& world) override;
 
-  const planning::PlanResult& last_result() const { return last_; }
 
  private:
   DStarGlobalPlanner(planning::DStarLite planner, planning::PathSmoother smoother)

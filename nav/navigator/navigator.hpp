@@ -60,7 +60,6 @@ class Navigator {
   const Executive& executive() const { return executive_; }
   const mapping::MapBuilder& maps() const { return maps_; }
   const planning::TebPlan& local_plan() const { return local_->last_plan(); }
-  const planning::PlanResult& global_plan() const { return global_->last_result(); }
   const NavigatorConfig& config() const { return config_; }
 
  private:

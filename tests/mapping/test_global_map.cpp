@@ -24,7 +24,6 @@ TEST(GlobalMap, DefaultsAreThePapers) {
   EXPECT_DOUBLE_EQ(m.geometry().resolution, 0.1);
   EXPECT_EQ(m.geometry().width, 100);
   EXPECT_NEAR(m.geometry().origin_x, -5.0, 1e-12);
-  EXPECT_DOUBLE_EQ(m.config().update_frequency, 2.0);
   for (auto c : m.grid().cells) ASSERT_EQ(c, cost::kFree);  // unexplored counts as free
 }
 
