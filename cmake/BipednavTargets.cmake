@@ -7,24 +7,18 @@
 
 set(BIPEDNAV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
 
-# While several people edit the tree at once, a target whose sources are not all written yet is
-# skipped with a warning instead of breaking everyone's configure. In CI (CI set in the
-# environment) a missing source is an error.
+# A target naming a source file that does not exist is a configure error, everywhere (a target
+# silently skipped would leave its tests and dependants missing without anyone noticing).
 function(_bipednav_sources_exist out)
-  set(ok TRUE)
   foreach(src ${ARGN})
     if(NOT IS_ABSOLUTE ${src})
       set(src ${CMAKE_CURRENT_SOURCE_DIR}/${src})
     endif()
     if(NOT EXISTS ${src})
-      if(DEFINED ENV{CI})
-        message(FATAL_ERROR "missing source file ${src}")
-      endif()
-      message(WARNING "skipping a target: ${src} does not exist yet")
-      set(ok FALSE)
+      message(FATAL_ERROR "missing source file ${src}")
     endif()
   endforeach()
-  set(${out} ${ok} PARENT_SCOPE)
+  set(${out} TRUE PARENT_SCOPE)
 endfunction()
 
 function(_bipednav_common target)

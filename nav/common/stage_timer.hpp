@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace bipednav::nav {
+namespace bipednav {
 
 struct StageTiming {
   std::string stage;  // pipeline stage name (the metrics' timing_ms keys)
@@ -38,4 +38,4 @@ class StageTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace bipednav::nav
+}  // namespace bipednav

@@ -64,18 +64,18 @@ void MapBuilder::AddObservation(const Observation& observation) {
 }
 
 SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud*>& depth, const LidarSweep* lidar,
-                                              const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings) {
+                                              const Eigen::Isometry3d& base_in_odom, StageTimings* timings) {
   SensorFrameReport report;
   if (config_.use_depth_cameras && !depth.empty()) {
     perception::FilteredCloud cloud;
     {
-      const nav::StageTimer timer(timings, "filtering");
+      const StageTimer timer(timings, "filtering");
       cloud = filter_.Filter(depth, base_in_odom);
     }
     report.filter = cloud.stats;
     perception::GroundSegmentation seg;
     {
-      const nav::StageTimer timer(timings, "segmentation");
+      const StageTimer timer(timings, "segmentation");
       seg = segmenter_.Segment(cloud.points);
     }
     report.ground_points = seg.ground.size();
@@ -109,7 +109,7 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
   if ((config_.use_lidar || track_lidar) && lidar != nullptr) {
     perception::LidarObstacles lo;
     {
-      const nav::StageTimer timer(timings, "lidar_obstacles");
+      const StageTimer timer(timings, "lidar_obstacles");
       lo = lidar_.Extract(*lidar, base_in_odom);
     }
     report.lidar_obstacle_points = lo.obstacles.size();
@@ -127,7 +127,7 @@ SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<const DepthCloud
 }
 
 SensorFrameReport MapBuilder::AddSensorFrames(const std::vector<DepthCloud>& depth, const LidarSweep* lidar,
-                                              const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings) {
+                                              const Eigen::Isometry3d& base_in_odom, StageTimings* timings) {
   std::vector<const DepthCloud*> ptrs;
   ptrs.reserve(depth.size());
   for (const DepthCloud& d : depth) ptrs.push_back(&d);

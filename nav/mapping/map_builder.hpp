@@ -82,9 +82,9 @@ class MapBuilder {
   /// `depth` may be empty; `lidar` may be null; each is ignored when its source is switched off.
   /// Each stage that runs appends its duration to `timings` when given.
   SensorFrameReport AddSensorFrames(const std::vector<const DepthCloud*>& depth, const LidarSweep* lidar,
-                                    const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings = nullptr);
+                                    const Eigen::Isometry3d& base_in_odom, StageTimings* timings = nullptr);
   SensorFrameReport AddSensorFrames(const std::vector<DepthCloud>& depth, const LidarSweep* lidar,
-                                    const Eigen::Isometry3d& base_in_odom, nav::StageTimings* timings = nullptr);
+                                    const Eigen::Isometry3d& base_in_odom, StageTimings* timings = nullptr);
 
   /// Buffers an already-built observation for both maps (tests, other sources).
   void AddObservation(const Observation& observation);

@@ -19,8 +19,8 @@ class TimingStats {
  public:
   void Add(const std::string& stage, double milliseconds) { samples_[stage].push_back(milliseconds); }
   /// Every sample of a StageTimer list (nav/common/stage_timer.hpp).
-  void Add(const nav::StageTimings& timings) {
-    for (const nav::StageTiming& t : timings) Add(t.stage, t.ms);
+  void Add(const StageTimings& timings) {
+    for (const StageTiming& t : timings) Add(t.stage, t.ms);
   }
   /// Summary per stage; percentiles by the nearest-rank method.
   std::map<std::string, TimingSummary> Summaries() const;

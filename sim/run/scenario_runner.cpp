@@ -88,9 +88,9 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       }
       SensorOutput out;
       {
-        nav::StageTimings sensor_ms;
+        StageTimings sensor_ms;
         {
-          const nav::StageTimer timer(&sensor_ms, "sensor_simulation");
+          const StageTimer timer(&sensor_ms, "sensor_simulation");
           out = sim_->Step(command);
         }
         timing.Add(sensor_ms);
@@ -114,7 +114,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       if (options_.nav.localization == odometry::LocalizationSource::kGroundTruth) inputs.true_base = &truth;
       const nav::ExecutiveOutput exec = navigator_->Step(inputs);
       if (out.lidar) loc.Add(navigator_->EstimatedPose(), ToPose2D(truth));
-      const nav::StageTimings stage_ms = navigator_->TakeTimings();
+      const StageTimings stage_ms = navigator_->TakeTimings();
       timing.Add(stage_ms);
       command = exec.command;
       if (observer) observer(StepView{*sim_, *navigator_, exec, goal_index, out, stage_ms});

@@ -23,7 +23,7 @@ struct StepView {
   const nav::ExecutiveOutput& exec;
   int goal_index;  // current goal, -1 before the first
   const SensorOutput& sensors;                    // what the sensors produced this step
-  const std::vector<nav::StageTiming>& timings;   // navigator stages that ran this step (ms)
+  const std::vector<StageTiming>& timings;   // navigator stages that ran this step (ms)
 };
 using StepObserver = std::function<void(const StepView&)>;
 

@@ -52,11 +52,11 @@ void RunRecorder::Log(double t, LogLevel level, const std::string& text, const s
 
 void RunRecorder::OnStep(const StepView& v) {
   const double t = v.sim.time();
-  for (const nav::StageTiming& s : v.timings) timing_since_status_[s.stage] += s.ms;
+  for (const StageTiming& s : v.timings) timing_since_status_[s.stage] += s.ms;
   Events(v, t);
   Sensors(v, t);
   const mapping::MapBuilder& maps = v.navigator.maps();
-  for (const nav::StageTiming& s : v.timings) {
+  for (const StageTiming& s : v.timings) {
     if (s.stage == "global_costmap") {
       Emit(RunChannel::kGlobalMap, t, [&] { return record::GridJson(t, "odom", maps.global_map().grid(), 0.005); });
     } else if (s.stage == "local_costmap") {

@@ -28,14 +28,14 @@ TEST(TimingStats, NearestRankPercentiles) {
 // read around it (lower bound: the scope sleeps 2 ms), none without a list; TimingStats takes the list.
 TEST(StageTimer, OneSamplePerTimedScopeNoneWithoutAList) {
   using Clock = std::chrono::steady_clock;
-  nav::StageTimings timings;
+  StageTimings timings;
   const Clock::time_point outer_start = Clock::now();
   {
-    const nav::StageTimer timer(&timings, "filtering");
+    const StageTimer timer(&timings, "filtering");
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   const double outer_ms = std::chrono::duration<double, std::milli>(Clock::now() - outer_start).count();
-  { const nav::StageTimer untimed(nullptr, "segmentation"); }
+  { const StageTimer untimed(nullptr, "segmentation"); }
   ASSERT_EQ(timings.size(), 1u);
   EXPECT_EQ(timings[0].stage, "filtering");
   EXPECT_GE(timings[0].ms, 2.0);
