@@ -39,6 +39,8 @@ Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& give
   c.passing.decision.robot_radius = c.footprint_radius;
   c.passing.decision.max_speed = c.local_planner.max_vel_x;
   c.passing.decision.accel_limit = c.local_planner.acc_lim_x;
+  c.passing.head_on.robot_radius = c.footprint_radius;
+  c.passing.stop.robot_radius = c.footprint_radius;
   auto local = TebLocalPlanner::Create(c.local_planner, c.local_obstacles, c.passing);
   if (!local) return MakeError("nav." + local.error());
   auto free_space = std::make_shared<CostmapFreeSpace>(c.footprint_radius);

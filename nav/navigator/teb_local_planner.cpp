@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "nav/common/cost_values.hpp"
+
 namespace bipednav::nav {
 
 Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning::TebConfig& teb,
@@ -14,11 +16,15 @@ Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning:
   if (!extractor) return MakeError("local_planner.obstacles: " + extractor.error());
   auto decider = planning::PassingDecider::Create(passing.decision);
   if (!decider) return MakeError(decider.error());
+  auto head_on = planning::HeadOnOffset::Create(passing.head_on);
+  if (!head_on) return MakeError("passing: " + head_on.error());
+  auto stop = planning::StopInTime::Create(passing.stop);
+  if (!stop) return MakeError("passing: " + stop.error());
   if (!(passing.mask.margin >= 0.0) || !(passing.mask.trail >= 0.0)) {
     return MakeError("passing: mover mask margin and trail must be >= 0");
   }
   return std::shared_ptr<TebLocalPlanner>(
-      new TebLocalPlanner(std::move(*planner), std::move(*extractor), std::move(*decider), passing));
+      new TebLocalPlanner(std::move(*planner), std::move(*extractor), std::move(*decider), std::move(*head_on), *stop, passing));
 }
 
 LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
@@ -32,6 +38,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   in.global_path.reserve(global_path.size());
   for (const Pose2D& p : global_path) in.global_path.emplace_back(p.x, p.y);
   last_passing_ = planning::PassingResult{};
+  last_head_on_ = planning::HeadOnShift{};
   const CostGrid* grid = costmap_;
   if (config_.enabled) {
     bool is_final = false;
@@ -49,6 +56,14 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       ClearMovers(masked_, crossing, config_.mask);
       grid = &masked_;
     }
+    // Head-on movers: follow the route shifted to the side kept for the nearest one.
+    const auto is_free = [grid](const Eigen::Vector2d& p) {
+      if (grid == nullptr) return true;
+      const auto cell = grid->geometry.WorldToCell(p.x(), p.y());
+      return !cell || !cost::IsLethal(grid->At(*cell));  // beyond the local map: unknown, assumed free
+    };
+    last_head_on_ = head_on_.Shift(route, movers_, is_free);
+    if (last_head_on_.side != planning::PassSide::kNone) in.global_path = last_head_on_.route;
   }
   if (grid) in.obstacles = extractor_.Extract(*grid, pose);
   // With time-aware passing the local planner keeps a social margin from movers (head-on, overtaking).
@@ -76,6 +91,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       const double f = last_passing_.speed_limit / speed;
       out.command = Twist2D{f * out.command.vx, f * out.command.vy, f * out.command.wz};
     }
+    out.command = stop_.Limit(pose, out.command, movers_).command;
   }
   last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -10,7 +10,9 @@
 // pass behind a crossing pedestrian, or wait at the stand-off. While the robot waits on a mover,
 // a band that is infeasible because of it is answered with a zero command (wait), not with a
 // failure that would start the executive's recovery (stop, back off, replan): the recovery stays
-// for blockages that do not clear by themselves. Off, the planner behaves as before this
+// for blockages that do not clear by themselves. A head-on mover near the robot's line shifts
+// the route TEB follows to one side, kept per mover (head_on_offset.hpp). Last, the command is limited so that the robot
+// can always stop before a tracked mover (stop_in_time.hpp). Off, the planner behaves as before this
 // decision existed (movers also in the costmap, no speed limit).
 // Frame: odometry; command: body frame.
 #pragma once
@@ -19,7 +21,9 @@
 
 #include "nav/executive/planner_interfaces.hpp"
 #include "nav/navigator/mover_mask.hpp"
+#include "nav/planning/passing/head_on_offset.hpp"
 #include "nav/planning/passing/passing_decision.hpp"
+#include "nav/planning/passing/stop_in_time.hpp"
 #include "nav/planning/teb/costgrid_obstacles.hpp"
 #include "nav/planning/teb/teb_planner.hpp"
 
@@ -29,6 +33,8 @@ struct TimeAwarePassingConfig {
   bool enabled = true;                 // false: today's purely spatial avoidance
   planning::PassingConfig decision;    // stand-off, time-to-collision threshold, hysteresis …
   MoverMaskConfig mask;
+  planning::HeadOnOffsetConfig head_on;  // keeping to one side of head-on movers
+  planning::StopInTimeConfig stop;     // closing-speed limit near movers (robot radius, braking set by the navigator)
 };
 
 class TebLocalPlanner final : public LocalPlanner {
@@ -47,28 +53,36 @@ class TebLocalPlanner final : public LocalPlanner {
   void Reset() override {
     teb_.Reset();
     passing_.Reset();
+    head_on_.Reset();
   }
 
   const planning::TebPlan& last_plan() const { return last_; }
   /// The passing decision of the last Compute() (empty when time-aware passing is off).
   const planning::PassingResult& last_passing() const { return last_passing_; }
+  /// The head-on shift of the last Compute() (side kNone when nothing was shifted).
+  const planning::HeadOnShift& last_head_on() const { return last_head_on_; }
   /// Number of Compute() calls and the wall time of the last one (ms).
   long calls() const { return calls_; }
   double last_compute_ms() const { return last_ms_; }
 
  private:
   TebLocalPlanner(planning::TebPlanner teb, planning::CostGridObstacleExtractor extractor,
-                  planning::PassingDecider passing, const TimeAwarePassingConfig& config)
-      : teb_(std::move(teb)), extractor_(std::move(extractor)), passing_(std::move(passing)), config_(config) {}
+                  planning::PassingDecider passing, planning::HeadOnOffset head_on, planning::StopInTime stop,
+                  const TimeAwarePassingConfig& config)
+      : teb_(std::move(teb)), extractor_(std::move(extractor)), passing_(std::move(passing)),
+        head_on_(std::move(head_on)), stop_(stop), config_(config) {}
   planning::TebPlanner teb_;
   planning::CostGridObstacleExtractor extractor_;
   planning::PassingDecider passing_;
+  planning::HeadOnOffset head_on_;
+  planning::StopInTime stop_;
   TimeAwarePassingConfig config_;
   const CostGrid* costmap_ = nullptr;
   CostGrid masked_;  // the costmap without the movers (time-aware passing)
   std::vector<planning::Mover> movers_;
   planning::TebPlan last_;
   planning::PassingResult last_passing_;
+  planning::HeadOnShift last_head_on_;
   long calls_ = 0;
   double last_ms_ = 0.0;
 };

@@ -64,13 +64,14 @@ ConflictZone FindConflictZone(const std::vector<Eigen::Vector2d>& route, const M
   ConflictZone z;
   z.t_in = kInf;
   z.t_out = -kInf;
+  Eigen::Vector2d entry = Eigen::Vector2d::Zero(), exit = Eigen::Vector2d::Zero();
   double s0 = 0.0;  // arc length at the start of the segment
   for (std::size_t k = 0; k + 1 < route.size() && s0 <= lookahead; ++k) {
     const Eigen::Vector2d a = route[k], b = route[k + 1];
     const double len = (b - a).norm();
     if (len < 1e-9) continue;
     const Eigen::Vector2d dir = (b - a) / len;
-    for (double u = (k == 0 ? 0.0 : sample_step - std::fmod(s0, sample_step)); u <= len && s0 + u <= lookahead;
+    for (double u = (s0 <= 0.0 ? 0.0 : sample_step - std::fmod(s0, sample_step)); u <= len && s0 + u <= lookahead;
          u += sample_step) {
       double t1 = 0.0, t2 = 0.0;
       if (!OccupancyWindow(a + u * dir, mover, R, &t1, &t2)) continue;
@@ -78,14 +79,20 @@ ConflictZone FindConflictZone(const std::vector<Eigen::Vector2d>& route, const M
         z.exists = true;
         z.s_in = s0 + u;
         z.route_direction = dir;
+        entry = a + u * dir;
       }
       z.s_out = s0 + u;
+      exit = a + u * dir;
       z.t_in = std::min(z.t_in, t1);
       z.t_out = std::max(z.t_out, t2);
     }
     s0 += len;
   }
   if (!z.exists) z.t_in = z.t_out = 0.0;
+  double t1 = 0.0, t2 = 0.0;
+  z.robot_inside = z.exists && !route.empty() && OccupancyWindow(route.front(), mover, R, &t1, &t2) && t1 <= 0.0;
+  constexpr double kMinChord = 0.2;  // m
+  if ((exit - entry).norm() >= kMinChord) z.route_direction = (exit - entry).normalized();
   return z;
 }
 
@@ -134,7 +141,7 @@ MoverDecision PassingDecider::DecideOne(const std::vector<Eigen::Vector2d>& rout
   }
   const double horizon = c.ttc_threshold + (IsBehindLike(prev) ? c.hysteresis : 0.0);
   if (z.t_in > horizon) return d;  // kClear: too far ahead in time to act on
-  if (z.s_in <= 0.0 && z.t_in <= 0.0) {
+  if (z.robot_inside) {
     // The robot stands in the zone now: wait only if the mover then passes clear of it.
     const Eigen::Vector2d rel = route.front() - m.position;
     const double tc = std::max(0.0, rel.dot(m.velocity) / (speed * speed));
@@ -174,7 +181,7 @@ PassingResult PassingDecider::Decide(const std::vector<Eigen::Vector2d>& route, 
   if (r.speed_limit < config_.max_speed) {
     const double v = std::max(r.speed_limit, config_.creep_speed);
     for (MoverDecision& d : r.decisions) {
-      if (d.mode != PassingMode::kPassFront || (d.zone.s_in <= 0.0 && d.zone.t_in <= 0.0)) continue;
+      if (d.mode != PassingMode::kPassFront || d.zone.robot_inside) continue;
       const double need = TimeToTravel(d.zone.s_out, std::min(robot_speed, v), v, config_.accel_limit) +
                           config_.time_margin;
       if (need <= d.zone.t_in) continue;

@@ -25,7 +25,8 @@
 //   T_out' ≤ 0.05 s (the mover has walked clear of the route): behind at full speed.
 // Hysteresis: a mover decided "front" stays "front" while t_exit + time_margin − hysteresis ≤
 // T_in; one decided "behind"/"yield" turns "front" only when t_exit + time_margin + hysteresis ≤
-// T_in. A robot already inside a zone that is occupied now (s_in = 0, T_in = 0) goes on behind a
+// T_in. A robot already inside a zone, i.e. within R of the mover now (robot_inside; not merely a
+// zone that starts at s = 0 and is occupied now somewhere further along), goes on behind a
 // mover that has walked clear (T_out' ≤ 0.05 s), waits if the mover will pass at least 0.1 m
 // clear of its footprint, and otherwise keeps going: standing in a walking lane is the worst
 // choice (kPassFront).
@@ -77,7 +78,11 @@ struct ConflictZone {
   bool exists = false;
   double s_in = 0.0, s_out = 0.0;  // m along the route
   double t_in = 0.0, t_out = 0.0;  // s from now
-  Eigen::Vector2d route_direction = Eigen::Vector2d::UnitX();  // unit, at the zone's start
+  // Unit direction of the route across the zone: the chord p(s_in) -> p(s_out), or the tangent
+  // at s_in when the zone is shorter than 0.2 m (a short first segment from the robot to the
+  // nearest path point points anywhere and must not decide whether a mover is head-on).
+  Eigen::Vector2d route_direction = Eigen::Vector2d::UnitX();
+  bool robot_inside = false;  // route[0] (the robot) is within the clearance radius now
 };
 
 /// The zone of `mover` on `route` (polyline, route[0] = robot) with clearance radius R.

@@ -1,0 +1,152 @@
+#include "nav/planning/passing/head_on_offset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bipednav::planning {
+namespace {
+
+constexpr double kSampleStep = 0.25;  // m between route samples checked for free space and shifted
+constexpr double kOnLine = 0.05;      // m; a mover this close to the route: the walking convention
+
+Eigen::Vector2d LeftNormal(const Eigen::Vector2d& t) { return Eigen::Vector2d(-t.y(), t.x()); }
+
+// The route resampled every kSampleStep (vertices kept) with arc lengths and unit tangents.
+struct Sampled {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> s;
+  std::vector<Eigen::Vector2d> tangent;
+};
+
+Sampled Resample(const std::vector<Eigen::Vector2d>& route) {
+  Sampled out;
+  double s0 = 0.0;
+  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+    const Eigen::Vector2d a = route[k], b = route[k + 1];
+    const double len = (b - a).norm();
+    if (len < 1e-9) continue;
+    const Eigen::Vector2d t = (b - a) / len;
+    for (double u = 0.0; u < len - 1e-9; u += kSampleStep) {
+      out.points.push_back(a + u * t);
+      out.s.push_back(s0 + u);
+      out.tangent.push_back(t);
+    }
+    s0 += len;
+  }
+  if (!route.empty()) {
+    out.points.push_back(route.back());
+    out.s.push_back(s0);
+    out.tangent.push_back(out.tangent.empty() ? Eigen::Vector2d::UnitX() : out.tangent.back());
+  }
+  return out;
+}
+
+double Weight(double s, double s_full_end, double ramp) {
+  if (s <= s_full_end) return std::min(1.0, s / ramp);
+  return std::max(0.0, 1.0 - (s - s_full_end) / ramp);
+}
+
+}  // namespace
+
+const char* ToString(PassSide side) {
+  switch (side) {
+    case PassSide::kNone: return "none";
+    case PassSide::kLeft: return "left";
+    case PassSide::kRight: return "right";
+  }
+  return "?";
+}
+
+RouteProjection ProjectOntoRoute(const std::vector<Eigen::Vector2d>& route, const Eigen::Vector2d& p) {
+  RouteProjection best;
+  double best_d = std::numeric_limits<double>::infinity();
+  double s0 = 0.0;
+  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+    const Eigen::Vector2d a = route[k], b = route[k + 1];
+    const double len = (b - a).norm();
+    if (len < 1e-9) continue;
+    const Eigen::Vector2d t = (b - a) / len;
+    const double u = std::clamp((p - a).dot(t), 0.0, len);
+    const double d = (p - (a + u * t)).norm();
+    if (d < best_d) {
+      best_d = d;
+      best.s = s0 + u;
+      best.tangent = t;
+      best.lateral = (p - a).dot(LeftNormal(t));
+    }
+    s0 += len;
+  }
+  return best;
+}
+
+Result<HeadOnOffset> HeadOnOffset::Create(const HeadOnOffsetConfig& c) {
+  if (!(c.robot_radius >= 0.0) || !(c.clearance >= 0.0)) return MakeError("head_on: robot_radius and clearance must be >= 0");
+  if (!(c.head_on_angle >= 0.0 && c.head_on_angle < M_PI / 2)) return MakeError("head_on: head_on_angle must be in [0, pi/2)");
+  if (!(c.min_speed > 0.0)) return MakeError("head_on: min_speed must be > 0");
+  if (!(c.min_ahead >= 0.0) || !(c.ramp > 0.0) || !(c.beyond >= 0.0)) {
+    return MakeError("head_on: min_ahead and beyond must be >= 0, ramp > 0");
+  }
+  return HeadOnOffset(c);
+}
+
+HeadOnShift HeadOnOffset::Shift(const std::vector<Eigen::Vector2d>& route, const std::vector<Mover>& movers,
+                                const std::function<bool(const Eigen::Vector2d&)>& is_free) {
+  const HeadOnOffsetConfig& c = config_;
+  HeadOnShift out;
+  out.route = route;
+  // The nearest head-on mover ahead.
+  const Mover* target = nullptr;
+  RouteProjection target_proj;
+  std::map<int, PassSide> kept;
+  for (const Mover& m : movers) {
+    const double speed = m.velocity.norm();
+    if (speed < c.min_speed) continue;
+    const RouteProjection pr = ProjectOntoRoute(route, m.position);
+    if (pr.s < c.min_ahead) continue;
+    if (m.velocity.dot(pr.tangent) > -speed * std::cos(c.head_on_angle)) continue;
+    const auto it = sides_.find(m.id);
+    if (it != sides_.end()) kept[m.id] = it->second;
+    if (target == nullptr || pr.s < target_proj.s) {
+      target = &m;
+      target_proj = pr;
+    }
+  }
+  sides_ = std::move(kept);
+  if (target == nullptr) return out;
+  const double needed = c.robot_radius + target->radius + c.clearance;
+  const double e = target_proj.lateral;
+  if (std::abs(e) >= needed) return out;
+
+  const Sampled samples = Resample(route);
+  const double full_end = target_proj.s + c.beyond;
+  auto shifted = [&](PassSide side, std::vector<Eigen::Vector2d>* pts) {
+    const double y = side == PassSide::kLeft ? e + needed : e - needed;
+    pts->clear();
+    for (std::size_t i = 0; i < samples.points.size(); ++i) {
+      const double w = Weight(samples.s[i], full_end, c.ramp);
+      const Eigen::Vector2d p = samples.points[i] + w * y * LeftNormal(samples.tangent[i]);
+      if (samples.s[i] <= full_end && w > 0.0 && !is_free(p)) return false;
+      pts->push_back(p);
+    }
+    return true;
+  };
+  PassSide first = e > kOnLine ? PassSide::kRight : (e < -kOnLine ? PassSide::kLeft : PassSide::kRight);
+  const auto it = sides_.find(target->id);
+  if (it != sides_.end()) first = it->second;
+  const PassSide second = first == PassSide::kLeft ? PassSide::kRight : PassSide::kLeft;
+  std::vector<Eigen::Vector2d> pts;
+  for (PassSide side : {first, second}) {
+    if (!shifted(side, &pts)) continue;
+    out.mover_id = target->id;
+    out.side = side;
+    out.lateral = side == PassSide::kLeft ? e + needed : e - needed;
+    out.mover_s = target_proj.s;
+    out.route = std::move(pts);
+    sides_[target->id] = side;
+    return out;
+  }
+  return out;
+}
+
+}  // namespace bipednav::planning

@@ -1,0 +1,57 @@
+#include "nav/planning/passing/stop_in_time.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bipednav::planning {
+
+Result<StopInTime> StopInTime::Create(const StopInTimeConfig& c) {
+  if (!(c.robot_radius >= 0.0)) return MakeError("stop_in_time: robot_radius must be >= 0");
+  if (!(c.min_gap >= 0.0)) return MakeError("stop_in_time: min_gap must be >= 0");
+  if (!(c.reaction_time >= 0.0)) return MakeError("stop_in_time: reaction_time must be >= 0");
+  if (!(c.brake_decel > 0.0)) return MakeError("stop_in_time: brake_decel must be > 0");
+  return StopInTime(c);
+}
+
+double StopInTime::AllowedClosingSpeed(double gap, double w) const {
+  const double a = config_.brake_decel, tau = config_.reaction_time;
+  w = std::max(0.0, w);
+  const double room = gap - config_.min_gap - w * tau;
+  if (!(room > 0.0)) return 0.0;
+  const double b = tau + w / a;
+  return a * (-b + std::sqrt(b * b + 2.0 * room / a));
+}
+
+StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& command, const std::vector<Mover>& movers) const {
+  StopInTimeResult r;
+  r.command = command;
+  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
+  const Eigen::Vector2d u(cy * command.vx - sy * command.vy, sy * command.vx + cy * command.vy);
+  const Eigen::Vector2d p(pose.x, pose.y);
+  for (const Mover& m : movers) {
+    const Eigen::Vector2d d = m.position - p;
+    const double dist = d.norm();
+    if (dist < 1e-9) continue;
+    const Eigen::Vector2d n = d / dist;
+    const double c = u.dot(n);
+    if (c <= 0.0) continue;
+    const double gap = dist - config_.robot_radius - m.radius;
+    // Does the mover's track reach a robot standing at p? (closest approach of o + v t, t >= 0)
+    const double vv = m.velocity.squaredNorm();
+    const double t_min = vv > 1e-12 ? std::max(0.0, -d.dot(m.velocity) / vv) : 0.0;
+    const double miss = (d + t_min * m.velocity).norm();
+    const bool walks_into = miss < config_.robot_radius + m.radius + config_.min_gap;
+    const double allowed = AllowedClosingSpeed(gap, walks_into ? -m.velocity.dot(n) : 0.0);
+    if (allowed >= c) continue;
+    const double scale = allowed / c;
+    if (scale < r.scale) {
+      r.scale = scale;
+      r.limiting_mover = m.id;
+    }
+  }
+  r.command.vx *= r.scale;
+  r.command.vy *= r.scale;
+  return r;
+}
+
+}  // namespace bipednav::planning
