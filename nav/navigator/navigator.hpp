@@ -62,6 +62,9 @@ class Navigator {
   const Executive& executive() const { return executive_; }
   const mapping::MapBuilder& maps() const { return maps_; }
   const planning::TebPlan& local_plan() const { return local_->last_plan(); }
+  /// The time-aware passing decision of the last local planner cycle (empty when off).
+  const planning::PassingResult& passing() const { return local_->last_passing(); }
+  const planning::HeadOnShift& head_on() const { return local_->last_head_on(); }
   const planning::PlanResult& global_plan() const { return global_->last_result(); }
   const NavigatorConfig& config() const { return config_; }
 

@@ -91,7 +91,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       const double f = last_passing_.speed_limit / speed;
       out.command = Twist2D{f * out.command.vx, f * out.command.vy, f * out.command.wz};
     }
-    out.command = stop_.Limit(pose, out.command, movers_).command;
+    out.command = stop_.Limit(pose, velocity, out.command, movers_).command;
   }
   last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

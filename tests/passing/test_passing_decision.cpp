@@ -189,6 +189,30 @@ TEST(PassingDecision, SlowingForOneMoverRechecksTheOthers) {
   EXPECT_EQ(r.speed_limit, 0.0);
 }
 
+TEST(PassingDecision, AShortFirstRouteSegmentDoesNotMakeAHeadOnMoverCrossing) {
+  // The route starts at the robot, 3 cm off the path, with a sideways first segment (+y) to the
+  // nearest path point: the head-on pedestrian is still head-on (the zone's chord runs along x).
+  const std::vector<Eigen::Vector2d> route{{0.0, 0.0}, {0.0, 0.03}, {12.0, 0.03}};
+  const Mover m = Pedestrian(4.0, 0.0, -0.8, 0.0);
+  const ConflictZone z = FindConflictZone(route, m, kR, 0.05, 5.0);
+  ASSERT_TRUE(z.exists);
+  EXPECT_GT(std::abs(z.route_direction.x()), 0.999);
+  PassingDecider d = Decider();
+  EXPECT_EQ(d.Decide(route, 0.5, {m}).decisions[0].mode, PassingMode::kPassSide);
+}
+
+TEST(PassingDecision, RobotInsideMeansTheRobotsOwnPositionIsOccupiedNow) {
+  // Head-on 2 m ahead: the zone starts at s = 0 (the robot's point is reached at (2 - R) / 0.8 s)
+  // and is occupied now further on (T_in = 0), but the robot is not within R of it.
+  const ConflictZone ahead = FindConflictZone(RouteFrom(0.0), Pedestrian(2.0, 0.05, -0.8, 0.0), kR, 0.05, 5.0);
+  ASSERT_TRUE(ahead.exists);
+  EXPECT_EQ(ahead.s_in, 0.0);
+  EXPECT_EQ(ahead.t_in, 0.0);
+  EXPECT_FALSE(ahead.robot_inside);
+  // |(0.8, -0.5)| = 0.94 < R: inside.
+  EXPECT_TRUE(FindConflictZone(RouteFrom(0.0), Pedestrian(0.8, -0.5, 0.0, 0.5), kR, 0.05, 5.0).robot_inside);
+}
+
 TEST(PassingDecision, RejectsBadConfig) {
   PassingConfig c;
   c.stand_off = -1.0;

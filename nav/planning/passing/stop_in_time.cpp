@@ -22,11 +22,15 @@ double StopInTime::AllowedClosingSpeed(double gap, double w) const {
   return a * (-b + std::sqrt(b * b + 2.0 * room / a));
 }
 
-StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& command, const std::vector<Mover>& movers) const {
+StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& measured, const Twist2D& command,
+                                   const std::vector<Mover>& movers) const {
   StopInTimeResult r;
   r.command = command;
   const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
-  const Eigen::Vector2d u(cy * command.vx - sy * command.vy, sy * command.vx + cy * command.vy);
+  const auto world = [&](const Twist2D& t) {
+    return Eigen::Vector2d(cy * t.vx - sy * t.vy, sy * t.vx + cy * t.vy);
+  };
+  const Eigen::Vector2d u = world(command), u_now = world(measured);
   const Eigen::Vector2d p(pose.x, pose.y);
   for (const Mover& m : movers) {
     const Eigen::Vector2d d = m.position - p;
@@ -42,8 +46,9 @@ StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& command, c
     const double miss = (d + t_min * m.velocity).norm();
     const bool walks_into = miss < config_.robot_radius + m.radius + config_.min_gap;
     const double allowed = AllowedClosingSpeed(gap, walks_into ? -m.velocity.dot(n) : 0.0);
-    if (allowed >= c) continue;
-    const double scale = allowed / c;
+    const double now = u_now.dot(n);
+    if (allowed >= c && allowed >= now) continue;
+    const double scale = now > allowed ? 0.0 : allowed / c;
     if (scale < r.scale) {
       r.scale = scale;
       r.limiting_mover = m.id;

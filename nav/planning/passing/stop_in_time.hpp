@@ -14,7 +14,9 @@
 //   c²/(2a) + c (τ + w/a) + w τ − (g − min_gap) ≤ 0
 //   ⇒ c_max = a (−(τ + w/a) + √((τ + w/a)² + 2 (g − min_gap − w τ)/a)),  0 when g − min_gap ≤ w τ.
 // A command with c > c_max for some mover has its translation (vx, vy) scaled by the smallest
-// c_max / c; the turn rate is kept (turning away is allowed). Movers behind the robot (c ≤ 0)
+// c_max / c; the turn rate is kept (turning away is allowed). The bound holds for a robot moving
+// at c; one already closing faster than c_max (its measured velocity: it still decelerates from
+// earlier commands) gets no translation at all, so that it brakes now. Movers behind the robot (c ≤ 0)
 // never limit it. Sideways motion past a mover is not limited beyond its closing component.
 #pragma once
 
@@ -45,8 +47,10 @@ class StopInTime {
 
   /// Largest robot closing speed (m/s) at gap g (m) with the mover closing at w (m/s).
   double AllowedClosingSpeed(double gap, double mover_closing_speed) const;
-  /// The command limited against every mover (header comment).
-  StopInTimeResult Limit(const Pose2D& pose, const Twist2D& command, const std::vector<Mover>& movers) const;
+  /// The command limited against every mover (header comment); `measured` is the robot's
+  /// body-frame velocity now.
+  StopInTimeResult Limit(const Pose2D& pose, const Twist2D& measured, const Twist2D& command,
+                         const std::vector<Mover>& movers) const;
   const StopInTimeConfig& config() const { return config_; }
 
  private:
