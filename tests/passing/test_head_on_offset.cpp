@@ -59,6 +59,7 @@ TEST(HeadOnOffset, KeepsItsSideWhenTheMoverDriftsAcrossTheLine) {
   EXPECT_EQ(o.Shift(Straight(), {Person(3.0, 0.1, -0.8, 0.0)}, kAllFree).side, PassSide::kRight);
   const HeadOnShift s = o.Shift(Straight(), {Person(2.9, -0.15, -0.8, 0.0)}, kAllFree);
   EXPECT_EQ(s.side, PassSide::kRight);  // no flip
+  EXPECT_FALSE(s.wait);
   EXPECT_NEAR(s.lateral, -0.15 - kNeeded, 1e-12);
 }
 
@@ -71,6 +72,25 @@ TEST(HeadOnOffset, TakesTheOtherSideWhenOneIsBlockedAndNoneWhenBoth) {
   const HeadOnShift s = o.Shift(Straight(), {Person(3.0, 0.1, -0.8, 0.0)}, corridor);
   EXPECT_EQ(s.side, PassSide::kNone);
   EXPECT_EQ(s.route, Straight());
+}
+
+TEST(HeadOnOffset, WaitsBesideTheRouteBeforeADoorway) {
+  // A 1 m doorway at x in [2.5, 2.7] (|y| < 0.5 open): neither side is free past it. The right
+  // side's first blocked sample is at s = 2.5 (the shifted point y = -0.7 meets the wall), so the
+  // robot waits at s = 2.5 - 0.5 = 2.0, fully shifted (ramp min(1, 2.0) = 1).
+  const auto door = [](const Eigen::Vector2d& p) { return !(p.x() >= 2.5 && p.x() <= 2.7 && std::abs(p.y()) >= 0.5); };
+  HeadOnOffset o = Offset();
+  const HeadOnShift s = o.Shift(Straight(), {Person(4.0, 0.1, -0.6, 0.0)}, door);
+  EXPECT_EQ(s.side, PassSide::kRight);
+  EXPECT_TRUE(s.wait);
+  ASSERT_FALSE(s.route.empty());
+  EXPECT_NEAR(s.route.back().x(), 2.0, 1e-9);
+  EXPECT_NEAR(s.route.back().y(), 0.1 - kNeeded, 1e-9);
+  for (const Eigen::Vector2d& p : s.route) EXPECT_TRUE(door(p));
+  // With the doorway right in front (blocked at s = 0.75 < 0.5 + min_wait_distance): nothing.
+  const auto near_door = [](const Eigen::Vector2d& p) { return !(p.x() >= 0.75 && p.x() <= 0.95 && std::abs(p.y()) >= 0.5); };
+  o.Reset();
+  EXPECT_EQ(o.Shift(Straight(), {Person(4.0, 0.1, -0.6, 0.0)}, near_door).side, PassSide::kNone);
 }
 
 TEST(HeadOnOffset, OnlyHeadOnMoversAheadAndNearTheLineShiftTheRoute) {

@@ -84,8 +84,9 @@ Result<HeadOnOffset> HeadOnOffset::Create(const HeadOnOffsetConfig& c) {
   if (!(c.robot_radius >= 0.0) || !(c.clearance >= 0.0)) return MakeError("head_on: robot_radius and clearance must be >= 0");
   if (!(c.head_on_angle >= 0.0 && c.head_on_angle < M_PI / 2)) return MakeError("head_on: head_on_angle must be in [0, pi/2)");
   if (!(c.min_speed > 0.0)) return MakeError("head_on: min_speed must be > 0");
-  if (!(c.min_ahead >= 0.0) || !(c.ramp > 0.0) || !(c.beyond >= 0.0)) {
-    return MakeError("head_on: min_ahead and beyond must be >= 0, ramp > 0");
+  if (!(c.min_ahead >= 0.0) || !(c.ramp > 0.0) || !(c.beyond >= 0.0) || !(c.wait_back_off >= 0.0) ||
+      !(c.min_wait_distance > 0.0)) {
+    return MakeError("head_on: min_ahead, beyond and wait_back_off must be >= 0, ramp and min_wait_distance > 0");
   }
   return HeadOnOffset(c);
 }
@@ -120,13 +121,18 @@ HeadOnShift HeadOnOffset::Shift(const std::vector<Eigen::Vector2d>& route, const
 
   const Sampled samples = Resample(route);
   const double full_end = target_proj.s + c.beyond;
-  auto shifted = [&](PassSide side, std::vector<Eigen::Vector2d>* pts) {
+  // The route shifted to `side` with the shift growing over `ramp` and ending (truncated) at
+  // `end`; false when a shifted sample up to min(end, full_end) is not free.
+  auto shifted = [&](PassSide side, double ramp, double end, std::vector<Eigen::Vector2d>* pts, double* blocked_s) {
     const double y = side == PassSide::kLeft ? e + needed : e - needed;
     pts->clear();
-    for (std::size_t i = 0; i < samples.points.size(); ++i) {
-      const double w = Weight(samples.s[i], full_end, c.ramp);
+    for (std::size_t i = 0; i < samples.points.size() && samples.s[i] <= end + 1e-9; ++i) {
+      const double w = samples.s[i] <= full_end ? std::min(1.0, samples.s[i] / ramp) : Weight(samples.s[i], full_end, c.ramp);
       const Eigen::Vector2d p = samples.points[i] + w * y * LeftNormal(samples.tangent[i]);
-      if (samples.s[i] <= full_end && w > 0.0 && !is_free(p)) return false;
+      if (samples.s[i] <= full_end && w > 0.0 && !is_free(p)) {
+        *blocked_s = samples.s[i];
+        return false;
+      }
       pts->push_back(p);
     }
     return true;
@@ -135,16 +141,30 @@ HeadOnShift HeadOnOffset::Shift(const std::vector<Eigen::Vector2d>& route, const
   const auto it = sides_.find(target->id);
   if (it != sides_.end()) first = it->second;
   const PassSide second = first == PassSide::kLeft ? PassSide::kRight : PassSide::kLeft;
-  std::vector<Eigen::Vector2d> pts;
-  for (PassSide side : {first, second}) {
-    if (!shifted(side, &pts)) continue;
+  const auto accept = [&](PassSide side, std::vector<Eigen::Vector2d>& pts, bool wait) {
     out.mover_id = target->id;
     out.side = side;
+    out.wait = wait;
     out.lateral = side == PassSide::kLeft ? e + needed : e - needed;
     out.mover_s = target_proj.s;
     out.route = std::move(pts);
     sides_[target->id] = side;
     return out;
+  };
+  std::vector<Eigen::Vector2d> pts;
+  const double inf = std::numeric_limits<double>::infinity();
+  double blocked[2] = {inf, inf};
+  const PassSide order[2] = {first, second};
+  for (int k = 0; k < 2; ++k) {
+    if (shifted(order[k], c.ramp, inf, &pts, &blocked[k])) return accept(order[k], pts, false);
+  }
+  // Neither side is free all the way past the mover (a doorway, a narrowing): step aside before
+  // the narrow part and wait there, on the first side that has room for it.
+  for (int k = 0; k < 2; ++k) {
+    const double end = blocked[k] - c.wait_back_off;
+    if (!(end >= c.min_wait_distance)) continue;
+    double ignored = inf;
+    if (shifted(order[k], std::min(c.ramp, end), end, &pts, &ignored)) return accept(order[k], pts, true);
   }
   return out;
 }

@@ -15,7 +15,11 @@
 // the walking convention), and y* = e ∓ needed. The route is shifted by y* w(s) along its left
 // normal, w(s) = min(1, s/ramp) up to s_m + beyond, then falling back to 0 over ramp. A side
 // whose shifted points (sampled every 0.25 m up to s_m + beyond) are not all free
-// (`is_free`) is given up for the other; with neither free the route is not shifted.
+// (`is_free`) is given up for the other. With neither free (a doorway, a narrowing between the
+// robot and the mover) the robot steps aside before the narrow part and waits: on the first side
+// whose shifted points are free up to end = s_block − wait_back_off (s_block the first blocked
+// sample, end ≥ min_wait_distance), the route is shifted with the ramp min(ramp, end) and ends
+// at end (wait = true), so TEB's local goal is the waiting spot. Otherwise nothing is shifted.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +40,8 @@ struct HeadOnOffsetConfig {
   double min_ahead = 0.3;      // m; a mover projected closer (or behind) has been met
   double ramp = 1.0;           // m over which the shift grows (and shrinks after the mover)
   double beyond = 1.0;         // m past the mover's projection kept at the full shift
+  double wait_back_off = 0.5;  // m between the waiting spot and the first blocked route sample
+  double min_wait_distance = 0.5;  // m; a waiting spot closer along the route is not used
 };
 
 enum class PassSide { kNone, kLeft, kRight };
@@ -45,6 +51,7 @@ struct HeadOnShift {
   int mover_id = -1;           // the mover passed, −1 if none
   PassSide side = PassSide::kNone;
   double lateral = 0.0;        // m, y* (left positive)
+  bool wait = false;           // the route ends at a waiting spot beside it (no room to pass)
   double mover_s = 0.0;        // m, s_m
   std::vector<Eigen::Vector2d> route;  // the shifted route (the input when nothing is shifted)
 };
