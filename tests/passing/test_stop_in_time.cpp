@@ -97,6 +97,18 @@ TEST(StopInTime, APedestrianWhoWalksPastCountsOnlyTheRobotsApproach) {
   EXPECT_DOUBLE_EQ(r.command.wz, 0.2);
 }
 
+TEST(StopInTime, APedestrianCrossingTheRobotsWayDoesNotStopItInTheLane) {
+  const StopInTime g = Governor();
+  const Twist2D cmd{0.5, 0.0, 0.0};
+  // Crossing 0.3 m ahead, 0.8 m off, walking +y: its track runs through the robot, but walking on
+  // escapes it. Counting its approach (w = 0.8 · 0.8 / |d|) would leave no room at all:
+  const double dist = std::hypot(0.3, 0.8);
+  ASSERT_EQ(g.AllowedClosingSpeed(dist - 0.55, 0.8 * 0.8 / dist), 0.0);
+  // only the robot's own closing speed counts, and that is allowed.
+  ASSERT_GT(g.AllowedClosingSpeed(dist - 0.55, 0.0), 0.5 * 0.3 / dist);
+  EXPECT_DOUBLE_EQ(g.Limit(Pose2D{}, cmd, cmd, {Person(0.3, -0.8, 0.0, 0.8)}).command.vx, 0.5);
+}
+
 TEST(StopInTime, ARobotAlreadyTooFastGetsNoTranslation) {
   const StopInTime g = Governor();
   // Standing pedestrian 1 m ahead (gap 0.45): 0.5 m/s now is more than allowed: brake now,

@@ -10,6 +10,7 @@ Result<StopInTime> StopInTime::Create(const StopInTimeConfig& c) {
   if (!(c.min_gap >= 0.0)) return MakeError("stop_in_time: min_gap must be >= 0");
   if (!(c.reaction_time >= 0.0)) return MakeError("stop_in_time: reaction_time must be >= 0");
   if (!(c.brake_decel > 0.0)) return MakeError("stop_in_time: brake_decel must be > 0");
+  if (!(c.head_on_angle >= 0.0 && c.head_on_angle < M_PI / 2)) return MakeError("stop_in_time: head_on_angle must be in [0, pi/2)");
   return StopInTime(c);
 }
 
@@ -44,7 +45,13 @@ StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& measured, 
     const double vv = m.velocity.squaredNorm();
     const double t_min = vv > 1e-12 ? std::max(0.0, -d.dot(m.velocity) / vv) : 0.0;
     const double miss = (d + t_min * m.velocity).norm();
-    const bool walks_into = miss < config_.robot_radius + m.radius + config_.min_gap;
+    // Only a mover coming against the robot's direction of motion counts its approach: stopping
+    // then shortens the meeting; one crossing the robot's way is escaped by walking on, and a
+    // robot braking for it would stand in its lane.
+    const double speed = std::sqrt(vv), cmd_speed = u.norm();
+    const bool against = speed > 0.0 && cmd_speed > 0.0 &&
+                         m.velocity.dot(u) <= -std::cos(config_.head_on_angle) * speed * cmd_speed;
+    const bool walks_into = against && miss < config_.robot_radius + m.radius + config_.min_gap;
     const double allowed = AllowedClosingSpeed(gap, walks_into ? -m.velocity.dot(n) : 0.0);
     const double now = u_now.dot(n);
     if (allowed >= c && allowed >= now) continue;

@@ -6,9 +6,11 @@
 //
 // For a mover with centre o, radius r_m and velocity v_m, and the robot at p with radius r:
 //   n = (o − p)/|o − p|,  gap g = |o − p| − r − r_m,  robot closing speed c = u·n (u the
-//   command in the world frame), mover closing speed w = max(0, −v_m·n) if the mover's straight
-//   track comes within r + r_m + min_gap of p (it would walk into a robot standing there), else 0
-//   (it passes by: only the robot's own approach counts).
+//   command in the world frame), mover closing speed w = max(0, −v_m·n) if the mover comes
+//   against the robot's motion (v_m·u ≤ −|v_m||u| cos(head_on_angle)) and its straight track
+//   comes within r + r_m + min_gap of p (it would walk into a robot standing there), else 0:
+//   a mover that passes by, or crosses the robot's way (walking on escapes it; braking would
+//   leave the robot standing in its lane), counts only the robot's own approach.
 // Braking after reaction_time τ at brake_decel a, the gap shrinks by c τ + c²/(2a) (the robot)
 // plus w (τ + c/a) (the mover, while the robot stops). Requiring that to stay within g − min_gap:
 //   c²/(2a) + c (τ + w/a) + w τ − (g − min_gap) ≤ 0
@@ -33,6 +35,7 @@ struct StopInTimeConfig {
   double min_gap = 0.1;        // m kept between footprint and mover surface after stopping
   double reaction_time = 0.35; // s before braking starts (control period + walker response)
   double brake_decel = 0.6;    // m/s², the braking counted on (the stand-in walker brakes at up to 0.8)
+  double head_on_angle = 0.6;  // rad; a mover moving this close to against the robot counts its approach
 };
 
 struct StopInTimeResult {
