@@ -1,14 +1,11 @@
 #include "nav/navigator/navigator.hpp"
 
-#include <chrono>
 #include <cmath>
+
+#include "nav/common/stage_timer.hpp"
 
 namespace bipednav::nav {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The stage counter k runs when now >= start + k / f (absorbs float drift like RateGate).
 bool Due(double now, double start, double frequency, long& count) {
@@ -39,22 +36,22 @@ Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& give
   c.passing.decision.robot_radius = c.footprint_radius;
   c.passing.decision.max_speed = c.local_planner.max_vel_x;
   c.passing.decision.accel_limit = c.local_planner.acc_lim_x;
+  c.passing.head_on.robot_radius = c.footprint_radius;
+  c.passing.stop.robot_radius = c.footprint_radius;
   auto local = TebLocalPlanner::Create(c.local_planner, c.local_obstacles, c.passing);
   if (!local) return MakeError("nav." + local.error());
   auto free_space = std::make_shared<CostmapFreeSpace>(c.footprint_radius);
   auto exec = Executive::Create(c.executive, *global, *local, free_space);
   if (!exec) return MakeError("nav.executive: " + exec.error());
-  return std::unique_ptr<Navigator>(new Navigator(c, std::move(*maps), std::move(*localizer), *global, *local,
-                                                  free_space, std::move(*exec), start, start_time));
+  return std::unique_ptr<Navigator>(
+      new Navigator(c, std::move(*maps), std::move(*localizer), *global, *local, std::move(*exec), start, start_time));
 }
 
 Navigator::Navigator(const NavigatorConfig& c, mapping::MapBuilder maps, localization::Localizer localizer,
                      std::shared_ptr<DStarGlobalPlanner> global, std::shared_ptr<TebLocalPlanner> local,
-                     std::shared_ptr<CostmapFreeSpace> free_space, Executive exec, const Eigen::Isometry3d& start,
-                     double t)
+                     Executive exec, const Eigen::Isometry3d& start, double t)
     : config_(c), maps_(std::move(maps)), localizer_(std::move(localizer)), global_(std::move(global)),
-      local_(std::move(local)), free_space_(std::move(free_space)), executive_(std::move(exec)), base_(start),
-      start_time_(t) {}
+      local_(std::move(local)), executive_(std::move(exec)), base_(start), start_time_(t) {}
 
 bool Navigator::SetGoal(const Pose2D& goal, double xy_tolerance, double yaw_tolerance) {
   // The goal may lie beyond the explored map: grow the map over it before the executive plans.
@@ -69,22 +66,16 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
   const bool use_loam = config_.localization == odometry::LocalizationSource::kLoam;
   const LidarSweep* sweep_for_loam = use_loam ? in.lidar : nullptr;
   {
-    const auto t0 = std::chrono::steady_clock::now();
+    const StageTimer timer(sweep_for_loam ? &timings_ : nullptr, "odometry");  // timed when LOAM ran
     const localization::SweepReport r = localizer_.Update(in.odometry, sweep_for_loam, maps_.moving_obstacles());
-    if (sweep_for_loam) {
-      Time("odometry", MsSince(t0));
-      last_sweep_ = r;
-    }
+    if (sweep_for_loam) last_sweep_ = r;
   }
   base_ = use_loam || !in.true_base ? localizer_.Base() : *in.true_base;
   if (in.lidar && (config_.mapping.use_lidar || config_.mapping.tracking_source == mapping::TrackingSource::kLidar)) {
-    const mapping::SensorFrameReport r = maps_.AddSensorFrames(std::vector<const DepthCloud*>{}, in.lidar, base_);
-    Time("lidar_obstacles", r.lidar_ms);
+    maps_.AddSensorFrames(std::vector<const DepthCloud*>{}, in.lidar, base_, &timings_);
   }
   if (in.depth && !in.depth->empty() && config_.mapping.use_depth_cameras) {
-    const mapping::SensorFrameReport r = maps_.AddSensorFrames(*in.depth, nullptr, base_);
-    Time("filtering", r.filter_ms);
-    Time("segmentation", r.segmentation_ms);
+    maps_.AddSensorFrames(*in.depth, nullptr, base_, &timings_);
   }
 
   const Pose2D pose = ToPose2D(base_);
@@ -92,32 +83,29 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
   const bool global_due = Due(now, start_time_, config_.global_map_frequency, global_updates_);
   if (global_due || force_global_update_) {
     force_global_update_ = false;
-    const auto t0 = std::chrono::steady_clock::now();
-    const MapChange change = maps_.UpdateGlobalMap(pose);
-    Time("global_costmap", MsSince(t0));
+    MapChange change;
+    {
+      const StageTimer timer(&timings_, "global_costmap");
+      change = maps_.UpdateGlobalMap(pose);
+    }
     global_->OnMapUpdate(maps_.global_map().grid(), change);
   }
   if (Due(now, start_time_, config_.local_map_frequency, local_updates_)) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const StageTimer timer(&timings_, "local_costmap");
     maps_.UpdateLocalMap(pose);
-    Time("local_costmap", MsSince(t0));
   }
-  local_->SetLocalCostmap(&maps_.local_map().grid());
-  std::vector<planning::Mover> movers;
+  PlanningInputs world;
+  world.local_costmap = &maps_.local_map().grid();
   for (const perception::TrackedObstacle& t : maps_.moving_obstacles()) {
-    movers.push_back(planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
+    world.movers.push_back(
+        planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
   }
-  local_->SetMovers(std::move(movers));
-  free_space_->SetCostmap(&maps_.local_map().grid());
-  const long local_calls = local_->calls();
-  ExecutiveOutput out = executive_.Tick(now, pose, velocity);
-  if (out.planner_ran) Time("global_planner", global_->last_plan_ms());
-  if (local_->calls() != local_calls) Time("local_planner", local_->last_compute_ms());
-  return out;
+  world.timings = &timings_;  // the planners time themselves ("global_planner", "local_planner")
+  return executive_.Tick(now, pose, velocity, world);
 }
 
-std::vector<StageTiming> Navigator::TakeTimings() {
-  std::vector<StageTiming> out;
+StageTimings Navigator::TakeTimings() {
+  StageTimings out;
   out.swap(timings_);
   return out;
 }

@@ -20,13 +20,13 @@ class FakeGlobalPlanner : public GlobalPlanner {
     goal_ = goal;
     ++set_goal_calls;
   }
-  GlobalPlan Plan(const Pose2D& start) override {
+  GlobalPlan Plan(const Pose2D& start, const PlanningInputs& /*world*/) override {
     const int call = calls++;
     last_start = start;
     goal_at_last_plan = goal_;
     GlobalPlan plan;
-    plan.status = status_for_call ? status_for_call(call) : GlobalPlanStatus::kOk;
-    if (plan.status != GlobalPlanStatus::kOk) return plan;
+    plan.status = status_for_call ? status_for_call(call) : PlanStatus::kOk;
+    if (plan.status != PlanStatus::kOk) return plan;
     if (use_detour) {
       AppendLine(start, detour, plan.path);
       AppendLine(detour, goal_, plan.path);
@@ -41,7 +41,7 @@ class FakeGlobalPlanner : public GlobalPlanner {
   int set_goal_calls = 0;
   Pose2D last_start;
   Pose2D goal_at_last_plan;
-  std::function<GlobalPlanStatus(int)> status_for_call;
+  std::function<PlanStatus(int)> status_for_call;
   bool use_detour = false;
   Pose2D detour;
 
@@ -63,7 +63,8 @@ class FakeGlobalPlanner : public GlobalPlanner {
 class FakeLocalPlanner : public LocalPlanner {
  public:
   LocalPlan Compute(const Pose2D& pose, const Twist2D& /*velocity*/,
-                    const std::vector<Pose2D>& path, const Pose2D& goal) override {
+                    const std::vector<Pose2D>& path, const Pose2D& goal,
+                    const PlanningInputs& /*world*/) override {
     ++calls;
     last_path_size = static_cast<int>(path.size());
     last_goal = goal;
@@ -105,16 +106,23 @@ class FakeLocalPlanner : public LocalPlanner {
 
 class FakeOracle : public FreeSpaceOracle {
  public:
-  bool IsFreeBehind(const Pose2D& pose, double distance) override {
+  bool IsFreeBehind(const Pose2D& pose, double distance, const PlanningInputs& /*world*/) override {
     ++calls;
     last_distance = distance;
     asked.push_back(distance);
     return free_behind ? free_behind(pose) : true;
   }
+  bool IsSegmentFree(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                     const PlanningInputs& /*world*/) override {
+    ++segment_calls;
+    return segment_free ? segment_free(from, to) : true;
+  }
   int calls = 0;
   double last_distance = 0.0;
   std::vector<double> asked;  // every distance asked, in order
   std::function<bool(const Pose2D&)> free_behind;
+  int segment_calls = 0;
+  std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> segment_free;
 };
 
 /// Unicycle robot: integrates the body-frame command exactly as sent (velocity = command).
@@ -140,7 +148,7 @@ struct Harness {
 
   /// One tick at the current time, then the robot moves for dt and time advances.
   ExecutiveOutput Step() {
-    ExecutiveOutput out = executive.Tick(now, robot.pose, robot.velocity);
+    ExecutiveOutput out = executive.Tick(now, robot.pose, robot.velocity, PlanningInputs{});
     robot.Step(out.command, dt);
     ++ticks;
     now = ticks * dt;
