@@ -174,7 +174,12 @@ TEST(Sweep, ARunOverItsTimeLimitIsStoppedAndRecorded) {
 
 TEST(Sweep, AnInterruptedSweepKeepsWhatItRecordedAndResumes) {
   const fs::path dir = Fresh("sweep_interrupt");
-  const fs::path tiny = TinyManifest(dir);
+  // Walking slowly, each run lasts seconds of wall time, so the interrupt sent 0.1 s after the
+  // first result line always finds the second run going (at 0.5 m/s a fast machine finished
+  // both runs before the signal came).
+  std::ofstream(dir / "slow.yaml") << "name: slow\nscenarios:\n  - {generate: rooms, count: 2, seed: 1, difficulty: 0}\n"
+                                      "seeds: [1]\nparameters:\n  nav.max_vel_x: [0.15]\n";
+  const fs::path tiny = dir / "slow.yaml";
   const std::string results = (dir / "out" / "results.jsonl").string();
   const Outcome o = RunShell("'" + std::string(BIPEDNAV_BINARY) + "' sweep " + Q(tiny) + " --out " + Q(dir / "out") +
                              " --jobs 1 & p=$!; while [ \"$(cat " + ShellQuote(results) +
