@@ -35,10 +35,26 @@ void ParallelFor::Run(int n, const std::function<void(int, int)>& fn, int min_si
     fn(0, n);
     return;
   }
+  Start(n, std::max(1, n / (4 * num_threads())), fn);
+}
+
+void ParallelFor::RunTasks(const std::vector<std::function<void()>>& tasks) {
+  const int n = static_cast<int>(tasks.size());
+  const std::function<void(int, int)> run = [&tasks](int begin, int end) {
+    for (int i = begin; i < end; ++i) tasks[static_cast<std::size_t>(i)]();
+  };
+  if (num_threads() == 1 || n < 2) {
+    run(0, n);
+    return;
+  }
+  Start(n, 1, run);
+}
+
+void ParallelFor::Start(int n, int block, const std::function<void(int, int)>& fn) {
   auto job = std::make_shared<Job>();
   job->fn = &fn;
   job->n = n;
-  job->block = std::max(1, n / (4 * num_threads()));
+  job->block = block;
   job->blocks = (n + job->block - 1) / job->block;
   {
     std::lock_guard<std::mutex> lock(mutex_);

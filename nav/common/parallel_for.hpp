@@ -4,8 +4,12 @@
 // caller does the rest. Which thread runs a block depends on timing, so fn must compute every
 // index independently of the others and of the block boundaries (write index i's result, draw
 // index i's randomness from index i's own stream): then results never depend on timing or on
-// the thread count. Small loops (n < min_size, default 64) run on the caller alone. Used by the
-// sensor simulation (sim/sensors) and by LOAM (nav/odometry); no MuJoCo, no logging.
+// the thread count. Small loops (n < min_size, default 64) run on the caller alone.
+// RunTasks(tasks) is the same for task parallelism: each task runs once, whole, on the caller or
+// a worker (the caller takes the first one, so list the longest first); tasks must not write what
+// another reads, and the caller combines their results afterwards in a fixed order. Used by the
+// sensor simulation (sim/sensors), LOAM (nav/odometry) and TEB's homotopy alternatives
+// (nav/planning/teb); no MuJoCo, no logging. Not re-entrant: a task must not call its own pool.
 #pragma once
 
 #include <atomic>
@@ -30,6 +34,9 @@ class ParallelFor {
   /// Calls fn(begin, end) on disjoint blocks covering [0, n); returns when all are done. Loops
   /// shorter than min_size run on the caller alone (per-index work too small to share).
   void Run(int n, const std::function<void(int, int)>& fn, int min_size = 64);
+  /// Runs every task once (in parallel when there are two or more and threads to run them);
+  /// returns when all are done.
+  void RunTasks(const std::vector<std::function<void()>>& tasks);
 
  private:
   struct Job {
@@ -38,6 +45,7 @@ class ParallelFor {
     std::atomic<int> next{0};  // next block to take
     std::atomic<int> done{0};  // blocks finished
   };
+  void Start(int n, int block, const std::function<void(int, int)>& fn);  // and wait
   void Work(Job& job);
   void WorkerLoop();
 

@@ -39,9 +39,11 @@ Result<std::unique_ptr<ScenarioRunner>> ScenarioRunner::Create(const Scenario& s
   if (!sim) return MakeError(sim.error());
   r->sim_ = std::move(*sim);
   // The odometry frame is anchored at the robot's known start pose, so it coincides with the world.
-  // One thread count for the run: the sensor simulation's pool and LOAM's (any count, same result).
+  // One thread count for the run: the sensor simulation's pool, LOAM's and TEB's (any count, same
+  // result).
   nav::NavigatorConfig nav_config = options.nav;
   nav_config.localizer.loam.threads = options.simulation.sensors.ray_threads;
+  nav_config.local_planner.threads = options.simulation.sensors.ray_threads;
   auto nav = nav::Navigator::Create(nav_config, r->sim_->GroundTruth().base_in_world, start_time);
   if (!nav) return MakeError(nav.error());
   r->navigator_ = std::move(*nav);

@@ -1,8 +1,10 @@
 // ParallelFor covers every index exactly once, for any size and thread count, including loops
-// run back to back (a late worker must not take blocks of a finished loop).
+// run back to back (a late worker must not take blocks of a finished loop); RunTasks runs every
+// task exactly once and returns only when all are done, also mixed with loops on the same pool.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <functional>
 #include <vector>
 
 #include "nav/common/parallel_for.hpp"
@@ -23,6 +25,31 @@ TEST(ParallelForTest, EveryIndexExactlyOnce) {
           for (int i = begin; i < end; ++i) hits[i].fetch_add(1);
         });
         for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "threads " << threads << " n " << n << " i " << i;
+      }
+    }
+  }
+}
+
+TEST(ParallelForTest, RunTasksRunsEveryTaskOnceAndWaitsForAll) {
+  for (int threads : {1, 2, 3}) {
+    ParallelFor pool(threads);
+    for (int n : {0, 1, 2, 3, 4, 7}) {
+      for (int repeat = 0; repeat < 50; ++repeat) {
+        std::vector<std::atomic<int>> hits(static_cast<std::size_t>(n));
+        std::vector<std::function<void()>> tasks;
+        for (int i = 0; i < n; ++i) {
+          tasks.push_back([&hits, i] {
+            // Uneven work, so the tasks finish out of order.
+            volatile double x = 0.0;
+            for (int k = 0; k < 2000 * (i % 3); ++k) x = x + 1.0;
+            hits[static_cast<std::size_t>(i)].fetch_add(1);
+          });
+        }
+        pool.RunTasks(tasks);
+        for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "threads " << threads << " n " << n << " i " << i;
+        std::atomic<int> covered{0};
+        pool.Run(100, [&](int begin, int end) { covered.fetch_add(end - begin); });
+        ASSERT_EQ(covered.load(), 100);
       }
     }
   }

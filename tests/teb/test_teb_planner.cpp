@@ -214,15 +214,36 @@ TEST(TebPlanner, OmnidirectionalUsesLateralMotionDifferentialNever) {
   ExpectWithinLimits(bd, diff, 0.0, true);
 }
 
-TEST(TebPlanner, SameInputsGiveBitIdenticalBands) {
-  TebConfig c;
+// Also for any thread count: the alternatives are optimised side by side on 1, 2 or 3 threads.
+TEST(TebPlanner, SameInputsGiveBitIdenticalBandsForAnyThreadCount) {
+  TebConfig c1, c2, c3;
+  c1.threads = 1;
+  c2.threads = 2;
+  c3.threads = 3;
   TebInputs in = ObstacleOnPath();
   in.obstacles.push_back({{1.6, -0.6}, 0.15, {0.0, 0.3}});
-  TebPlanner a = MakePlanner(c), b = MakePlanner(c);
-  for (int cycle = 0; cycle < 3; ++cycle) {
-    const TebPlan pa = a.Plan(in), pb = b.Plan(in);
+  TebPlanner a = MakePlanner(c1), b = MakePlanner(c2), d = MakePlanner(c3);
+  for (int cycle = 0; cycle < 5; ++cycle) {
+    const TebPlan pa = a.Plan(in), pb = b.Plan(in), pd = d.Plan(in);
+    ASSERT_GE(pa.alternatives.size(), 2u);  // something to share out
     ASSERT_EQ(pa.alternatives.size(), pb.alternatives.size());
+    ASSERT_EQ(pa.alternatives.size(), pd.alternatives.size());
     EXPECT_EQ(pa.selected, pb.selected);
+    EXPECT_EQ(pa.selected, pd.selected);
+    EXPECT_EQ(pa.evaluations, pb.evaluations);
+    EXPECT_EQ(pa.evaluations, pd.evaluations);
+    for (std::size_t i = 0; i < pa.alternatives.size(); ++i) {
+      EXPECT_EQ(pa.alternatives[i].cost, pb.alternatives[i].cost);
+      EXPECT_EQ(pa.alternatives[i].cost, pd.alternatives[i].cost);
+      EXPECT_EQ(pa.alternatives[i].feasible, pd.alternatives[i].feasible);
+      const auto& z = pd.alternatives[i].poses;
+      ASSERT_EQ(pa.alternatives[i].poses.size(), z.size());
+      for (std::size_t k = 0; k < z.size(); ++k) {
+        EXPECT_EQ(pa.alternatives[i].poses[k].pose.x, z[k].pose.x);
+        EXPECT_EQ(pa.alternatives[i].poses[k].pose.y, z[k].pose.y);
+        EXPECT_EQ(pa.alternatives[i].poses[k].t, z[k].t);
+      }
+    }
     for (std::size_t i = 0; i < pa.alternatives.size(); ++i) {
       const auto& x = pa.alternatives[i].poses;
       const auto& y = pb.alternatives[i].poses;

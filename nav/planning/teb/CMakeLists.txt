@@ -17,4 +17,4 @@ bipednav_library(NAME bipednav_nav_teb
     term_obstacle.cpp
     term_velocity.cpp
     term_via_point.cpp
-  DEPS bipednav_nav_common NLopt::nlopt)
+  DEPS bipednav_nav_common bipednav_nav_parallel NLopt::nlopt)

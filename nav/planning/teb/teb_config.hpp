@@ -99,6 +99,10 @@ struct TebConfig {
   double homotopy_obstacle_dist = 1.0;     // m, clusters closer than this to the path get detours
   double obstacle_cluster_dist = 0.7;      // m, points closer than this form one cluster (no gap
                                            //    the robot fits through: 2 × min_obstacle_dist)
+  // --- Threads ---
+  // The homotopy alternatives are optimised side by side on this many threads (<= 0: every
+  // core); each band on its own, combined in a fixed order: the same plan for any count.
+  int threads = 0;
 };
 
 /// Ok, or an error naming the bad parameter (used by TebPlanner::Create).

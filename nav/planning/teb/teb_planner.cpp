@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "nav/planning/teb/feasibility.hpp"
 #include "nav/planning/teb/segment_kinematics.hpp"
@@ -198,25 +199,41 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
     AddBand(InitBandAlongPath(cands[pick], in.start.yaw, goal_yaw, c), clusters);
   }
 
-  // Optimise side by side; re-classify (a band may slide into another class) and check.
+  // Optimise side by side (each band on its own, on the pool: the selected band, with the larger
+  // budget, first), re-classify (a band may slide into another class) and check.
+  std::vector<int> evaluations(bands_.size(), 0);
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t i = 0; i < bands_.size(); ++i) {
+    auto task = [this, i, &c, &pin, &in, &clusters, &evaluations] {
+      Tracked& t = bands_[i];
+      TebConfig budget = c;
+      if (t.id != selected_id_ && c.no_outer_iterations_alternatives > 0) {
+        budget.no_outer_iterations = std::min(c.no_outer_iterations, c.no_outer_iterations_alternatives);
+      }
+      if (t.id != selected_id_ && c.no_inner_iterations_alternatives > 0) {
+        budget.no_inner_iterations = std::min(c.no_inner_iterations, c.no_inner_iterations_alternatives);
+      }
+      const OptimizeStats st = OptimizeBand(t.band, pin, budget);
+      evaluations[i] = st.evaluations;
+      t.cost = st.cost;
+      t.signature = WindingSignature(Positions(t.band), clusters);
+      t.feasible = BandCollisionFree(t.band, in.obstacles, c.footprint_radius, c.dynamic_feasibility_horizon) &&
+                   (in.local_costmap == nullptr ||
+                    FirstCostmapCollision(*in.local_costmap, t.band, c.feasibility_check_no_poses,
+                                          c.footprint_radius) < 0);
+      t.infeasible_cycles = t.feasible ? 0 : t.infeasible_cycles + 1;
+    };
+    if (bands_[i].id == selected_id_) {
+      tasks.insert(tasks.begin(), task);
+    } else {
+      tasks.push_back(task);
+    }
+  }
+  pool_->RunTasks(tasks);
   std::vector<Tracked> done;
-  for (Tracked& t : bands_) {
-    TebConfig budget = c;
-    if (t.id != selected_id_ && c.no_outer_iterations_alternatives > 0) {
-      budget.no_outer_iterations = std::min(c.no_outer_iterations, c.no_outer_iterations_alternatives);
-    }
-    if (t.id != selected_id_ && c.no_inner_iterations_alternatives > 0) {
-      budget.no_inner_iterations = std::min(c.no_inner_iterations, c.no_inner_iterations_alternatives);
-    }
-    const OptimizeStats st = OptimizeBand(t.band, pin, budget);
-    plan.evaluations += st.evaluations;
-    t.cost = st.cost;
-    t.signature = WindingSignature(Positions(t.band), clusters);
-    t.feasible = BandCollisionFree(t.band, in.obstacles, c.footprint_radius, c.dynamic_feasibility_horizon) &&
-                 (in.local_costmap == nullptr ||
-                  FirstCostmapCollision(*in.local_costmap, t.band, c.feasibility_check_no_poses,
-                                        c.footprint_radius) < 0);
-    t.infeasible_cycles = t.feasible ? 0 : t.infeasible_cycles + 1;
+  for (std::size_t i = 0; i < bands_.size(); ++i) {
+    Tracked& t = bands_[i];
+    plan.evaluations += evaluations[i];
     auto same = std::find_if(done.begin(), done.end(), [&](const Tracked& d) {
       return SameHomotopyClass(d.signature, t.signature);
     });

@@ -11,13 +11,16 @@
 //                          stop and recover (e.g. back off), then call Plan again; }
 // Obstacles: CostGridObstacleExtractor turns the local costmap's lethal cells into points; moving
 // obstacles reported by the mapping are appended with their velocity. One planner instance per
-// control loop (Plan mutates the warm-start state; not thread-safe). Deterministic.
+// control loop (Plan mutates the warm-start state; not thread-safe). Deterministic: the bands
+// are optimised on TebConfig::threads threads, each on its own, and compared in a fixed order.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "nav/common/cost_grid.hpp"
+#include "nav/common/parallel_for.hpp"
 #include "nav/common/pose2d.hpp"
 #include "nav/common/result.hpp"
 #include "nav/planning/teb/band.hpp"
@@ -81,10 +84,11 @@ class TebPlanner {
   // A band that stays infeasible this many cycles is dropped (re-initialised): the warm start
   // lets a band pushed out of an obstacle finish the job, the limit escapes bad local minima.
   static constexpr int kMaxInfeasibleCycles = 3;
-  explicit TebPlanner(const TebConfig& c) : config_(c) {}
+  explicit TebPlanner(const TebConfig& c) : config_(c), pool_(std::make_unique<ParallelFor>(c.threads)) {}
   void AddBand(Band band, const std::vector<ObstacleCluster>& clusters);
 
   TebConfig config_;
+  std::unique_ptr<ParallelFor> pool_;  // optimises the bands side by side (a pointer: it cannot move)
   std::vector<Tracked> bands_;
   int selected_id_ = -1;
   int next_id_ = 0;

@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""A/B over the repository's scenarios: several `bipednav` binaries (or thread counts) side by side.
+
+Every scenario in scenarios/*.yaml is run to its end once per configuration, the configurations
+interleaved scenario by scenario (the order rotates, so a load change hits each one alike). For
+each run it keeps the real-time factor, the process CPU time (user + system, from wait4) and the
+metrics' per-stage wall milliseconds; it prints a table per scenario, the medians, the per-stage
+milliseconds per simulated second over all runs, the load average before and after, and whether
+every configuration gave the same metrics (all fields but wall_time_s, real_time_factor and
+timing_ms) as the first one.
+
+  bench/closed_loop/ab_scenarios.py --config main=build/tools/bipednav_main:2 \
+      --config new=build/tools/bipednav:2 --config new_t1=build/tools/bipednav:1
+
+NAME=BINARY[:THREADS] (THREADS: the --threads value, default 0 = every core).
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+WALL_FIELDS = ("wall_time_s", "real_time_factor", "timing_ms")
+
+
+def parse_config(text):
+    name, _, rest = text.partition("=")
+    binary, _, threads = rest.partition(":")
+    if not name or not binary:
+        raise argparse.ArgumentTypeError("expected NAME=BINARY[:THREADS], got " + text)
+    return name, binary, int(threads or 0)
+
+
+def run_once(binary, threads, scenario, extra):
+    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as f:
+        path = f.name
+    cmd = [binary, "run", scenario, "--metrics", path, "--no-progress", "--threads", str(threads)] + extra
+    start = time.monotonic()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.monotonic() - start
+    with open(path) as f:
+        metrics = json.load(f)
+    os.unlink(path)
+    return {"status": status, "wall": wall, "cpu": usage.ru_utime + usage.ru_stime, "metrics": metrics}
+
+
+def stripped(metrics):
+    return json.dumps({k: v for k, v in metrics.items() if k not in WALL_FIELDS}, sort_keys=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--config", action="append", type=parse_config, required=True)
+    ap.add_argument("--scenarios", nargs="*", help="default: scenarios/*.yaml")
+    ap.add_argument("--set", action="append", default=[], help="passed on to bipednav run --set")
+    ap.add_argument("--json", help="write every run's figures to this file")
+    args = ap.parse_args()
+    scenarios = args.scenarios or sorted(
+        os.path.join("scenarios", s) for s in os.listdir("scenarios") if s.endswith(".yaml"))
+    extra = [a for s in args.set for a in ("--set", s)]
+    names = [c[0] for c in args.config]
+    results = {n: {} for n in names}
+    load_before = os.getloadavg()
+    for i, scenario in enumerate(scenarios):
+        order = args.config[i % len(args.config):] + args.config[:i % len(args.config)]
+        for name, binary, threads in order:
+            results[name][scenario] = run_once(binary, threads, scenario, extra)
+        print("done", scenario, " ".join(f"{n} {results[n][scenario]['metrics']['real_time_factor']:.2f}"
+                                         for n in names), "load %.2f" % os.getloadavg()[0], file=sys.stderr)
+    load_after = os.getloadavg()
+
+    print(f"load average before {load_before[0]:.2f} {load_before[1]:.2f} {load_before[2]:.2f}, "
+          f"after {load_after[0]:.2f} {load_after[1]:.2f} {load_after[2]:.2f}")
+    print("| scenario | sim s | " + " | ".join(f"{n} RTF | {n} sim s/CPU s" for n in names) + " | metrics |")
+    print("|---|---:|" + "---:|---:|" * len(names) + "---|")
+    identical = 0
+    for s in scenarios:
+        first = results[names[0]][s]
+        same = all(stripped(results[n][s]["metrics"]) == stripped(first["metrics"]) for n in names)
+        identical += same
+        sim = first["metrics"]["sim_time_s"]
+        cells = []
+        for n in names:
+            r = results[n][s]
+            cells.append(f"{r['metrics']['real_time_factor']:.2f} | {r['metrics']['sim_time_s'] / r['cpu']:.2f}")
+        label = "identical" if same else "DIFFER"
+        print(f"| {os.path.basename(s)} | {sim:.1f} | " + " | ".join(cells) + f" | {label} |")
+    med = []
+    for n in names:
+        rtf = statistics.median(results[n][s]["metrics"]["real_time_factor"] for s in scenarios)
+        eff = statistics.median(results[n][s]["metrics"]["sim_time_s"] / results[n][s]["cpu"] for s in scenarios)
+        med.append(f"**{rtf:.2f}** | **{eff:.2f}**")
+    print("| **median** | | " + " | ".join(med) + f" | {identical}/{len(scenarios)} identical |")
+
+    print()
+    print("| wall ms per sim s (all scenarios) | " + " | ".join(names) + " |")
+    print("|---|" + "---:|" * len(names))
+    stages = sorted({k for n in names for s in scenarios for k in results[n][s]["metrics"].get("timing_ms", {})})
+    for stage in stages + ["(process wall)", "(process CPU)"]:
+        cells = []
+        for n in names:
+            sim = sum(results[n][s]["metrics"]["sim_time_s"] for s in scenarios)
+            if stage == "(process wall)":
+                ms = sum(results[n][s]["wall"] for s in scenarios) * 1000
+            elif stage == "(process CPU)":
+                ms = sum(results[n][s]["cpu"] for s in scenarios) * 1000
+            else:
+                ms = 0.0
+                for s in scenarios:
+                    t = results[n][s]["metrics"].get("timing_ms", {}).get(stage)
+                    if t:
+                        ms += t["mean"] * t["count"]
+            cells.append(f"{ms / sim:.1f}")
+        print(f"| {stage} | " + " | ".join(cells) + " |")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({n: {s: {k: v for k, v in r.items()} for s, r in results[n].items()} for n in names}, f)
+
+
+if __name__ == "__main__":
+    main()
