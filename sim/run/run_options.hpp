@@ -21,6 +21,12 @@ struct RunOptions {
   std::vector<double> figure_times;    // sim times of the figure's panels (s)
   std::optional<std::uint64_t> seed;   // overrides the scenario's seed
   bool realtime = false;               // pace sim time to the wall clock
+  // Pipelined (opt-in, docs/benchmarks.md): the navigator's step on the sensor output of sim step
+  // k runs side by side with sim step k + 1 (on simulation.sensors.ray_threads threads), so its
+  // command reaches the walker one sim step later than in the default order. Any thread count
+  // gives the same run; not the same run as the default order. The StepObserver then sees the
+  // simulation one step ahead of the sensor output the navigator used.
+  bool pipelined = false;
   bool progress = false;               // live progress line on stderr
   bool verbose = false;                // navigator state transitions on stderr
   nav::NavigatorConfig nav;            // effective navigation parameters (defaults + overrides)

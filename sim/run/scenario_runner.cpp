@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <thread>
 
+#include "nav/common/parallel_for.hpp"
 #include "sim/world/mujoco_messages.hpp"
 
 namespace bipednav::sim {
@@ -24,6 +26,25 @@ struct LocalizationError {
     ++samples;
   }
   double Rmse() const { return samples ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0; }
+};
+
+// One sim step's output waiting for the navigator, with the ground truth and sim time of then.
+struct PendingStep {
+  SensorOutput out;
+  Eigen::Isometry3d truth;
+  double now;
+  PendingStep(SensorOutput o, const Eigen::Isometry3d& t, double n) : out(std::move(o)), truth(t), now(n) {}
+  // Ground truth reaches the navigator only as the ground_truth localisation source; the
+  // metrics compare the estimate against it.
+  nav::NavigatorInputs Inputs(odometry::LocalizationSource source) const {
+    nav::NavigatorInputs in;
+    in.now = now;
+    in.odometry = out.odometry;
+    in.lidar = out.lidar ? &*out.lidar : nullptr;
+    in.depth = &out.depth;
+    if (source == odometry::LocalizationSource::kGroundTruth) in.true_base = &truth;
+    return in;
+  }
 };
 
 }  // namespace
@@ -62,6 +83,9 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
   int goal_index = -1;
   bool goal_done = false;  // the current goal was reached
   Twist2D command;
+  // The sensor output of the last sim step with its ground truth, for the navigator.
+  std::optional<PendingStep> pending;
+  ParallelFor pool(options_.pipelined ? options_.simulation.sensors.ray_threads : 1);
   bool finished = false;
   auto finish = [&](RunOutcome outcome, std::string detail) {
     m.outcome = outcome;
@@ -88,15 +112,40 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
         finish(RunOutcome::kTimeout, "the last goal was not reached within " + std::to_string(scenario_.duration) + " s");
         break;
       }
-      SensorOutput out;
-      {
-        StageTimings sensor_ms;
-        {
+      // The sim step (with `command`) and the navigator's step on the sensor output of the step
+      // before it: one after the other, or side by side on the pool when pipelined.
+      const bool navigate = !options_.pipelined || pending.has_value();
+      SensorOutput next;
+      StageTimings sensor_ms;
+      std::exception_ptr sim_error, nav_error;
+      nav::ExecutiveOutput exec;
+      auto sim_step = [&] {
+        try {
           const StageTimer timer(&sensor_ms, "sensor_simulation");
-          out = sim_->Step(command);
+          next = sim_->Step(command);
+        } catch (...) {
+          sim_error = std::current_exception();
         }
-        timing.Add(sensor_ms);
+      };
+      auto nav_step = [&] {
+        try {
+          exec = navigator_->Step(pending->Inputs(options_.nav.localization));
+        } catch (...) {
+          nav_error = std::current_exception();
+        }
+      };
+      if (!options_.pipelined) {
+        sim_step();
+        if (sim_error) std::rethrow_exception(sim_error);
+        pending.emplace(std::move(next), sim_->GroundTruth().base_in_world, sim_->time());
+      } else if (navigate) {
+        pool.RunTasks({nav_step, sim_step});  // the navigator (usually the longer) first
+      } else {
+        sim_step();  // the first step: nothing to navigate on yet
       }
+      if (sim_error) std::rethrow_exception(sim_error);
+      if (nav_error) std::rethrow_exception(nav_error);
+      timing.Add(sensor_ms);
       if (!sim_->controller_status().ok) {
         finish(RunOutcome::kFailed, "walking controller: " + sim_->controller_status().message);
         break;
@@ -105,16 +154,14 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
         finish(RunOutcome::kFailed, "MuJoCo warning: " + sim_->warnings().front());
         break;
       }
-      // Ground truth reaches the navigator only as the ground_truth localisation source; the
-      // metrics compare the estimate against it.
-      const Eigen::Isometry3d truth = sim_->GroundTruth().base_in_world;
-      nav::NavigatorInputs inputs;
-      inputs.now = sim_->time();
-      inputs.odometry = out.odometry;
-      inputs.lidar = out.lidar ? &*out.lidar : nullptr;
-      inputs.depth = &out.depth;
-      if (options_.nav.localization == odometry::LocalizationSource::kGroundTruth) inputs.true_base = &truth;
-      const nav::ExecutiveOutput exec = navigator_->Step(inputs);
+      if (!navigate) {
+        pending.emplace(std::move(next), sim_->GroundTruth().base_in_world, sim_->time());
+        continue;
+      }
+      if (!options_.pipelined) nav_step();
+      if (nav_error) std::rethrow_exception(nav_error);
+      const SensorOutput& out = pending->out;
+      const Eigen::Isometry3d& truth = pending->truth;
       if (out.lidar) loc.Add(navigator_->EstimatedPose(), ToPose2D(truth));
       const StageTimings stage_ms = navigator_->TakeTimings();
       timing.Add(stage_ms);
@@ -152,6 +199,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
         const double ahead = (sim_->time() - t_start) - Seconds(Clock::now() - wall_start);
         if (ahead > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
       }
+      if (options_.pipelined) pending.emplace(std::move(next), sim_->GroundTruth().base_in_world, sim_->time());
     }
   } catch (const std::exception& e) {
     finish(RunOutcome::kFailed, std::string("internal error: ") + e.what());

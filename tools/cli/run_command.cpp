@@ -43,6 +43,7 @@ struct RunCliOptions {
   std::vector<double> figure_times;
   std::int64_t seed = -1;
   bool realtime = false;
+  bool pipelined = false;
   std::string localization;  // empty: the default (loam)
   bool no_progress = false;
   bool verbose = false;
@@ -118,6 +119,7 @@ Result<bool> ApplyCommandLine(const RunCliOptions& o, sim::RunOptions& options) 
   if (!o.figure.empty() && o.figure_times.empty()) return MakeError("--figure needs --figure-times t1,t2,...");
   if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
   options.realtime = o.realtime;
+  options.pipelined = o.pipelined;
   options.verbose = o.verbose;
   options.progress = !o.no_progress && isatty(STDERR_FILENO);
   if (!o.localization.empty()) {
@@ -327,9 +329,13 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_option("--set", o->set, "Override one parameter after the scenario's nav:/sensors: sections, e.g. "
                                  "--set nav.max_vel_x=0.4 (repeatable; `bipednav config` lists every key)")
       ->type_name("KEY=VALUE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app->add_option("--threads", o->threads, "Threads for the sensor ray casting (default 0: every core; the sweep "
-                                         "gives each of its runs a share of the cores)")
+  app->add_option("--threads", o->threads, "Threads of the sensor ray casting, LOAM and TEB (default 0: every core; "
+                                         "any count gives the same run; the sweep gives each of its runs a share of "
+                                         "the cores)")
       ->check(CLI::Range(0, 256))->type_name("N");
+  app->add_flag("--pipelined", o->pipelined, "Navigate on sim step k while sim step k+1 runs, side by side on the "
+                                             "--threads threads; the command takes effect one sim step later "
+                                             "(not the same run as without; any thread count gives the same run)");
   app->add_flag("-v,--verbose", o->verbose, "Print the navigator's state transitions (with sim time and reason) on stderr");
   app->add_flag("--no-progress", o->no_progress, "No live progress line on stderr (it is shown only on a terminal)");
   app->footer(DescribeDataDirLookup() + "\nExit status: 0 success; 1 collision, timeout, navigation failure, a run that could not start (e.g. the "
