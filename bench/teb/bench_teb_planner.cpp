@@ -4,7 +4,9 @@
 // the selected trajectory. Worlds: paper sim 1 (nine r = 0.15 m cylinders on a 1.5 m grid, the
 // straight global path runs through three of them) and hw 1 (two 0.5 × 1.0 m boxes).
 // Each configuration reports mean/p50/p99/max of one cycle (extraction + Plan) as counters, plus
-// the same from the thread's CPU clock (cpu_*: robust on a shared machine), NLopt objective
+// the same from the calling thread's CPU clock (cpu_*: robust on a shared machine; with 2 threads
+// the alternatives run beside it, so this is the cycle's critical path) and the process's
+// (proc_cpu_mean_ms: all threads), for 1 and 2 optimisation threads (TebConfig::threads), NLopt objective
 // evaluations per cycle (evals_p50, evals_p99: the budget actually used), goals reached and
 // the mean simulated time to reach them (goal_time_s), collisions (clearance < footprint) and
 // infeasible cycles, so speed is read next to what the planner achieved.
@@ -100,9 +102,16 @@ double Percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(std::min(v.size() - 1.0, std::floor(p * (v.size() - 1) + 0.5)))];
 }
 
+double ProcessCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
   TebConfig c;
   c.enable_homotopy_class_planning = homotopy;
+  c.threads = static_cast<int>(state.range(0));
   TebPlanner planner = TebPlanner::Create(c).value();
   const CostGridObstacleExtractor extractor = CostGridObstacleExtractor::Create({}).value();
   std::vector<Eigen::Vector2d> path;
@@ -113,13 +122,14 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
   Pose2D robot = w.start;
   Twist2D vel;
   CostGrid grid;
-  std::vector<double> ms, cpu_ms, evals;
+  std::vector<double> ms, cpu_ms, proc_ms, evals;
   double min_clear = 1e9;
   int goals = 0, collisions = 0, infeasible = 0, cycles_in_run = 0, cycles_to_goals = 0;
   for (auto _ : state) {
     Rasterise(w, robot, grid);
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = ThreadCpuMs();
+    const double p0 = ProcessCpuMs();
     TebInputs in;
     in.start = robot;
     in.start_velocity = vel;
@@ -132,6 +142,7 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
     state.SetIterationTime(dt_ms * 1e-3);
     ms.push_back(dt_ms);
     cpu_ms.push_back(ThreadCpuMs() - c0);
+    proc_ms.push_back(ProcessCpuMs() - p0);
     evals.push_back(plan.evaluations);
     ++cycles_in_run;
     const bool done = plan.status == TebStatus::kGoalReached || cycles_in_run > 600;
@@ -156,9 +167,10 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
       cycles_in_run = 0;
     }
   }
-  double sum = 0.0, cpu_sum = 0.0;
+  double sum = 0.0, cpu_sum = 0.0, proc_sum = 0.0;
   for (double m : ms) sum += m;
   for (double m : cpu_ms) cpu_sum += m;
+  for (double m : proc_ms) proc_sum += m;
   state.counters["mean_ms"] = sum / ms.size();
   state.counters["p50_ms"] = Percentile(ms, 0.5);
   state.counters["p99_ms"] = Percentile(ms, 0.99);
@@ -166,6 +178,7 @@ void RunClosedLoop(benchmark::State& state, const World& w, bool homotopy) {
   state.counters["cpu_mean_ms"] = cpu_sum / cpu_ms.size();
   state.counters["cpu_p50_ms"] = Percentile(cpu_ms, 0.5);
   state.counters["cpu_p99_ms"] = Percentile(cpu_ms, 0.99);
+  state.counters["proc_cpu_mean_ms"] = proc_sum / proc_ms.size();
   state.counters["evals_p50"] = Percentile(evals, 0.5);
   state.counters["evals_p99"] = Percentile(evals, 0.99);
   state.counters["goals"] = goals;
@@ -180,10 +193,10 @@ void BM_Cylinders_Homotopy(benchmark::State& s) { RunClosedLoop(s, CylinderWorld
 void BM_Boxes_OneClass(benchmark::State& s) { RunClosedLoop(s, BoxWorld(), false); }
 void BM_Boxes_Homotopy(benchmark::State& s) { RunClosedLoop(s, BoxWorld(), true); }
 
-BENCHMARK(BM_Cylinders_OneClass)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
-BENCHMARK(BM_Cylinders_Homotopy)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
-BENCHMARK(BM_Boxes_OneClass)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
-BENCHMARK(BM_Boxes_Homotopy)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
+BENCHMARK(BM_Cylinders_OneClass)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
+BENCHMARK(BM_Cylinders_Homotopy)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
+BENCHMARK(BM_Boxes_OneClass)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
+BENCHMARK(BM_Boxes_Homotopy)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(600);
 
 }  // namespace
 
