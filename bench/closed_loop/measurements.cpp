@@ -40,7 +40,7 @@ std::string ClosedLoop(const RunSpec& spec) {
   options.simulation.sensors.ray_backend = spec.backend;
   options.simulation.sensors.ray_threads = spec.threads;
   const RobotDescription robot = OrThrow(sim::LoadRobotDescription("models/digit.urdf"));
-  options.nav.footprint_radius = robot.footprint_radius;
+  options.nav = options.nav.WithFootprintRadius(robot.footprint_radius);
   auto runner = OrThrow(sim::ScenarioRunner::Create(s, options, Walker(options.walker, s)));
   return sim::ToJson(runner->Run());
 }

@@ -53,7 +53,7 @@ RunResult RunPaperSim2(const std::string& mcap_path) {
   if (!overrides) throw std::runtime_error(overrides.error());
   auto robot = LoadRobotDescription("models/digit.urdf");
   if (!robot) throw std::runtime_error(robot.error());
-  options.nav.footprint_radius = robot->footprint_radius;
+  options.nav = options.nav.WithFootprintRadius(robot->footprint_radius);
   options.simulation.robot_mjcf = "models/digit.xml";
   auto walker = StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
   auto runner = ScenarioRunner::Create(*scenario, options, std::make_unique<StandInWalker>(std::move(*walker)));

@@ -1,8 +1,11 @@
 #include "nav/navigator/navigator.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <sstream>
 
 #include "nav/common/stage_timer.hpp"
+#include "nav/navigator/navigator_parameters.hpp"
 
 namespace bipednav::nav {
 namespace {
@@ -15,29 +18,56 @@ bool Due(double now, double start, double frequency, long& count) {
   return true;
 }
 
+// The values several modules hold a copy of must agree (NavigatorConfig::WithFootprintRadius
+// sets the footprint's; the parameter table sets TEB's limits and the passing decision's together).
+Result<void> CheckSharedValues(const NavigatorConfig& c) {
+  struct Copy {
+    const char* name;
+    double value;
+  };
+  const auto disagree = [](const char* owner, double expected, std::initializer_list<Copy> copies) -> Result<void> {
+    for (const Copy& copy : copies) {
+      if (copy.value != expected) {
+        std::ostringstream out;
+        out << copy.name << " (" << copy.value << ") differs from " << owner << " (" << expected
+            << "); set the copies together (NavigatorConfig::WithFootprintRadius, the parameter table)";
+        return MakeError(out.str());
+      }
+    }
+    return {};
+  };
+  const double r = c.footprint_radius;
+  if (auto e = disagree("nav.footprint_radius", r,
+                        {{"mapping.global_map.inflation.robot_radius", c.mapping.global_map.inflation.robot_radius},
+                         {"mapping.local_map.inflation.robot_radius", c.mapping.local_map.inflation.robot_radius},
+                         {"local_planner.footprint_radius", c.local_planner.footprint_radius},
+                         {"passing.decision.robot_radius", c.passing.decision.robot_radius},
+                         {"passing.head_on.robot_radius", c.passing.head_on.robot_radius},
+                         {"passing.stop.robot_radius", c.passing.stop.robot_radius}});
+      !e) {
+    return e;
+  }
+  if (auto e = disagree("nav.max_vel_x", c.local_planner.max_vel_x, {{"passing.decision.max_speed", c.passing.decision.max_speed}}); !e) {
+    return e;
+  }
+  return disagree("nav.acc_lim_x", c.local_planner.acc_lim_x, {{"passing.decision.accel_limit", c.passing.decision.accel_limit}});
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& given, const Eigen::Isometry3d& start,
                                                      double start_time) {
-  NavigatorConfig c = given;
+  const NavigatorConfig& c = given;
   if (!(c.footprint_radius > 0.0 && c.footprint_radius < 2.0)) return MakeError("nav.footprint_radius must be in (0, 2) m");
-  if (!(c.global_map_frequency > 0.0 && c.global_map_frequency <= 50.0)) return MakeError("nav.global_map_frequency must be in (0, 50] Hz");
-  if (!(c.goal_tolerance_fraction > 0.0 && c.goal_tolerance_fraction <= 1.0)) return MakeError("nav.goal_tolerance_fraction must be in (0, 1]");
-  if (!(c.local_map_frequency > 0.0 && c.local_map_frequency <= 100.0)) return MakeError("nav.local_map_frequency must be in (0, 100] Hz");
-  c.mapping.global_map.inflation.robot_radius = c.footprint_radius;
-  c.mapping.local_map.inflation.robot_radius = c.footprint_radius;
-  c.local_planner.footprint_radius = c.footprint_radius;
+  // The ranges a scenario file must meet hold for a config built in code too (one table).
+  if (const auto valid = ValidateParameters(c); !valid) return MakeError(valid.error());
+  if (const auto shared = CheckSharedValues(c); !shared) return MakeError(shared.error());
   auto maps = mapping::MapBuilder::Create(c.mapping);
   if (!maps) return MakeError("nav.mapping: " + maps.error());
   auto localizer = localization::Localizer::Create(c.localizer, start, start_time);
   if (!localizer) return MakeError("nav.localization: " + localizer.error());
   auto global = DStarGlobalPlanner::Create(c.global_planner, c.path_smoother);
   if (!global) return MakeError("nav." + global.error());
-  c.passing.decision.robot_radius = c.footprint_radius;
-  c.passing.decision.max_speed = c.local_planner.max_vel_x;
-  c.passing.decision.accel_limit = c.local_planner.acc_lim_x;
-  c.passing.head_on.robot_radius = c.footprint_radius;
-  c.passing.stop.robot_radius = c.footprint_radius;
   auto local = TebLocalPlanner::Create(c.local_planner, c.local_obstacles, c.passing);
   if (!local) return MakeError("nav." + local.error());
   auto free_space = std::make_shared<CostmapFreeSpace>(c.footprint_radius);

@@ -12,7 +12,11 @@
 //   - TEB walks like the paper's differential robot; setting nav.max_vel_y > 0 (the parameter
 //     registry) switches it to omnidirectional, as teb_local_planner does for holonomic robots;
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
-//   - footprint_radius is applied to the inflation layers, TEB and the recovery's free-space check;
+//   - footprint_radius is the one robot footprint: the inflation layers, TEB and the passing
+//     modules hold copies of it, set together by WithFootprintRadius, and the recovery's
+//     free-space check uses it; Navigator::Create refuses copies that disagree (it overwrites
+//     nothing). Likewise the passing decision's cruise speed and acceleration are TEB's max_vel_x
+//     and acc_lim_x (the parameter table sets both);
 //   - localisation is proprioceptive odometry fused with degeneracy-aware LOAM
 //     (nav/localization/localizer.hpp): the navigator never reads ground truth unless the
 //     source is ground_truth.
@@ -48,6 +52,20 @@ struct NavigatorConfig {
   // cruise speed and acceleration are taken from footprint_radius and TEB's max_vel_x, acc_lim_x.
   TimeAwarePassingConfig passing;
   ExecutiveConfig executive;
+
+  /// This config for a robot of footprint radius `r` (m): sets footprint_radius and every copy
+  /// of it (both inflation layers, TEB, passing decision, head-on offset, stop in time).
+  NavigatorConfig WithFootprintRadius(double r) const {
+    NavigatorConfig c = *this;
+    c.footprint_radius = r;
+    c.mapping.global_map.inflation.robot_radius = r;
+    c.mapping.local_map.inflation.robot_radius = r;
+    c.local_planner.footprint_radius = r;
+    c.passing.decision.robot_radius = r;
+    c.passing.head_on.robot_radius = r;
+    c.passing.stop.robot_radius = r;
+    return c;
+  }
 
   // TEB's own goal check stays inside the executive's, which decides when the goal is reached.
   static planning::TebConfig DefaultTeb() {

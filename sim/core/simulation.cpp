@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/core/sensor_parameters.hpp"
 #include "sim/world/mujoco_messages.hpp"
 
 namespace bipednav::sim {
@@ -30,6 +31,8 @@ Result<std::unique_ptr<Simulation>> Simulation::Create(const Scenario& scenario,
                                                        std::unique_ptr<WalkingController> controller) {
   if (!(config.step > 0.0 && config.step <= 0.05)) return MakeError("simulation step must be in (0, 0.05] s");
   if (!controller) return MakeError("simulation needs a walking controller");
+  // The ranges a scenario file must meet hold for a config built in code too (one table).
+  if (const auto valid = ValidateParameters(config.sensors); !valid) return MakeError(valid.error());
   std::unique_ptr<Simulation> sim(new Simulation());
   sim->config_ = config;
   auto world = World::Create(scenario, config.robot_mjcf);

@@ -32,3 +32,9 @@ bipednav_program_test(NAME bipednav_sweep_cli_tests
   SOURCES test_sweep_commands.cpp
   DEPS nlohmann_json::nlohmann_json
   LABELS sim TIMEOUT 300)
+
+# The parameter table shared by the registry and the validating factories.
+bipednav_test(NAME bipednav_parameter_table_test
+  SOURCES test_parameter_table.cpp
+  DEPS bipednav_cli_parameters bipednav_nav_navigator bipednav_sim_core
+  LABELS unit)

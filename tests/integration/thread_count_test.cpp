@@ -27,7 +27,7 @@ nlohmann::json RunWithThreads(int threads) {
   options.simulation.sensors.ray_threads = threads;
   const auto robot = sim::LoadRobotDescription(std::string(BIPEDNAV_SOURCE_DIR) + "/models/digit.urdf");
   EXPECT_TRUE(robot.ok());
-  options.nav.footprint_radius = robot->footprint_radius;
+  options.nav = options.nav.WithFootprintRadius(robot->footprint_radius);
   auto walker = sim::StandInWalker::Create(options.walker, scenario->robot.start, 0.0);
   EXPECT_TRUE(walker.ok());
   auto runner = sim::ScenarioRunner::Create(*scenario, options, std::make_unique<sim::StandInWalker>(std::move(*walker)));

@@ -128,5 +128,28 @@ TEST(Navigator, CreateRejectsBadStageRatesAndFootprint) {
   }
 }
 
+// Nothing is overwritten: copies of the footprint or of TEB's limits that disagree are refused,
+// naming the copy; WithFootprintRadius sets them all.
+TEST(Navigator, CreateRefusesDisagreeingCopiesInsteadOfOverwritingThem) {
+  const std::vector<std::pair<const char*, void (*)(NavigatorConfig&)>> cases = {
+      {"local_planner.footprint_radius", [](NavigatorConfig& c) { c.local_planner.footprint_radius = 0.25; }},
+      {"mapping.local_map.inflation.robot_radius", [](NavigatorConfig& c) { c.mapping.local_map.inflation.robot_radius = 0.2; }},
+      {"passing.stop.robot_radius", [](NavigatorConfig& c) { c.passing.stop.robot_radius = 0.4; }},
+      {"passing.decision.max_speed", [](NavigatorConfig& c) { c.local_planner.max_vel_x = 0.4; }},
+      {"passing.decision.accel_limit", [](NavigatorConfig& c) { c.local_planner.acc_lim_x = 0.2; }},
+      {"mapping.global_map.inflation.robot_radius", [](NavigatorConfig& c) { c.footprint_radius = 0.35; }}};
+  for (const auto& [copy, mutate] : cases) {
+    NavigatorConfig c = GroundTruthConfig();
+    mutate(c);
+    const auto made = Navigator::Create(c, Eigen::Isometry3d::Identity(), 0.0);
+    ASSERT_FALSE(made.ok()) << copy;
+    EXPECT_NE(made.error().find(copy), std::string::npos) << made.error();
+  }
+  const NavigatorConfig wide = GroundTruthConfig().WithFootprintRadius(0.35);
+  EXPECT_TRUE(Navigator::Create(wide, Eigen::Isometry3d::Identity(), 0.0).ok());
+  EXPECT_EQ(wide.mapping.global_map.inflation.robot_radius, 0.35);
+  EXPECT_EQ(wide.passing.head_on.robot_radius, 0.35);
+}
+
 }  // namespace
 }  // namespace bipednav::nav

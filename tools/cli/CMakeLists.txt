@@ -15,7 +15,7 @@ add_dependencies(bipednav_build_info bipednav_build_info_source)
 # Its header needs only the option structs (header-only), not the libraries behind them.
 bipednav_library(NAME bipednav_cli_parameters
   SOURCES parameters.cpp
-  DEPS bipednav_sim_input bipednav_sim_sensors bipednav_nav_common Eigen3::Eigen NLopt::nlopt)
+  DEPS bipednav_sim_input bipednav_sim_sensor_parameters bipednav_nav_parameters Eigen3::Eigen NLopt::nlopt)
 
 bipednav_library(NAME bipednav_cli
   SOURCES

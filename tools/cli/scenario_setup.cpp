@@ -28,7 +28,7 @@ Result<ScenarioSetup> LoadScenarioSetup(const std::string& path, const ModelPath
   // The navigation side's robot description comes from the URDF (its footprint).
   auto robot = sim::LoadRobotDescription(models.urdf);
   if (!robot) return MakeError(robot.error());
-  setup.options.nav.footprint_radius = robot->footprint_radius;
+  setup.options.nav = setup.options.nav.WithFootprintRadius(robot->footprint_radius);
   setup.options.simulation.robot_mjcf = models.mjcf;
   return setup;
 }
