@@ -40,14 +40,14 @@ endfunction()
 
 bipednav_fuzz_target(NAME scenario_loader
   SOURCES scenario_loader_fuzz.cpp
-  DEPS bipednav_sim_scenario bipednav_cli_parameters
+  DEPS bipednav_sim_scenario bipednav_tools_cli_parameters
   SEEDS ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tests/scenario/malformed)
 
 bipednav_fuzz_target(NAME agility_message
   SOURCES agility_message_fuzz.cpp
-  DEPS bipednav_sim_agility_messages nlohmann_json::nlohmann_json)
+  DEPS bipednav_sim_digit_link_messages nlohmann_json::nlohmann_json)
 
 bipednav_fuzz_target(NAME sweep_manifest
   SOURCES sweep_manifest_fuzz.cpp
-  DEPS bipednav_tools_sweep bipednav_cli_parameters
+  DEPS bipednav_tools_sweep bipednav_tools_cli_parameters
   SEEDS ${PROJECT_SOURCE_DIR}/fuzz/seeds/sweep_manifest)

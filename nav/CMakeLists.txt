@@ -3,6 +3,6 @@ add_library(bipednav_nav_common INTERFACE)
 target_include_directories(bipednav_nav_common INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bipednav_nav_common INTERFACE Eigen3::Eigen)
 # The small thread pool shared by LOAM and the sensor simulation (common/parallel_for.hpp).
-bipednav_library(NAME bipednav_nav_parallel SOURCES common/parallel_for.cpp DEPS bipednav_nav_common Threads::Threads)
+bipednav_library(NAME bipednav_nav_common_parallel SOURCES common/parallel_for.cpp DEPS bipednav_nav_common Threads::Threads)
 
 bipednav_add_subdirectories(perception mapping odometry localization planning executive navigator)

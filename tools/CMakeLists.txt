@@ -1,9 +1,9 @@
-# tools/: the `bipednav` program (docs/cli.md). cli/ holds the bipednav_cli library (argument
+# tools/: the `bipednav` program (docs/cli.md). cli/ holds the bipednav_tools_cli library (argument
 # parsing and one source file per subcommand); bipednav_main.cpp only calls cli::RunCli().
 bipednav_add_subdirectories(cli)
 add_executable(bipednav bipednav_main.cpp)
 _bipednav_common(bipednav)
-target_link_libraries(bipednav PRIVATE bipednav_cli)
+target_link_libraries(bipednav PRIVATE bipednav_tools_cli)
 install(TARGETS bipednav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The build tree's pointer to its data folder (the source tree), next to the program; never

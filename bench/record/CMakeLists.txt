@@ -1,2 +1,2 @@
 bipednav_benchmark(NAME record_bench SOURCES record_bench.cpp
-  DEPS bipednav_sim_run_record bipednav_sim_robot bipednav_sim_walker bipednav_cli)
+  DEPS bipednav_sim_run_record bipednav_sim_robot bipednav_sim_walker bipednav_tools_cli)

@@ -1,1 +1,1 @@
-bipednav_benchmark(NAME bench_teb_planner SOURCES bench_teb_planner.cpp DEPS bipednav_nav_teb)
+bipednav_benchmark(NAME bench_teb_planner SOURCES bench_teb_planner.cpp DEPS bipednav_nav_planning_teb)

@@ -96,7 +96,7 @@ void Executive::SetPhase(RecoveryPhase phase, double now, const std::string& rea
 bool Executive::SetGoal(const Pose2D& goal, double xy_tolerance, double yaw_tolerance) {
   const bool was_active = Active();
   if (was_active) ++counters_.preemptions;
-  goal_ = Goal{goal, xy_tolerance, yaw_tolerance};
+  goal_ = ExecutiveGoal{goal, xy_tolerance, yaw_tolerance};
   path_.clear();
   path_valid_ = false;
   first_plan_of_goal_ = true;

@@ -45,7 +45,8 @@
 
 namespace bipednav::nav {
 
-struct Goal {
+// The goal the executive drives to: a world-frame pose and the tolerances it is judged by.
+struct ExecutiveGoal {
   Pose2D pose;                 // world frame
   double xy_tolerance = 0.2;   // m
   double yaw_tolerance = 0.2;  // rad
@@ -75,7 +76,7 @@ class Executive {
   ExecutiveState state() const { return state_; }
   RecoveryPhase recovery_phase() const { return phase_; }
   Outcome outcome() const { return outcome_; }
-  const Goal& goal() const { return goal_; }
+  const ExecutiveGoal& goal() const { return goal_; }
   const std::vector<Pose2D>& path() const { return path_; }  // current global path (maybe stale)
   bool path_valid() const { return path_valid_; }
   const ExecutiveCounters& counters() const { return counters_; }
@@ -113,7 +114,7 @@ class Executive {
   ExecutiveState state_ = ExecutiveState::kIdle;
   RecoveryPhase phase_ = RecoveryPhase::kNone;
   Outcome outcome_ = Outcome::kNone;
-  Goal goal_;
+  ExecutiveGoal goal_;
   bool goal_started_ = false;  // false until the first Tick after SetGoal
   std::vector<Pose2D> path_;
   bool path_valid_ = false;

@@ -16,4 +16,4 @@ bipednav_library(NAME bipednav_nav_odometry
     local_map.cpp
     lidar_odometry.cpp
     trajectory_metrics.cpp
-  DEPS bipednav_nav_common bipednav_nav_parallel)
+  DEPS bipednav_nav_common bipednav_nav_common_parallel)

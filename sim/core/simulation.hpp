@@ -56,8 +56,9 @@ class Simulation {
   /// Advances one step with this body-frame velocity command.
   SensorOutput Step(const Twist2D& command);
 
-  /// Ground-truth base state (from the controller: the stand-in's state is the truth).
-  BaseState GroundTruth() const { return controller_->State(); }
+  /// The base state the walking controller reports: the simulator's truth for the stand-in
+  /// walker (metrics, `--localization ground_truth`), the robot's own estimate for Digit.
+  BaseState ControllerState() const { return controller_->State(); }
   const ControllerStatus& controller_status() const { return controller_status_; }
   WalkingController& controller() { return *controller_; }
   const SafetyMonitor& safety() const { return *safety_; }

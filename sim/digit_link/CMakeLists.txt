@@ -5,7 +5,7 @@ find_path(BIPEDNAV_WEBSOCKETPP_INCLUDE_DIR websocketpp/client.hpp REQUIRED)
 find_path(BIPEDNAV_ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 
 # The message codec is pure (no sockets) and a library of its own: the fuzz target links it alone.
-bipednav_library(NAME bipednav_sim_agility_messages
+bipednav_library(NAME bipednav_sim_digit_link_messages
   SOURCES agility_messages.cpp
   DEPS bipednav_nav_common Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
@@ -20,7 +20,7 @@ bipednav_library(NAME bipednav_sim_digit_link
     resolve_host.cpp
     world_alignment.cpp
     ws_client.cpp
-  DEPS bipednav_sim_agility_messages bipednav_nav_common Eigen3::Eigen Threads::Threads
+  DEPS bipednav_sim_digit_link_messages bipednav_nav_common Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(bipednav_sim_digit_link SYSTEM PRIVATE
   ${BIPEDNAV_WEBSOCKETPP_INCLUDE_DIR} ${BIPEDNAV_ASIO_INCLUDE_DIR})

@@ -42,7 +42,7 @@ Result<std::unique_ptr<ScenarioRunner>> ScenarioRunner::Create(const Scenario& s
   // One thread count for the run: the sensor simulation's pool and LOAM's (any count, same result).
   nav::NavigatorConfig nav_config = options.nav;
   nav_config.localizer.loam.threads = options.simulation.sensors.ray_threads;
-  auto nav = nav::Navigator::Create(nav_config, r->sim_->GroundTruth().base_in_world, start_time);
+  auto nav = nav::Navigator::Create(nav_config, r->sim_->ControllerState().base_in_world, start_time);
   if (!nav) return MakeError(nav.error());
   r->navigator_ = std::move(*nav);
   return r;
@@ -105,7 +105,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       }
       // Ground truth reaches the navigator only as the ground_truth localisation source; the
       // metrics compare the estimate against it.
-      const Eigen::Isometry3d truth = sim_->GroundTruth().base_in_world;
+      const Eigen::Isometry3d truth = sim_->ControllerState().base_in_world;
       nav::NavigatorInputs inputs;
       inputs.now = sim_->time();
       inputs.odometry = out.odometry;
@@ -176,7 +176,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
   }
   m.localization.ate_rmse_m = loc.Rmse();
   const auto drift_pct = [&](double error) { return m.path_length_m > 0.5 ? 100.0 * error / m.path_length_m : 0.0; };
-  const Pose2D true_end = ToPose2D(sim_->GroundTruth().base_in_world);
+  const Pose2D true_end = ToPose2D(sim_->ControllerState().base_in_world);
   m.localization.final_drift_pct = drift_pct(Distance(navigator_->EstimatedPose(), true_end));
   m.localization.odometry_only_drift_pct = drift_pct(Distance(navigator_->OdometryOnlyPose(), true_end));
   const localization::Localizer& localizer = navigator_->localizer();

@@ -109,18 +109,18 @@ void RunRecorder::Transforms(const StepView& v, double t) {
     std::vector<record::FrameTransform> tf;
     tf.push_back({t, "world", "odom", Eigen::Isometry3d::Identity()});  // odom is anchored at the start pose
     tf.push_back({t, "odom", "base_link", v.navigator.EstimatedBase()});
-    tf.push_back({t, "world", "base_link_truth", v.sim.GroundTruth().base_in_world});
+    tf.push_back({t, "world", "base_link_truth", v.sim.ControllerState().base_in_world});
     tf.push_back({t, "base_link", "lidar", v.sim.lidar_in_base()});
     for (const auto& [name, pose] : camera_in_base_) tf.push_back({t, "base_link", name, pose});
     return record::FrameTransformsJson(tf);
   });
   Emit(RunChannel::kEstimatedPose, t, [&] { return record::PoseInFrameJson(t, "odom", v.navigator.EstimatedBase()); });
-  Emit(RunChannel::kTruePose, t, [&] { return record::PoseInFrameJson(t, "world", v.sim.GroundTruth().base_in_world); });
+  Emit(RunChannel::kTruePose, t, [&] { return record::PoseInFrameJson(t, "world", v.sim.ControllerState().base_in_world); });
 }
 
 void RunRecorder::Status(const StepView& v, double t) {
   Emit(RunChannel::kStatus, t, [&] {
-    const BaseState truth = v.sim.GroundTruth();
+    const BaseState truth = v.sim.ControllerState();
     const Pose2D estimate = v.navigator.EstimatedPose();
     record::NavStatus s;
     s.stamp = t;

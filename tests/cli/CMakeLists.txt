@@ -36,5 +36,5 @@ bipednav_program_test(NAME bipednav_sweep_cli_tests
 # The parameter table shared by the registry and the validating factories.
 bipednav_test(NAME bipednav_parameter_table_test
   SOURCES test_parameter_table.cpp
-  DEPS bipednav_cli_parameters bipednav_nav_navigator bipednav_sim_core
+  DEPS bipednav_tools_cli_parameters bipednav_nav_navigator bipednav_sim_core
   LABELS unit)

@@ -16,7 +16,7 @@ set_tests_properties(install.stage PROPERTIES LABELS install FIXTURES_SETUP bipe
 set_tests_properties(install.package PROPERTIES LABELS install FIXTURES_SETUP bipednav_package
   RESOURCE_LOCK bipednav_install_rules TIMEOUT 300)
 
-bipednav_test(NAME data_dir_test SOURCES data_dir_test.cpp DEPS bipednav_cli LABELS unit)
+bipednav_test(NAME data_dir_test SOURCES data_dir_test.cpp DEPS bipednav_tools_cli LABELS unit)
 
 bipednav_program_test(NAME build_info_test SOURCES build_info_test.cpp LABELS install)
 if(TARGET build_info_test)

@@ -46,16 +46,16 @@ Walk WalkAndLocalize(const Result<sim::Scenario>& scenario, const std::string& n
   c.sensors.depth_front.enabled = c.sensors.depth_rear.enabled = false;
   auto sim = sim::Simulation::Create(*scenario, c, std::make_unique<sim::StandInWalker>(*walker));
   EXPECT_TRUE(sim.ok()) << (sim.ok() ? "" : sim.error());
-  auto localizer = localization::Localizer::Create({}, (*sim)->GroundTruth().base_in_world, 0.0);
+  auto localizer = localization::Localizer::Create({}, (*sim)->ControllerState().base_in_world, 0.0);
   EXPECT_TRUE(localizer.ok());
   Walk w;
   double sum_sq = 0.0;
   int n = 0;
-  Pose2D last_truth = ToPose2D((*sim)->GroundTruth().base_in_world);
+  Pose2D last_truth = ToPose2D((*sim)->ControllerState().base_in_world);
   while ((*sim)->time() < seconds) {
     const sim::SensorOutput out = (*sim)->Step(command((*sim)->time()));
     localizer->Update(out.odometry, out.lidar ? &*out.lidar : nullptr, {});
-    const Pose2D truth = ToPose2D((*sim)->GroundTruth().base_in_world);
+    const Pose2D truth = ToPose2D((*sim)->ControllerState().base_in_world);
     w.distance += Distance(truth, last_truth);
     last_truth = truth;
     if (!out.lidar) continue;

@@ -59,7 +59,7 @@ TEST(MappingInSim, MovingObstacleIsMappedWhileInViewAndLeavesNoGhost) {
   double next_update = 0.1;
   while ((*sim)->time() < 9.0) {
     sim::SensorOutput out = (*sim)->Step(Twist2D{});
-    const Eigen::Isometry3d base = (*sim)->GroundTruth().base_in_world;
+    const Eigen::Isometry3d base = (*sim)->ControllerState().base_in_world;
     if (!out.depth.empty()) maps->AddSensorFrames(out.depth, nullptr, base);
     if ((*sim)->time() + 1e-9 < next_update) continue;
     next_update += 0.1;
@@ -99,7 +99,7 @@ TEST(MappingInSim, LidarTrackerReportsTheCrossingCylindersVelocity) {
   while ((*sim)->time() < 6.0) {
     sim::SensorOutput out = (*sim)->Step(Twist2D{});
     if (!out.lidar) continue;
-    maps->AddSensorFrames(std::vector<const DepthCloud*>{}, &*out.lidar, (*sim)->GroundTruth().base_in_world);
+    maps->AddSensorFrames(std::vector<const DepthCloud*>{}, &*out.lidar, (*sim)->ControllerState().base_in_world);
     const double t = (*sim)->time();
     const double y = -2.5 + 0.8 * (t - 1.0);  // the mover's centre; it walks for t in [1, 9]
     if (t < 3.5 || std::abs(y) > 2.5) continue;
@@ -151,10 +151,10 @@ TEST_P(GlobalMapRaster, MatchesTheGroundTruthRaster) {
   while (noisy->time() < 8.0) {
     const Twist2D turn{0.0, 0.0, 0.8};  // look all around from the start
     sim::SensorOutput a = noisy->Step(turn), b = exact->Step(turn);
-    const Eigen::Isometry3d base = noisy->GroundTruth().base_in_world;
+    const Eigen::Isometry3d base = noisy->ControllerState().base_in_world;
     if (!a.depth.empty()) maps->AddSensorFrames(a.depth, nullptr, base);
     for (const DepthCloud& f : b.depth) {
-      const Eigen::Isometry3d sensor = exact->GroundTruth().base_in_world * f.sensor_to_base;
+      const Eigen::Isometry3d sensor = exact->ControllerState().base_in_world * f.sensor_to_base;
       for (const Eigen::Vector3f& p : f.points) {
         if (p.norm() > mc.depth_filter.max_range) continue;
         const Eigen::Vector3d w = sensor * p.cast<double>();
@@ -162,7 +162,7 @@ TEST_P(GlobalMapRaster, MatchesTheGroundTruthRaster) {
       }
     }
   }
-  maps->UpdateGlobalMap(ToPose2D(noisy->GroundTruth().base_in_world));
+  maps->UpdateGlobalMap(ToPose2D(noisy->ControllerState().base_in_world));
   const CostGrid& g = maps->global_map().grid();
   std::set<std::pair<int, int>> mapped;
   for (std::size_t k = 0; k < g.cells.size(); ++k) {

@@ -252,7 +252,7 @@ goals: [{time: 0, pose: [3.0, 0.0, 0.0]}]
     ASSERT_GT(f.points.size(), 0.9 * w * h) << f.sensor_name;  // 45 deg down: almost all pixels see the floor
     // Reconstruct world points with the camera pose at capture time (the last step's pose is
     // within one step of it: check z against the floor with a loose bound, then exactly below).
-    const BaseState gt = sim->GroundTruth();
+    const BaseState gt = sim->ControllerState();
     const int site = sim->world().SiteId(f.sensor_name);
     const Eigen::Isometry3d cam_in_world = gt.base_in_world * SiteInBase(m, site);
     double max_abs_z = 0.0;
@@ -277,7 +277,7 @@ goals: [{time: 0, pose: [3.0, 0.0, 0.0]}]
   const mjModel* m = sim->world().model();
   for (const DepthCloud& f : out.depth) {
     const Eigen::Isometry3d cam = sim->world().SitePose(sim->world().SiteId(f.sensor_name));
-    EXPECT_TRUE(cam.isApprox(sim->GroundTruth().base_in_world * SiteInBase(m, sim->world().SiteId(f.sensor_name)), 1e-9));
+    EXPECT_TRUE(cam.isApprox(sim->ControllerState().base_in_world * SiteInBase(m, sim->world().SiteId(f.sensor_name)), 1e-9));
     for (const auto& p : f.points) EXPECT_NEAR((cam * p.cast<double>()).z(), 0.0, 1e-3);
   }
 }

@@ -13,11 +13,11 @@ add_dependencies(bipednav_build_info bipednav_build_info_source)
 # The bipednav command line: one source file per subcommand, registered in cli_app.cpp.
 # The parameter registry is a library of its own (the scenario fuzz target links it).
 # Its header needs only the option structs (header-only), not the libraries behind them.
-bipednav_library(NAME bipednav_cli_parameters
+bipednav_library(NAME bipednav_tools_cli_parameters
   SOURCES parameters.cpp
-  DEPS bipednav_sim_input bipednav_sim_sensor_parameters bipednav_nav_parameters Eigen3::Eigen NLopt::nlopt)
+  DEPS bipednav_sim_input bipednav_sim_core_parameters bipednav_nav_navigator_parameters Eigen3::Eigen NLopt::nlopt)
 
-bipednav_library(NAME bipednav_cli
+bipednav_library(NAME bipednav_tools_cli
   SOURCES
     check_command.cpp
     cli_app.cpp
@@ -35,11 +35,11 @@ bipednav_library(NAME bipednav_cli
     generate_command.cpp
     sweep_command.cpp
     report_command.cpp
-  DEPS bipednav_cli_parameters bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot
+  DEPS bipednav_tools_cli_parameters bipednav_sim_scenario bipednav_sim_run bipednav_sim_walker bipednav_sim_robot
        bipednav_sim_digit_link bipednav_sim_run_record bipednav_sim_foxglove_ws bipednav_sim_worldgen bipednav_tools_os
        bipednav_tools_sweep bipednav_tools_report bipednav_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where the data folder is (tools/cli/data_dir.hpp): names and relative paths only, no absolute
 # path of this machine.
-target_compile_definitions(bipednav_cli PRIVATE
+target_compile_definitions(bipednav_tools_cli PRIVATE
   BIPEDNAV_DATA_POINTER_FILE="${BIPEDNAV_DATA_POINTER_FILE}"
   BIPEDNAV_DATA_DIR_FROM_PROGRAM="${BIPEDNAV_DATA_DIR_FROM_PROGRAM}")

@@ -60,7 +60,7 @@ sim::render::OverlayScene RunObservers::Overlay(const sim::StepView& v) const {
 
 void RunObservers::OnStep(const sim::StepView& v) {
   const double t = v.sim.time();
-  const Pose2D planar = ToPose2D(v.sim.GroundTruth().base_in_world);
+  const Pose2D planar = ToPose2D(v.sim.ControllerState().base_in_world);
   if (travelled_.empty() || (travelled_.back() - Eigen::Vector2d(planar.x, planar.y)).norm() > 0.05) {
     travelled_.emplace_back(planar.x, planar.y);
   }

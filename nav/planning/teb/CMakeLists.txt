@@ -1,5 +1,5 @@
 # Timed-Elastic-Band local planner (Rösmann et al.), solved with NLopt. No MuJoCo/ROS/logging.
-bipednav_library(NAME bipednav_nav_teb
+bipednav_library(NAME bipednav_nav_planning_teb
   SOURCES
     band.cpp
     costgrid_obstacles.cpp
