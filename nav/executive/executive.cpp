@@ -232,7 +232,7 @@ bool Executive::FinalApproach(const Pose2D& pose, const PlanningInputs& world, T
   const Eigen::Vector2d past_goal(goal_.pose.x + beyond * std::cos(bearing), goal_.pose.y + beyond * std::sin(bearing));
   if (!oracle_->IsSegmentFree(Eigen::Vector2d(pose.x, pose.y), past_goal, world)) return false;
   const double error = AngleDiff(bearing, pose.yaw);
-  const double wz = std::clamp(config_.rotate_gain * error, -config_.max_rotate_vel, config_.max_rotate_vel);
+  const double wz = std::clamp(config_.rotate_gain * error, -config_.max_vel_theta, config_.max_vel_theta);
   const double vx = std::abs(error) < config_.approach_max_bearing ? std::min(config_.approach_speed, distance) : 0.0;
   command = Twist2D{vx, 0.0, wz};
   return true;
@@ -243,8 +243,8 @@ bool Executive::ComputeCommand(const Pose2D& pose, const Twist2D& velocity, cons
   out.controller_ran = true;
   if (config_.rotate_in_place_at_goal && Distance(pose, goal_.pose) <= goal_.xy_tolerance) {
     const double error = AngleDiff(goal_.pose.yaw, pose.yaw);
-    double wz = std::clamp(config_.rotate_gain * error, -config_.max_rotate_vel,
-                           config_.max_rotate_vel);
+    double wz = std::clamp(config_.rotate_gain * error, -config_.max_vel_theta,
+                           config_.max_vel_theta);
     if (std::abs(wz) < config_.min_rotate_vel) wz = std::copysign(config_.min_rotate_vel, error);
     command = Twist2D{0.0, 0.0, wz};
     return true;

@@ -50,6 +50,9 @@ Result<void> CheckSharedValues(const NavigatorConfig& c) {
   if (auto e = disagree("nav.max_vel_x", c.local_planner.max_vel_x, {{"passing.decision.max_speed", c.passing.decision.max_speed}}); !e) {
     return e;
   }
+  if (auto e = disagree("nav.max_vel_theta", c.local_planner.max_vel_theta, {{"executive.max_vel_theta", c.executive.max_vel_theta}}); !e) {
+    return e;
+  }
   return disagree("nav.acc_lim_x", c.local_planner.acc_lim_x, {{"passing.decision.accel_limit", c.passing.decision.accel_limit}});
 }
 

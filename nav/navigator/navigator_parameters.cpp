@@ -16,10 +16,11 @@ Parameter<NavigatorConfig> Localization() {
   return p;
 }
 
-// A TEB limit the passing decision holds a copy of (its cruise speed, its acceleration): one
-// value, set in both (Navigator::Create refuses copies that disagree).
+// A TEB limit another module holds a copy of (the passing decision's cruise speed and
+// acceleration, the executive's rotate-in-place limit): one value, set in both
+// (Navigator::Create refuses copies that disagree).
 template <class Teb, class Copy>
-Parameter<NavigatorConfig> SharedWithPassing(const char* key, const char* unit, const char* meaning, double lo, double hi,
+Parameter<NavigatorConfig> SharedLimit(const char* key, const char* unit, const char* meaning, double lo, double hi,
                                              Teb teb, Copy copy) {
   Parameter<NavigatorConfig> p = NumberParameter<NavigatorConfig>(key, unit, meaning, lo, hi, teb);
   p.set = [teb, copy](NavigatorConfig& c, double v) { teb(c) = copy(c) = v; };
@@ -27,13 +28,19 @@ Parameter<NavigatorConfig> SharedWithPassing(const char* key, const char* unit, 
 }
 
 Parameter<NavigatorConfig> MaxVelX() {
-  return SharedWithPassing("max_vel_x", "m/s", "TEB forward limit (also the cruise speed of time-aware passing)", 0.01, 2.0,
+  return SharedLimit("max_vel_x", "m/s", "TEB forward limit (also the cruise speed of time-aware passing)", 0.01, 2.0,
                            [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_x; },
                            [](NavigatorConfig& c) -> auto& { return c.passing.decision.max_speed; });
 }
 
+Parameter<NavigatorConfig> MaxVelTheta() {
+  return SharedLimit("max_vel_theta", "rad/s", "TEB yaw-rate limit (also the executive's when it turns in place)", 0.01,
+                     3.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_theta; },
+                     [](NavigatorConfig& c) -> auto& { return c.executive.max_vel_theta; });
+}
+
 Parameter<NavigatorConfig> AccLimX() {
-  return SharedWithPassing("acc_lim_x", "m/s^2", "TEB acceleration limit (also counted on by time-aware passing)", 0.01,
+  return SharedLimit("acc_lim_x", "m/s^2", "TEB acceleration limit (also counted on by time-aware passing)", 0.01,
                            5.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.acc_lim_x; },
                            [](NavigatorConfig& c) -> auto& { return c.passing.decision.accel_limit; });
 }
@@ -62,7 +69,7 @@ const std::vector<Parameter<NavigatorConfig>>& NavigatorParameters() {
       MaxVelY(),
       NumberParameter<NavigatorConfig>("acc_lim_y", "m/s^2", "TEB lateral acceleration limit (walkers: at most 0.5)", 0.01, 0.5, [](NavigatorConfig& c) -> auto& { return c.local_planner.acc_lim_y; }),
       NumberParameter<NavigatorConfig>("weight_kinematics_nh", "", "TEB weight of the non-holonomic arc constraint (sidestepping: small, e.g. 1)", 0.0, 10000.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.weight_kinematics_nh; }),
-      NumberParameter<NavigatorConfig>("max_vel_theta", "rad/s", "TEB yaw-rate limit", 0.01, 3.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_theta; }),
+      MaxVelTheta(),
       AccLimX(),
       NumberParameter<NavigatorConfig>("acc_lim_theta", "rad/s^2", "TEB angular acceleration limit", 0.01, 10.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.acc_lim_theta; }),
       NumberParameter<NavigatorConfig>("dynamic_feasibility_horizon", "s", "band time that tracked moving obstacles must leave clear", 0.0, 30.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.dynamic_feasibility_horizon; }),

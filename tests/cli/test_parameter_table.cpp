@@ -125,7 +125,8 @@ TEST(ParameterTable, ChoicesAndSidestepping) {
 
 TEST(ParameterTable, TebLimitsSetThePassingDecisionsCopies) {
   sim::RunOptions o;
-  ASSERT_TRUE(cli::ApplySetOptions({"nav.max_vel_x=0.4", "nav.acc_lim_x=0.25"}, o).ok());
+  ASSERT_TRUE(cli::ApplySetOptions({"nav.max_vel_x=0.4", "nav.acc_lim_x=0.25", "nav.max_vel_theta=0.7"}, o).ok());
+  EXPECT_EQ(o.nav.executive.max_vel_theta, 0.7);
   EXPECT_EQ(o.nav.passing.decision.max_speed, 0.4);
   EXPECT_EQ(o.nav.passing.decision.accel_limit, 0.25);
   EXPECT_TRUE(nav::Navigator::Create(o.nav, Eigen::Isometry3d::Identity(), 0.0).ok());

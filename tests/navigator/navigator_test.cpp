@@ -137,6 +137,7 @@ TEST(Navigator, CreateRefusesDisagreeingCopiesInsteadOfOverwritingThem) {
       {"passing.stop.robot_radius", [](NavigatorConfig& c) { c.passing.stop.robot_radius = 0.4; }},
       {"passing.decision.max_speed", [](NavigatorConfig& c) { c.local_planner.max_vel_x = 0.4; }},
       {"passing.decision.accel_limit", [](NavigatorConfig& c) { c.local_planner.acc_lim_x = 0.2; }},
+      {"executive.max_vel_theta", [](NavigatorConfig& c) { c.executive.max_vel_theta = 0.8; }},
       {"mapping.global_map.inflation.robot_radius", [](NavigatorConfig& c) { c.footprint_radius = 0.35; }}};
   for (const auto& [copy, mutate] : cases) {
     NavigatorConfig c = GroundTruthConfig();
