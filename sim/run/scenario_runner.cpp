@@ -65,7 +65,7 @@ Result<std::unique_ptr<ScenarioRunner>> ScenarioRunner::Create(const Scenario& s
   nav::NavigatorConfig nav_config = options.nav;
   nav_config.localizer.loam.threads = options.simulation.sensors.ray_threads;
   nav_config.local_planner.threads = options.simulation.sensors.ray_threads;
-  auto nav = nav::Navigator::Create(nav_config, r->sim_->GroundTruth().base_in_world, start_time);
+  auto nav = nav::Navigator::Create(nav_config, r->sim_->ControllerState().base_in_world, start_time);
   if (!nav) return MakeError(nav.error());
   r->navigator_ = std::move(*nav);
   return r;
@@ -137,7 +137,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
       if (!options_.pipelined) {
         sim_step();
         if (sim_error) std::rethrow_exception(sim_error);
-        pending.emplace(std::move(next), sim_->GroundTruth().base_in_world, sim_->time());
+        pending.emplace(std::move(next), sim_->ControllerState().base_in_world, sim_->time());
       } else if (navigate) {
         pool.RunTasks({nav_step, sim_step});  // the navigator (usually the longer) first
       } else {
@@ -155,7 +155,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
         break;
       }
       if (!navigate) {
-        pending.emplace(std::move(next), sim_->GroundTruth().base_in_world, sim_->time());
+        pending.emplace(std::move(next), sim_->ControllerState().base_in_world, sim_->time());
         continue;
       }
       if (!options_.pipelined) nav_step();
@@ -199,7 +199,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
         const double ahead = (sim_->time() - t_start) - Seconds(Clock::now() - wall_start);
         if (ahead > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
       }
-      if (options_.pipelined) pending.emplace(std::move(next), sim_->GroundTruth().base_in_world, sim_->time());
+      if (options_.pipelined) pending.emplace(std::move(next), sim_->ControllerState().base_in_world, sim_->time());
     }
   } catch (const std::exception& e) {
     finish(RunOutcome::kFailed, std::string("internal error: ") + e.what());
@@ -226,7 +226,7 @@ RunMetrics ScenarioRunner::Run(const StepObserver& observer) {
   }
   m.localization.ate_rmse_m = loc.Rmse();
   const auto drift_pct = [&](double error) { return m.path_length_m > 0.5 ? 100.0 * error / m.path_length_m : 0.0; };
-  const Pose2D true_end = ToPose2D(sim_->GroundTruth().base_in_world);
+  const Pose2D true_end = ToPose2D(sim_->ControllerState().base_in_world);
   m.localization.final_drift_pct = drift_pct(Distance(navigator_->EstimatedPose(), true_end));
   m.localization.odometry_only_drift_pct = drift_pct(Distance(navigator_->OdometryOnlyPose(), true_end));
   const localization::Localizer& localizer = navigator_->localizer();

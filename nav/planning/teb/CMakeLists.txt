@@ -1,5 +1,5 @@
 # Timed-Elastic-Band local planner (Rösmann et al.), solved with NLopt. No MuJoCo/ROS/logging.
-bipednav_library(NAME bipednav_nav_teb
+bipednav_library(NAME bipednav_nav_planning_teb
   SOURCES
     band.cpp
     costgrid_obstacles.cpp
@@ -17,4 +17,4 @@ bipednav_library(NAME bipednav_nav_teb
     term_obstacle.cpp
     term_velocity.cpp
     term_via_point.cpp
-  DEPS bipednav_nav_common bipednav_nav_parallel NLopt::nlopt)
+  DEPS bipednav_nav_common bipednav_nav_common_parallel NLopt::nlopt)
