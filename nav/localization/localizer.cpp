@@ -6,9 +6,14 @@
 #include "nav/perception/moving_point_filter.hpp"
 
 namespace bipednav::localization {
-Result<Localizer> Localizer::Create(const LocalizerConfig& config, const Eigen::Isometry3d& start_base, double start_time) {
+Result<void> Validate(const LocalizerConfig& config) {
   if (!(std::isfinite(config.mover_margin) && config.mover_margin >= 0.0))
     return MakeError("localizer: mover_margin must be finite and >= 0");
+  return {};
+}
+
+Result<Localizer> Localizer::Create(const LocalizerConfig& config, const Eigen::Isometry3d& start_base, double start_time) {
+  if (auto valid = Validate(config); !valid) return MakeError(valid.error());
   auto filter = PlanarPoseFilter::Create(config.filter, ToPose2D(start_base));
   if (!filter) return MakeError(filter.error());
   auto loam = odometry::LidarOdometry::Create(config.loam);

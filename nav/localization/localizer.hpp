@@ -28,6 +28,9 @@ struct LocalizerConfig {
   double mover_margin = 0.25;  // m around a tracked mover whose returns LOAM does not see
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const LocalizerConfig& config);
+
 /// What happened to one LiDAR sweep.
 struct SweepReport {
   bool registered = false;   // LOAM matched it against its map

@@ -7,13 +7,18 @@
 
 namespace bipednav::mapping {
 
-Result<GlobalMap> GlobalMap::Create(const GlobalMapConfig& c) {
+Result<void> Validate(const GlobalMapConfig& c) {
   if (!(c.resolution > 0.0)) return MakeError("GlobalMapConfig: resolution must be > 0");
   if (!(c.width > 0.0 && c.height > 0.0)) return MakeError("GlobalMapConfig: width and height must be > 0");
   if (!(c.grow_margin >= 0.0)) return MakeError("GlobalMapConfig: grow_margin must be >= 0");
   if (!(c.max_size >= c.width && c.max_size >= c.height)) {
     return MakeError("GlobalMapConfig: max_size must be >= width and height");
   }
+  return {};
+}
+
+Result<GlobalMap> GlobalMap::Create(const GlobalMapConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   auto obstacle = ObstacleLayer::Create(c.obstacle);
   if (!obstacle) return MakeError(obstacle.error());
   const GridGeometry g = LatticeGeometry(c.resolution, c.origin_x + 0.5 * c.resolution, c.origin_y + 0.5 * c.resolution,

@@ -33,6 +33,9 @@ struct GlobalMapConfig {
   InflationLayerConfig inflation;
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const GlobalMapConfig& config);
+
 class GlobalMap {
  public:
   static Result<GlobalMap> Create(const GlobalMapConfig& config);

@@ -14,12 +14,17 @@ std::uint8_t InflationCost(double d, const InflationLayerConfig& c) {
   return static_cast<std::uint8_t>(std::clamp(std::floor(v), 0.0, 252.0));
 }
 
-Result<std::unique_ptr<InflationLayer>> InflationLayer::Create(const InflationLayerConfig& c) {
+Result<void> Validate(const InflationLayerConfig& c) {
   if (!(c.robot_radius >= 0.0)) return MakeError("InflationLayerConfig: robot_radius must be >= 0");
   if (!(c.inflation_radius >= c.robot_radius)) {
     return MakeError("InflationLayerConfig: inflation_radius must be >= robot_radius");
   }
   if (!(c.cost_scaling_factor > 0.0)) return MakeError("InflationLayerConfig: cost_scaling_factor must be > 0");
+  return {};
+}
+
+Result<std::unique_ptr<InflationLayer>> InflationLayer::Create(const InflationLayerConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return std::unique_ptr<InflationLayer>(new InflationLayer(c));
 }
 

@@ -31,6 +31,9 @@ struct InflationLayerConfig {
   double cost_scaling_factor = 10.0;  // 1/m, exponential decay rate
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const InflationLayerConfig& config);
+
 /// The formula above, for a distance d in metres.
 std::uint8_t InflationCost(double d, const InflationLayerConfig& config);
 

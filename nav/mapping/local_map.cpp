@@ -8,11 +8,16 @@ namespace {
 int CellsAlong(double metres, double resolution) { return static_cast<int>(std::lround(metres / resolution)); }
 }  // namespace
 
-Result<LocalMap> LocalMap::Create(const LocalMapConfig& c) {
+Result<void> Validate(const LocalMapConfig& c) {
   if (!(c.resolution > 0.0)) return MakeError("LocalMapConfig: resolution must be > 0");
   if (CellsAlong(c.width, c.resolution) < 2 || CellsAlong(c.height, c.resolution) < 2) {
     return MakeError("LocalMapConfig: width and height must be at least 2 cells");
   }
+  return {};
+}
+
+Result<LocalMap> LocalMap::Create(const LocalMapConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   auto obstacle = ObstacleLayer::Create(c.obstacle);
   if (!obstacle) return MakeError(obstacle.error());
   auto inflation = InflationLayer::Create(c.inflation);

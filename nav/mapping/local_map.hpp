@@ -27,6 +27,9 @@ struct LocalMapConfig {
   InflationLayerConfig inflation;
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const LocalMapConfig& config);
+
 class LocalMap {
  public:
   static Result<LocalMap> Create(const LocalMapConfig& config);

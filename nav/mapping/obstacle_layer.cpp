@@ -8,9 +8,14 @@
 
 namespace bipednav::mapping {
 
-Result<std::unique_ptr<ObstacleLayer>> ObstacleLayer::Create(const ObstacleLayerConfig& config) {
+Result<void> Validate(const ObstacleLayerConfig& config) {
   if (!(config.obstacle_max_range > 0.0)) return MakeError("ObstacleLayerConfig: obstacle_max_range must be > 0");
   if (!(config.raytrace_max_range > 0.0)) return MakeError("ObstacleLayerConfig: raytrace_max_range must be > 0");
+  return {};
+}
+
+Result<std::unique_ptr<ObstacleLayer>> ObstacleLayer::Create(const ObstacleLayerConfig& config) {
+  if (auto valid = Validate(config); !valid) return MakeError(valid.error());
   return std::unique_ptr<ObstacleLayer>(new ObstacleLayer(config));
 }
 

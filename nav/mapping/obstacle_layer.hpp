@@ -33,6 +33,9 @@ struct ObstacleLayerConfig {
   std::uint8_t unknown_cost = cost::kFree;    // cost of never-observed cells (paper: free)
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const ObstacleLayerConfig& config);
+
 class ObstacleLayer : public CostmapLayer {
  public:
   /// Validates obstacle_max_range > 0 and raytrace_max_range > 0.

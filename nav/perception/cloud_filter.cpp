@@ -24,7 +24,7 @@ CloudFilter::~CloudFilter() = default;
 CloudFilter::CloudFilter(CloudFilter&&) noexcept = default;
 CloudFilter& CloudFilter::operator=(CloudFilter&&) noexcept = default;
 
-Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
+Result<void> Validate(const CloudFilterConfig& c) {
   if (!(c.min_range >= 0.0) || !(c.max_range > c.min_range)) {
     return MakeError("CloudFilterConfig: need 0 <= min_range < max_range (got min_range=" +
                      std::to_string(c.min_range) + ", max_range=" + std::to_string(c.max_range) + ")");
@@ -36,6 +36,11 @@ Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
   if (!(c.voxel_leaf_size == 0.0 || c.voxel_leaf_size >= 0.005)) {
     return MakeError("CloudFilterConfig: voxel_leaf_size must be 0 (off) or >= 0.005 m");
   }
+  return {};
+}
+
+Result<CloudFilter> CloudFilter::Create(const CloudFilterConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   auto median = DepthMedianFilter::Create(c.median);
   if (!median) return MakeError("CloudFilterConfig.median: " + median.error());
   return CloudFilter(c, std::move(median.value()));

@@ -40,6 +40,9 @@ struct CloudFilterConfig {
   DepthMedianConfig median;           // step 0; median.window = 1 disables it
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const CloudFilterConfig& config);
+
 /// Point counts of one Filter() call; the paper's "average size reduction" is Reduction().
 struct FilterStats {
   std::size_t points_in = 0;          // all points of all input clouds

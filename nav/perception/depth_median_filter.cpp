@@ -27,11 +27,16 @@ float Median9(float* p) {
 
 }  // namespace
 
-Result<DepthMedianFilter> DepthMedianFilter::Create(const DepthMedianConfig& c) {
+Result<void> Validate(const DepthMedianConfig& c) {
   if (c.window < 1 || c.window > 9 || c.window % 2 == 0) {
     return MakeError("DepthMedianConfig: window must be odd and in [1, 9] (got " + std::to_string(c.window) + ")");
   }
   if (!(c.min_range >= 0.0)) return MakeError("DepthMedianConfig: min_range must be >= 0");
+  return {};
+}
+
+Result<DepthMedianFilter> DepthMedianFilter::Create(const DepthMedianConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return DepthMedianFilter(c);
 }
 

@@ -28,6 +28,9 @@ struct DepthMedianConfig {
   double min_range = 1.0;   // m; nearer points are not filtered (σ < 4 mm there)
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const DepthMedianConfig& config);
+
 class DepthMedianFilter {
  public:
   /// Validates: window odd and in [1, 9], min_range >= 0.

@@ -2,7 +2,7 @@
 
 namespace bipednav::perception {
 
-Result<LidarObstacleExtractor> LidarObstacleExtractor::Create(const LidarObstacleConfig& c) {
+Result<void> Validate(const LidarObstacleConfig& c) {
   if (!(c.min_range >= 0.0) || !(c.max_range > c.min_range)) {
     return MakeError("LidarObstacleConfig: need 0 <= min_range < max_range");
   }
@@ -10,6 +10,11 @@ Result<LidarObstacleExtractor> LidarObstacleExtractor::Create(const LidarObstacl
   if (!(c.ground_z + c.min_obstacle_height < c.max_obstacle_height)) {
     return MakeError("LidarObstacleConfig: need ground_z + min_obstacle_height < max_obstacle_height");
   }
+  return {};
+}
+
+Result<LidarObstacleExtractor> LidarObstacleExtractor::Create(const LidarObstacleConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return LidarObstacleExtractor(c);
 }
 

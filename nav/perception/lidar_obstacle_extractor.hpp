@@ -28,6 +28,9 @@ struct LidarObstacleConfig {
   double max_obstacle_height = 1.8;   // m, odometry frame: higher returns are dropped
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const LidarObstacleConfig& config);
+
 struct LidarObstacles {
   PointList obstacles;                           // odometry frame
   PointList ground;                              // odometry frame

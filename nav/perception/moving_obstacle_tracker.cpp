@@ -20,7 +20,7 @@ std::int64_t Key(std::int32_t i, std::int32_t j) {
 
 }  // namespace
 
-Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacleTrackerConfig& c) {
+Result<void> Validate(const MovingObstacleTrackerConfig& c) {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   if (!positive(c.cell_size)) return MakeError("MovingObstacleTrackerConfig: cell_size must be > 0");
   if (!positive(c.max_cluster_radius)) return MakeError("MovingObstacleTrackerConfig: max_cluster_radius must be > 0");
@@ -40,6 +40,11 @@ Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacle
   if (!positive(c.max_fit_residual)) return MakeError("MovingObstacleTrackerConfig: max_fit_residual must be > 0");
   if (!(c.min_thickness >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_thickness must be >= 0");
   if (!(c.min_travel >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_travel must be >= 0");
+  return {};
+}
+
+Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacleTrackerConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return MovingObstacleTracker(c);
 }
 

@@ -59,6 +59,9 @@ struct MovingObstacleTrackerConfig {
   double min_travel = 0.25;         // m net displacement since the track started
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const MovingObstacleTrackerConfig& config);
+
 /// One tracked object, odometry frame.
 struct TrackedObstacle {
   int id = 0;

@@ -101,7 +101,7 @@ std::optional<std::size_t> SelectBestPlane(const PointList& points, const std::v
   return best;
 }
 
-Result<RansacGroundSegmenter> RansacGroundSegmenter::Create(const GroundSegmenterConfig& c) {
+Result<void> Validate(const GroundSegmenterConfig& c) {
   if (!(c.alpha > 0.0 && c.alpha < 1.0)) return MakeError("GroundSegmenterConfig: alpha must be in (0, 1)");
   if (!(c.epsilon >= 0.0 && c.epsilon < 1.0)) return MakeError("GroundSegmenterConfig: epsilon must be in [0, 1)");
   if (!(c.distance_threshold > 0.0)) return MakeError("GroundSegmenterConfig: distance_threshold must be > 0");
@@ -112,6 +112,11 @@ Result<RansacGroundSegmenter> RansacGroundSegmenter::Create(const GroundSegmente
   if (c.max_iterations < 1) return MakeError("GroundSegmenterConfig: max_iterations must be >= 1");
   if (c.min_ground_inliers < 3) return MakeError("GroundSegmenterConfig: min_ground_inliers must be >= 3");
   if (c.refine_iterations < 0) return MakeError("GroundSegmenterConfig: refine_iterations must be >= 0");
+  return {};
+}
+
+Result<RansacGroundSegmenter> RansacGroundSegmenter::Create(const GroundSegmenterConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return RansacGroundSegmenter(c);
 }
 

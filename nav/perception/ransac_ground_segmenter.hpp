@@ -55,6 +55,9 @@ struct GroundSegmenterConfig {
   std::uint64_t seed = 1;            // RNG seed
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const GroundSegmenterConfig& config);
+
 /// N = round(log(1 − α) / log(1 − (1 − ε)^3)), at least 1. Requires α in (0,1), ε in [0,1).
 int RansacIterations(double alpha, double epsilon);
 

@@ -8,12 +8,17 @@
 
 namespace bipednav::planning {
 
-Result<DStarLite> DStarLite::Create(const DStarLiteConfig& config) {
-  auto model = TraversalCostModel::Create(config.cost);
-  if (!model) return MakeError("DStarLiteConfig.cost: " + model.error());
+Result<void> Validate(const DStarLiteConfig& config) {
   if (!(config.max_snap_distance >= 0.0) || !std::isfinite(config.max_snap_distance)) {
     return MakeError("DStarLiteConfig.max_snap_distance must be finite and >= 0");
   }
+  return {};
+}
+
+Result<DStarLite> DStarLite::Create(const DStarLiteConfig& config) {
+  if (auto valid = Validate(config); !valid) return MakeError(valid.error());
+  auto model = TraversalCostModel::Create(config.cost);
+  if (!model) return MakeError("DStarLiteConfig.cost: " + model.error());
   return DStarLite(config, *model);
 }
 

@@ -44,6 +44,9 @@ struct DStarLiteConfig {
   double max_snap_distance = 0.5;  // m: how far a blocked start/goal may be moved to a free cell
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const DStarLiteConfig& config);
+
 class DStarLite {
  public:
   static Result<DStarLite> Create(const DStarLiteConfig& config);

@@ -7,11 +7,16 @@
 
 namespace bipednav::planning {
 
-Result<PathSmoother> PathSmoother::Create(const PathSmootherConfig& config) {
+Result<void> Validate(const PathSmootherConfig& config) {
   if (config.lethal_threshold == 0) return MakeError("PathSmootherConfig.lethal_threshold must be >= 1");
   if (!(config.max_waypoint_spacing >= 0.0) || !std::isfinite(config.max_waypoint_spacing)) {
     return MakeError("PathSmootherConfig.max_waypoint_spacing must be finite and >= 0");
   }
+  return {};
+}
+
+Result<PathSmoother> PathSmoother::Create(const PathSmootherConfig& config) {
+  if (auto valid = Validate(config); !valid) return MakeError(valid.error());
   return PathSmoother(config);
 }
 

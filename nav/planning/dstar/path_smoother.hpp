@@ -29,6 +29,9 @@ struct PathSmootherConfig {
   double max_waypoint_spacing = 0.0;
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const PathSmootherConfig& config);
+
 class PathSmoother {
  public:
   static Result<PathSmoother> Create(const PathSmootherConfig& config);
