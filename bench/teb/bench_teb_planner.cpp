@@ -28,7 +28,7 @@ using namespace bipednav::planning;
 
 struct Box { double cx, cy, sx, sy; };
 struct World {
-  std::vector<Obstacle> cylinders;
+  std::vector<TebObstacle> cylinders;
   std::vector<Box> boxes;
   Pose2D start, goal;
 };
@@ -53,7 +53,7 @@ World BoxWorld() {
 
 double Clearance(const World& w, double x, double y) {
   double d = 1e9;
-  for (const Obstacle& c : w.cylinders) d = std::min(d, std::hypot(x - c.position.x(), y - c.position.y()) - c.radius);
+  for (const TebObstacle& c : w.cylinders) d = std::min(d, std::hypot(x - c.position.x(), y - c.position.y()) - c.radius);
   for (const Box& b : w.boxes) {
     const double dx = std::max(std::abs(x - b.cx) - 0.5 * b.sx, 0.0);
     const double dy = std::max(std::abs(y - b.cy) - 0.5 * b.sy, 0.0);

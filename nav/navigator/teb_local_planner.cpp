@@ -42,7 +42,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   if (config_.enabled) {
     bool is_final = false;
     const std::vector<Eigen::Vector2d> route =
-        planning::LocalPlan(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
+        planning::LookaheadPath(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
     last_passing_ = passing_.Decide(route, std::hypot(velocity.vx, velocity.vy), movers);
     // Crossing movers are planned around by time; the others (head-on, overtaking, standing)
     // stay in the costmap too, whose feasibility check keeps the band off where they are.
@@ -68,7 +68,7 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   // With time-aware passing the local planner keeps a social margin from movers (head-on, overtaking).
   const double margin = config_.enabled ? config_.decision.social_margin : 0.0;
   for (const planning::Mover& m : movers) {
-    in.obstacles.push_back(planning::Obstacle{m.position, m.radius + margin, m.velocity});
+    in.obstacles.push_back(planning::TebObstacle{m.position, m.radius + margin, m.velocity});
   }
   in.local_costmap = grid;
   last_ = teb_.Plan(in);

@@ -13,7 +13,7 @@ bipednav_library(NAME bipednav_nav_odometry
     registration.cpp
     correspondences.cpp
     range_image.cpp
-    local_map.cpp
+    feature_map.cpp
     lidar_odometry.cpp
     trajectory_metrics.cpp
   DEPS bipednav_nav_common bipednav_nav_common_parallel)

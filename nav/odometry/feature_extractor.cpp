@@ -56,7 +56,7 @@ FeatureSet FeatureExtractor::Extract(const LidarSweep& sweep, ParallelFor* pool)
     append(f.flat, &out.flat);
     append(f.less_flat, &out.less_flat);
   }
-  out.less_flat = VoxelDownsample(out.less_flat, static_cast<float>(config_.less_flat_voxel));
+  out.less_flat = VoxelNearestToCentroid(out.less_flat, static_cast<float>(config_.less_flat_voxel));
   return out;
 }
 

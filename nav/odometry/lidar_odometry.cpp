@@ -11,7 +11,7 @@ namespace bipednav::odometry {
 Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
   auto fe = FeatureExtractor::Create(c.features);
   if (!fe) return MakeError(fe.error());
-  auto map = LocalMap::Create(c.map);
+  auto map = FeatureMap::Create(c.map);
   if (!map) return MakeError(map.error());
   if (auto ok = Validate(c.registration); !ok) return MakeError("LidarOdometryConfig.registration: " + ok.error());
   const CorrespondenceConfig& m = c.matching;
@@ -52,8 +52,8 @@ ScanMatch LidarOdometry::Match(const LidarSweep& sweep, const MotionPrior& prior
   }
   pending_ground_z_ = prior.ground_z;
   pending_stamp_ = out.stamp;
-  pending_edges_ = VoxelDownsample(raw.less_sharp, static_cast<float>(config_.mapping_edge_voxel));
-  pending_planes_ = VoxelDownsample(raw.less_flat, static_cast<float>(config_.mapping_plane_voxel));
+  pending_edges_ = VoxelNearestToCentroid(raw.less_sharp, static_cast<float>(config_.mapping_edge_voxel));
+  pending_planes_ = VoxelNearestToCentroid(raw.less_flat, static_cast<float>(config_.mapping_plane_voxel));
   pending_ = true;
   out.map_edges = map_.edges().cloud.size();
   out.map_planes = map_.planes().cloud.size();

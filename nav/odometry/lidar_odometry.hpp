@@ -28,7 +28,7 @@
 #include "nav/common/sensor_data.hpp"
 #include "nav/odometry/correspondences.hpp"
 #include "nav/odometry/feature_extractor.hpp"
-#include "nav/odometry/local_map.hpp"
+#include "nav/odometry/feature_map.hpp"
 #include "nav/odometry/registration.hpp"
 
 namespace bipednav::odometry {
@@ -37,7 +37,7 @@ struct LidarOdometryConfig {
   FeatureExtractorConfig features;
   RegistrationConfig registration;    // scan-to-map: rounds, LM, localizability
   CorrespondenceConfig matching;      // 8 NN within 1 m (LOAM's mapping: 5)
-  LocalMapConfig map;
+  FeatureMapConfig map;
   double mapping_edge_voxel = 0.1;    // m, downsampling of the sweep's edges for matching and the map
   double mapping_plane_voxel = 0.4;   // m, of its planar points
   bool deskew = true;                 // motion-compensate sweeps with the prior's motion
@@ -90,18 +90,18 @@ class LidarOdometry {
   /// LOAM alone: constant-velocity prior, Match, Insert at the registered pose.
   ScanMatch Process(const LidarSweep& sweep);
 
-  const LocalMap& map() const { return map_; }
+  const FeatureMap& map() const { return map_; }
   const LidarOdometryConfig& config() const { return config_; }
 
  private:
-  LidarOdometry(const LidarOdometryConfig& c, FeatureExtractor fe, LocalMap map)
+  LidarOdometry(const LidarOdometryConfig& c, FeatureExtractor fe, FeatureMap map)
       : config_(c), extractor_(std::move(fe)), map_(std::move(map)), pool_(std::make_unique<ParallelFor>(c.threads)) {}
   // The planar information of the base pose from the registration's planar information.
   Eigen::Matrix3d BasePlanarInformation(const Localizability& l, const Eigen::Isometry3d& lidar_in_odom) const;
 
   LidarOdometryConfig config_;
   FeatureExtractor extractor_;
-  LocalMap map_;
+  FeatureMap map_;
   std::unique_ptr<ParallelFor> pool_;  // (a pointer: the pool cannot move, the odometry can)
   Eigen::Isometry3d sensor_to_base_ = Eigen::Isometry3d::Identity();
   FeatureCloud pending_edges_, pending_planes_;  // last matched sweep, sweep-end LiDAR frame

@@ -15,7 +15,7 @@ std::int64_t VoxelKey(const Eigen::Vector3f& p, float leaf) {
   return (ix << 42) | (iy << 21) | iz;
 }
 
-FeatureCloud VoxelDownsample(const FeatureCloud& cloud, float leaf) {
+FeatureCloud VoxelNearestToCentroid(const FeatureCloud& cloud, float leaf) {
   if (leaf <= 0.0f || cloud.empty()) return cloud;
   // Voxels numbered in order of their first point through an open-addressing table (linear
   // probing, at most half full; no allocation per voxel); the table is only a lookup, so the

@@ -13,6 +13,6 @@ namespace bipednav::odometry {
 std::int64_t VoxelKey(const Eigen::Vector3f& p, float leaf);
 
 /// Downsamples `cloud` with cubic voxels of edge `leaf` m. leaf <= 0 returns the input.
-FeatureCloud VoxelDownsample(const FeatureCloud& cloud, float leaf);
+FeatureCloud VoxelNearestToCentroid(const FeatureCloud& cloud, float leaf);
 
 }  // namespace bipednav::odometry

@@ -78,7 +78,7 @@ Eigen::Vector3f CloudFilter::CropAndTransformPoints(const std::vector<Eigen::Vec
   return o;
 }
 
-PointList CloudFilter::VoxelDownsample(const PointList& points) {
+PointList CloudFilter::VoxelCentroids(const PointList& points) {
   if (config_.voxel_leaf_size == 0.0 || points.empty()) return points;
   pcl::PointCloud<pcl::PointXYZ>& in = *scratch_->input;
   in.resize(points.size());
@@ -107,7 +107,7 @@ FilteredCloud CloudFilter::Filter(const std::vector<const DepthCloud*>& clouds,
     result.sensor_origins.push_back(CropAndTransformPoints(points, cloud->sensor_to_base, base_in_odom, &fused));
   }
   result.stats.points_after_crop = fused.size();
-  result.points = VoxelDownsample(fused);
+  result.points = VoxelCentroids(fused);
   result.stats.points_out = result.points.size();
   if (!result.sensor_origins.empty()) {
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();

@@ -82,7 +82,7 @@ class CloudFilter {
                                    PointList* out) const;
 
   /// pcl::VoxelGrid (centroid of each occupied voxel) with the configured leaf size.
-  PointList VoxelDownsample(const PointList& points);
+  PointList VoxelCentroids(const PointList& points);
 
   const CloudFilterConfig& config() const { return config_; }
 

@@ -59,7 +59,7 @@ TEST(VoxelFilter, MatchesBruteForceReference) {
           cloud.back().ring = 99;
         }
       }
-      for (const float leaf : {0.1f, 0.4f, 2.0f}) ExpectSame(VoxelDownsample(cloud, leaf), Reference(cloud, leaf));
+      for (const float leaf : {0.1f, 0.4f, 2.0f}) ExpectSame(VoxelNearestToCentroid(cloud, leaf), Reference(cloud, leaf));
     }
   }
 }
@@ -67,9 +67,9 @@ TEST(VoxelFilter, MatchesBruteForceReference) {
 TEST(VoxelFilter, NonPositiveLeafKeepsTheInput) {
   const FeatureCloud cloud = {FeaturePoint{Eigen::Vector3f(1.0f, 2.0f, 3.0f), 0, 0.0f},
                               FeaturePoint{Eigen::Vector3f(1.0f, 2.0f, 3.0f), 1, 0.5f}};
-  ExpectSame(VoxelDownsample(cloud, 0.0f), cloud);
-  ExpectSame(VoxelDownsample(cloud, -1.0f), cloud);
-  EXPECT_TRUE(VoxelDownsample(FeatureCloud{}, 0.2f).empty());
+  ExpectSame(VoxelNearestToCentroid(cloud, 0.0f), cloud);
+  ExpectSame(VoxelNearestToCentroid(cloud, -1.0f), cloud);
+  EXPECT_TRUE(VoxelNearestToCentroid(FeatureCloud{}, 0.2f).empty());
 }
 
 }  // namespace

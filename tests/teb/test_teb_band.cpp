@@ -82,13 +82,13 @@ TEST(LocalPlan, TruncatesAtLookaheadAndFlagsTheFinalGoal) {
   std::vector<Eigen::Vector2d> path;
   for (int i = 0; i <= 50; ++i) path.push_back({0.1 * i, 0.0});
   bool final_goal = true;
-  const auto lp = LocalPlan(path, {0.52, 0.1, 0.0}, {5.0, 0.0, 0.0}, 2.0, &final_goal);
+  const auto lp = LookaheadPath(path, {0.52, 0.1, 0.0}, {5.0, 0.0, 0.0}, 2.0, &final_goal);
   EXPECT_FALSE(final_goal);
   EXPECT_EQ(lp.front(), Eigen::Vector2d(0.52, 0.1));
   double len = 0.0;
   for (std::size_t i = 1; i < lp.size(); ++i) len += (lp[i] - lp[i - 1]).norm();
   EXPECT_NEAR(len, 2.0, 1e-9);
-  const auto lp2 = LocalPlan(path, {4.0, 0.0, 0.0}, {5.0, 0.0, 0.0}, 2.0, &final_goal);
+  const auto lp2 = LookaheadPath(path, {4.0, 0.0, 0.0}, {5.0, 0.0, 0.0}, 2.0, &final_goal);
   EXPECT_TRUE(final_goal);
   EXPECT_EQ(lp2.back(), Eigen::Vector2d(5.0, 0.0));
 }
@@ -185,7 +185,7 @@ TEST(CostGridObstacles, LethalCellsWithinRadiusDecimated) {
       keys.insert({i / 2, j / 2});
       ++lethal;
       bool in = false;
-      for (const Obstacle& o : obs) {
+      for (const TebObstacle& o : obs) {
         bool all = true;
         for (double dx : {-0.025, 0.025}) {
           for (double dy : {-0.025, 0.025}) {
@@ -199,7 +199,7 @@ TEST(CostGridObstacles, LethalCellsWithinRadiusDecimated) {
   }
   EXPECT_EQ(obs.size(), keys.size());
   EXPECT_EQ(covered, lethal);
-  for (const Obstacle& o : obs) {
+  for (const TebObstacle& o : obs) {
     EXPECT_LE(std::abs(o.position.x() - 1.0), 0.25);
     EXPECT_LE(std::abs(o.position.y()), 0.5);
     EXPECT_LE(o.radius, std::hypot(0.05, 0.05) + 1e-9);  // at most a 2 × 2-cell bucket

@@ -48,7 +48,7 @@ Eigen::VectorXd NumericGradient(const TebProblem& pr, const CostTerm& term, cons
 
 std::string TermName(const CostTerm& t) {
   static const char* names[] = {"TimeOptimal", "KinematicsNh", "ForwardDrive", "Velocity",
-                                "Acceleration", "Obstacle", "DynamicObstacle", "ViaPoint"};
+                                "Acceleration", "TebObstacle", "DynamicObstacle", "ViaPoint"};
   return names[t.index()];
 }
 

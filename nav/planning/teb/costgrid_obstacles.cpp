@@ -38,10 +38,10 @@ ObstacleList CostGridObstacleExtractor::Extract(const CostGrid& grid, const Pose
       a.miny = std::min(a.miny, y); a.maxy = std::max(a.maxy, y);
     }
   }
-  struct Item { double dist; Obstacle o; };
+  struct Item { double dist; TebObstacle o; };
   std::vector<Item> items;
   for (const auto& [key, a] : buckets) {
-    Obstacle o;
+    TebObstacle o;
     o.position = {a.sx / a.n, a.sy / a.n};
     // Radius covering the member cells (centres ± half a cell) around the centroid.
     const double hx = std::max(a.maxx - o.position.x(), o.position.x() - a.minx) + 0.5 * g.resolution;

@@ -10,7 +10,7 @@ namespace bipednav::planning {
 
 double PointClearance(const Eigen::Vector2d& p, double t, const ObstacleList& obstacles, double dynamic_horizon) {
   double best = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : obstacles) {
+  for (const TebObstacle& o : obstacles) {
     if (t > dynamic_horizon && o.IsDynamic()) continue;
     best = std::min(best, (p - o.PositionAt(t)).norm() - o.radius);
   }

@@ -54,7 +54,7 @@ double PolylineClearance(const std::vector<Eigen::Vector2d>& path, const Obstacl
     const int pieces = std::max(1, static_cast<int>(std::ceil(d.norm() / 0.05)));
     for (int p = 0; p <= pieces; ++p) {
       const Eigen::Vector2d q = path[i] + d * (static_cast<double>(p) / pieces);
-      for (const Obstacle& o : obstacles) {
+      for (const TebObstacle& o : obstacles) {
         if (!o.IsDynamic()) best = std::min(best, (q - o.position).norm() - o.radius);
       }
     }

@@ -8,7 +8,7 @@
 
 namespace bipednav::planning {
 
-struct Obstacle {
+struct TebObstacle {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, world frame, centre
   double radius = 0.0;                                 // m (0: a point, e.g. a costmap cell)
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, world frame
@@ -18,6 +18,6 @@ struct Obstacle {
   Eigen::Vector2d PositionAt(double t) const { return position + velocity * t; }
 };
 
-using ObstacleList = std::vector<Obstacle>;
+using ObstacleList = std::vector<TebObstacle>;
 
 }  // namespace bipednav::planning

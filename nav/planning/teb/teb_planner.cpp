@@ -30,7 +30,7 @@ bool InputsFinite(const TebInputs& in) {
   for (const Eigen::Vector2d& p : in.global_path) {
     if (!p.allFinite()) return false;
   }
-  for (const Obstacle& o : in.obstacles) {
+  for (const TebObstacle& o : in.obstacles) {
     if (!o.position.allFinite() || !o.velocity.allFinite() || !std::isfinite(o.radius)) return false;
   }
   return true;
@@ -65,7 +65,7 @@ std::size_t PickClearCandidate(const std::vector<std::vector<Eigen::Vector2d>>& 
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> LocalPlan(const std::vector<Eigen::Vector2d>& global_path,
+std::vector<Eigen::Vector2d> LookaheadPath(const std::vector<Eigen::Vector2d>& global_path,
                                        const Pose2D& start, const Pose2D& goal, double lookahead,
                                        bool* is_final) {
   std::vector<Eigen::Vector2d> path = global_path;
@@ -106,9 +106,9 @@ std::vector<Eigen::Vector2d> LocalPlan(const std::vector<Eigen::Vector2d>& globa
   return out;
 }
 
-std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig& c, bool* is_final) {
+std::vector<Eigen::Vector2d> ClearLookaheadPath(const TebInputs& in, const TebConfig& c, bool* is_final) {
   const double lookahead = c.max_global_plan_lookahead_dist;
-  std::vector<Eigen::Vector2d> local = LocalPlan(in.global_path, in.start, in.goal, lookahead, is_final);
+  std::vector<Eigen::Vector2d> local = LookaheadPath(in.global_path, in.start, in.goal, lookahead, is_final);
   const double need = c.min_obstacle_dist + c.penalty_epsilon;
   auto clear = [&](const Eigen::Vector2d& p) { return PointClearance(p, 0.0, in.obstacles) >= need; };
   if (*is_final || clear(local.back())) return local;
@@ -117,7 +117,7 @@ std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig
   constexpr double kStep = 0.1;
   for (double extra = kStep; extra <= lookahead + 1e-9; extra += kStep) {
     bool fin = false;
-    std::vector<Eigen::Vector2d> longer = LocalPlan(in.global_path, in.start, in.goal, lookahead + extra, &fin);
+    std::vector<Eigen::Vector2d> longer = LookaheadPath(in.global_path, in.start, in.goal, lookahead + extra, &fin);
     if (fin || clear(longer.back())) {
       *is_final = fin;
       return longer;
@@ -125,7 +125,7 @@ std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig
   }
   for (double shorter = lookahead - kStep; shorter > kStep; shorter -= kStep) {
     bool fin = false;
-    std::vector<Eigen::Vector2d> cut = LocalPlan(in.global_path, in.start, in.goal, shorter, &fin);
+    std::vector<Eigen::Vector2d> cut = LookaheadPath(in.global_path, in.start, in.goal, shorter, &fin);
     if (clear(cut.back())) {
       *is_final = fin;
       return cut;
@@ -163,7 +163,7 @@ TebPlan TebPlanner::Plan(const TebInputs& in) {
     return plan;
   }
   bool is_final = true;
-  const std::vector<Eigen::Vector2d> local = ClearLocalPlan(in, c, &is_final);
+  const std::vector<Eigen::Vector2d> local = ClearLookaheadPath(in, c, &is_final);
   const Eigen::Vector2d tail = local.back() - local[local.size() - 2];
   const double goal_yaw = is_final ? in.goal.yaw
                                    : (tail.norm() > 1e-9 ? std::atan2(tail.y(), tail.x()) : in.start.yaw);

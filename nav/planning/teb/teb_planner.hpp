@@ -97,13 +97,13 @@ class TebPlanner {
 /// The part of the global path the band follows: from the path point nearest the robot, at most
 /// lookahead metres along the path; starts with the robot position. `is_final` tells whether it
 /// ends at the last path point (the goal). An empty path means a straight line to the goal.
-std::vector<Eigen::Vector2d> LocalPlan(const std::vector<Eigen::Vector2d>& global_path,
+std::vector<Eigen::Vector2d> LookaheadPath(const std::vector<Eigen::Vector2d>& global_path,
                                        const Pose2D& start, const Pose2D& goal, double lookahead,
                                        bool* is_final);
 
 /// LocalPlan with lookahead max_global_plan_lookahead_dist, except that a local goal (not the
 /// final goal) closer than min_obstacle_dist + ε to an obstacle is moved further along the path
 /// until clear (up to twice the lookahead), or else back towards the robot.
-std::vector<Eigen::Vector2d> ClearLocalPlan(const TebInputs& in, const TebConfig& c, bool* is_final);
+std::vector<Eigen::Vector2d> ClearLookaheadPath(const TebInputs& in, const TebConfig& c, bool* is_final);
 
 }  // namespace bipednav::planning

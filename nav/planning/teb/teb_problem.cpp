@@ -40,7 +40,7 @@ TebProblem BuildProblem(const Band& band, const ProblemInputs& in, const TebConf
     }
     DynamicObstacleTerm dyn{c.weight_dynamic_obstacle, c.weight_dynamic_obstacle_inflation,
                             c.min_obstacle_dist, c.inflation_dist, c.penalty_epsilon, {}};
-    for (const Obstacle& o : *in.obstacles) {
+    for (const TebObstacle& o : *in.obstacles) {
       if (o.IsDynamic()) dyn.obstacles.push_back(o);
     }
     if (!dyn.obstacles.empty() && (dyn.weight > 0.0 || dyn.weight_inflation > 0.0)) {

@@ -7,7 +7,7 @@ namespace bipednav::planning {
 
 double DynamicObstacleTerm::Evaluate(const Band& band, const BandKinematics& /*kin*/, Eigen::VectorXd* grad) const {
   double f = 0.0;
-  for (const Obstacle& o : obstacles) {
+  for (const TebObstacle& o : obstacles) {
     double t = band.Dt(0);
     for (int k = 1; k + 1 < band.NumPoses(); ++k) {
       Eigen::Vector2d dd;

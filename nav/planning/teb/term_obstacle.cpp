@@ -29,7 +29,7 @@ std::vector<SegmentObstaclePair> AttachObstacles(const Band& band, const Obstacl
     const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
     near.clear();
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const Obstacle& o = obstacles[i];
+      const TebObstacle& o = obstacles[i];
       if (o.IsDynamic()) continue;
       // Outside the segment's box grown by reach + r, the surface is farther than reach.
       const double grow = reach + o.radius;
@@ -44,7 +44,7 @@ std::vector<SegmentObstaclePair> AttachObstacles(const Band& band, const Obstacl
     const std::size_t keep = std::min(near.size(), static_cast<std::size_t>(std::max(max_per_segment, 0)));
     std::partial_sort(near.begin(), near.begin() + static_cast<long>(keep), near.end(), cmp);
     for (std::size_t j = 0; j < keep; ++j) {
-      const Obstacle& o = obstacles[near[j].i];
+      const TebObstacle& o = obstacles[near[j].i];
       pairs.push_back({k, o.position, o.radius});
     }
   }

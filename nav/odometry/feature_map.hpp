@@ -20,7 +20,7 @@
 
 namespace bipednav::odometry {
 
-struct LocalMapConfig {
+struct FeatureMapConfig {
   double edge_voxel = 0.1;          // m
   double plane_voxel = 0.4;         // m
   double crop_half_size_xy = 15.0;  // m, half side of the square kept around the sensor
@@ -47,9 +47,9 @@ struct Carving {
   double ground_z;  // m, map frame; NaN: unknown (only points above the sensor are carved)
 };
 
-class LocalMap {
+class FeatureMap {
  public:
-  static Result<LocalMap> Create(const LocalMapConfig& config);
+  static Result<FeatureMap> Create(const FeatureMapConfig& config);
 
   /// Carves with `carving` (if given), adds points given in the map frame and observed at
   /// `stamp` (s), crops around `sensor_position` (map frame, m) and rebuilds the neighbour grids of
@@ -64,7 +64,7 @@ class LocalMap {
   /// Every kept point, mature or not.
   std::size_t size() const { return edges_.points.size() + planes_.points.size(); }
   bool empty() const { return edges_.mature.cloud.empty() && planes_.mature.cloud.empty(); }
-  const LocalMapConfig& config() const { return config_; }
+  const FeatureMapConfig& config() const { return config_; }
 
  private:
   struct Layer {
@@ -77,11 +77,11 @@ class LocalMap {
     std::size_t RemoveUnless(const Keep& keep);
     IndexedCloud mature;
   };
-  explicit LocalMap(const LocalMapConfig& c) : config_(c) {}
+  explicit FeatureMap(const FeatureMapConfig& c) : config_(c) {}
   std::size_t Carve(const Carving& carving, Layer* layer, ParallelFor* pool) const;
   void Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d& centre, double stamp, Layer* layer) const;
 
-  LocalMapConfig config_;
+  FeatureMapConfig config_;
   Layer edges_;
   Layer planes_;
 };

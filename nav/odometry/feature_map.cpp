@@ -1,4 +1,4 @@
-#include "nav/odometry/local_map.hpp"
+#include "nav/odometry/feature_map.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,22 +7,22 @@
 
 namespace bipednav::odometry {
 
-Result<LocalMap> LocalMap::Create(const LocalMapConfig& c) {
+Result<FeatureMap> FeatureMap::Create(const FeatureMapConfig& c) {
   if (!(c.edge_voxel > 0.0) || !(c.plane_voxel > 0.0))
-    return MakeError("LocalMapConfig: voxel sizes must be > 0");
+    return MakeError("FeatureMapConfig: voxel sizes must be > 0");
   if (!(c.crop_half_size_xy > 0.0) || !(c.crop_half_size_z > 0.0))
-    return MakeError("LocalMapConfig: crop sizes must be > 0");
-  if (c.max_points < 100) return MakeError("LocalMapConfig: max_points must be >= 100");
-  if (!(c.min_age >= 0.0)) return MakeError("LocalMapConfig: min_age must be >= 0");
+    return MakeError("FeatureMapConfig: crop sizes must be > 0");
+  if (c.max_points < 100) return MakeError("FeatureMapConfig: max_points must be >= 100");
+  if (!(c.min_age >= 0.0)) return MakeError("FeatureMapConfig: min_age must be >= 0");
   if (!(c.carve_max_range > 0.0) || !(c.carve_margin >= 0.0) || !(c.carve_margin_ratio >= 0.0) ||
       !(c.carve_min_height >= 0.0) || c.carve_azimuth_bins < 8 || !(c.carve_elevation_tolerance > 0.0))
-    return MakeError("LocalMapConfig: bad carving parameters");
-  if (!(c.neighbour_cell > 0.0)) return MakeError("LocalMapConfig: neighbour_cell must be > 0");
-  return LocalMap(c);
+    return MakeError("FeatureMapConfig: bad carving parameters");
+  if (!(c.neighbour_cell > 0.0)) return MakeError("FeatureMapConfig: neighbour_cell must be > 0");
+  return FeatureMap(c);
 }
 
 template <typename Keep>
-std::size_t LocalMap::Layer::RemoveUnless(const Keep& keep) {
+std::size_t FeatureMap::Layer::RemoveUnless(const Keep& keep) {
   // (Erasing the removed points' keys leaves the same set as rebuilding it from the kept ones:
   // a voxel holds at most one point.)
   std::size_t kept = 0;
@@ -43,7 +43,7 @@ std::size_t LocalMap::Layer::RemoveUnless(const Keep& keep) {
   return removed;
 }
 
-std::size_t LocalMap::Carve(const Carving& k, Layer* layer, ParallelFor* pool) const {
+std::size_t FeatureMap::Carve(const Carving& k, Layer* layer, ParallelFor* pool) const {
   const Eigen::Isometry3f to_lidar = k.lidar_in_map.inverse().cast<float>();
   const Eigen::Vector3f sensor = k.lidar_in_map.translation().cast<float>();
   const float min_z = std::isnan(k.ground_z) ? sensor.z() : static_cast<float>(k.ground_z + config_.carve_min_height);
@@ -69,7 +69,7 @@ std::size_t LocalMap::Carve(const Carving& k, Layer* layer, ParallelFor* pool) c
   return layer->RemoveUnless([&](std::size_t i) { return !carve[i]; });
 }
 
-void LocalMap::Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d& centre, double stamp, Layer* layer) const {
+void FeatureMap::Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d& centre, double stamp, Layer* layer) const {
   for (const FeaturePoint& p : add) {
     const std::int64_t key = VoxelKey(p.position, leaf);
     if (!layer->occupied.insert(key).second) continue;
@@ -93,7 +93,7 @@ void LocalMap::Update(const FeatureCloud& add, float leaf, const Eigen::Vector3d
   layer->mature.Build(config_.neighbour_cell);
 }
 
-std::size_t LocalMap::Insert(const FeatureCloud& edges, const FeatureCloud& planes, const Eigen::Vector3d& sensor_position,
+std::size_t FeatureMap::Insert(const FeatureCloud& edges, const FeatureCloud& planes, const Eigen::Vector3d& sensor_position,
                              double stamp, const Carving* carving, ParallelFor* pool) {
   const float edge_leaf = static_cast<float>(config_.edge_voxel), plane_leaf = static_cast<float>(config_.plane_voxel);
   std::size_t carved = 0;
