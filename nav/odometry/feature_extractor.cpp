@@ -7,7 +7,7 @@
 
 namespace bipednav::odometry {
 
-Result<FeatureExtractor> FeatureExtractor::Create(const FeatureExtractorConfig& c) {
+Result<void> Validate(const FeatureExtractorConfig& c) {
   if (!(c.min_range >= 0.0) || !(c.max_range > c.min_range))
     return MakeError("FeatureExtractorConfig: need 0 <= min_range < max_range");
   if (c.half_window < 1 || c.sectors_per_ring < 1)
@@ -23,6 +23,11 @@ Result<FeatureExtractor> FeatureExtractor::Create(const FeatureExtractorConfig& 
   if (!(c.ground.max_slope >= 0.0 && c.ground.max_slope < 1.5) || !(c.ground.azimuth_bin > 0.0))
     return MakeError("FeatureExtractorConfig: need 0 <= ground.max_slope < 1.5 rad, ground.azimuth_bin > 0");
   if (!(c.less_flat_voxel >= 0.0)) return MakeError("FeatureExtractorConfig: less_flat_voxel < 0");
+  return {};
+}
+
+Result<FeatureExtractor> FeatureExtractor::Create(const FeatureExtractorConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return FeatureExtractor(c);
 }
 

@@ -37,6 +37,9 @@ struct FeatureExtractorConfig {
   GroundLabelConfig ground;             // ground returns: planar candidates only
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const FeatureExtractorConfig& config);
+
 class FeatureExtractor {
  public:
   static Result<FeatureExtractor> Create(const FeatureExtractorConfig& config);

@@ -7,7 +7,7 @@
 
 namespace bipednav::odometry {
 
-Result<FeatureMap> FeatureMap::Create(const FeatureMapConfig& c) {
+Result<void> Validate(const FeatureMapConfig& c) {
   if (!(c.edge_voxel > 0.0) || !(c.plane_voxel > 0.0))
     return MakeError("FeatureMapConfig: voxel sizes must be > 0");
   if (!(c.crop_half_size_xy > 0.0) || !(c.crop_half_size_z > 0.0))
@@ -18,6 +18,11 @@ Result<FeatureMap> FeatureMap::Create(const FeatureMapConfig& c) {
       !(c.carve_min_height >= 0.0) || c.carve_azimuth_bins < 8 || !(c.carve_elevation_tolerance > 0.0))
     return MakeError("FeatureMapConfig: bad carving parameters");
   if (!(c.neighbour_cell > 0.0)) return MakeError("FeatureMapConfig: neighbour_cell must be > 0");
+  return {};
+}
+
+Result<FeatureMap> FeatureMap::Create(const FeatureMapConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return FeatureMap(c);
 }
 

@@ -40,6 +40,9 @@ struct FeatureMapConfig {
   double neighbour_cell = 1.0;      // m, cells of the mature points' search grid (speed only)
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const FeatureMapConfig& config);
+
 /// What a sweep saw, for carving: its range image, the pose of its sensor frame and the ground.
 struct Carving {
   const RangeImage& image;

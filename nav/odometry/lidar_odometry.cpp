@@ -8,11 +8,9 @@
 
 namespace bipednav::odometry {
 
-Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
-  auto fe = FeatureExtractor::Create(c.features);
-  if (!fe) return MakeError(fe.error());
-  auto map = FeatureMap::Create(c.map);
-  if (!map) return MakeError(map.error());
+Result<void> Validate(const LidarOdometryConfig& c) {
+  if (auto ok = Validate(c.features); !ok) return ok;
+  if (auto ok = Validate(c.map); !ok) return ok;
   if (auto ok = Validate(c.registration); !ok) return MakeError("LidarOdometryConfig.registration: " + ok.error());
   const CorrespondenceConfig& m = c.matching;
   if (!(m.max_distance > 0.0) || m.knn < 3 || !(m.line_eigen_ratio > 1.0) || !(m.plane_fit_tolerance > 0.0) ||
@@ -21,6 +19,15 @@ Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
   if (!(c.mapping_edge_voxel >= 0.0) || !(c.mapping_plane_voxel >= 0.0))
     return MakeError("LidarOdometryConfig: mapping voxels must be >= 0");
   if (!(c.residual_stddev > 0.0)) return MakeError("LidarOdometryConfig: residual_stddev must be > 0");
+  return {};
+}
+
+Result<LidarOdometry> LidarOdometry::Create(const LidarOdometryConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
+  auto fe = FeatureExtractor::Create(c.features);
+  if (!fe) return MakeError(fe.error());
+  auto map = FeatureMap::Create(c.map);
+  if (!map) return MakeError(map.error());
   return LidarOdometry(c, std::move(fe.value()), std::move(map.value()));
 }
 

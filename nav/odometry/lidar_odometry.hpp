@@ -52,6 +52,9 @@ struct LidarOdometryConfig {
   Eigen::Isometry3d initial_base_in_odom = Eigen::Isometry3d::Identity();
 };
 
+/// Ok, or an error naming the first bad field (what Create checks, its parts included).
+Result<void> Validate(const LidarOdometryConfig& config);
+
 /// What the caller predicts for a sweep (from proprioception, or a motion model).
 struct MotionPrior {
   Eigen::Isometry3d base_in_odom = Eigen::Isometry3d::Identity();  // base pose at the sweep's end

@@ -6,13 +6,18 @@
 
 namespace bipednav::planning {
 
-Result<CostGridObstacleExtractor> CostGridObstacleExtractor::Create(const CostGridObstacleConfig& c) {
+Result<void> Validate(const CostGridObstacleConfig& c) {
   if (!(c.max_radius > 0.0)) return MakeError("max_radius must be > 0");
   if (!(c.decimation_size > 0.0)) return MakeError("decimation_size must be > 0");
   if (c.max_points < 1) return MakeError("max_points must be >= 1");
   if (c.lethal_threshold == 0 || c.lethal_threshold == cost::kNoInformation) {
     return MakeError("lethal_threshold must be in [1, 254]");
   }
+  return {};
+}
+
+Result<CostGridObstacleExtractor> CostGridObstacleExtractor::Create(const CostGridObstacleConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return CostGridObstacleExtractor(c);
 }
 

@@ -23,6 +23,9 @@ struct CostGridObstacleConfig {
   std::uint8_t lethal_threshold = cost::kLethal;  // 254: lethal cells only (not inscribed)
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const CostGridObstacleConfig& config);
+
 class CostGridObstacleExtractor {
  public:
   static Result<CostGridObstacleExtractor> Create(const CostGridObstacleConfig& config);
