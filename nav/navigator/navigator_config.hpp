@@ -48,8 +48,9 @@ struct NavigatorConfig {
   planning::PathSmootherConfig path_smoother;
   planning::TebConfig local_planner = DefaultTeb();
   planning::CostGridObstacleConfig local_obstacles;
-  // Time-aware passing of tracked movers (teb_local_planner.hpp); the decision's robot radius,
-  // cruise speed and acceleration are taken from footprint_radius and TEB's max_vel_x, acc_lim_x.
+  // Time-aware passing of tracked movers (teb_local_planner.hpp); its robot radii, cruise speed
+  // and acceleration are copies of footprint_radius and TEB's max_vel_x and acc_lim_x, set
+  // together (WithFootprintRadius, the parameter table) and checked by Navigator::Create.
   TimeAwarePassingConfig passing;
   ExecutiveConfig executive;
 
@@ -72,7 +73,6 @@ struct NavigatorConfig {
     planning::TebConfig t;
     t.xy_goal_tolerance = 0.05;
     t.yaw_goal_tolerance = 0.05;
-    t.max_vel_y = 0.0;  // differential (the paper's model); nav.max_vel_y > 0 turns sidestepping on
     return t;
   }
 

@@ -45,16 +45,10 @@ Parameter<NavigatorConfig> AccLimX() {
                            [](NavigatorConfig& c) -> auto& { return c.passing.decision.accel_limit; });
 }
 
-// Also picks TEB's drive mode: omnidirectional exactly when a lateral speed is allowed.
+// TEB is omnidirectional exactly when a lateral speed is allowed (planning::DriveModeOf).
 Parameter<NavigatorConfig> MaxVelY() {
-  Parameter<NavigatorConfig> p = NumberParameter<NavigatorConfig>(
-      "max_vel_y", "m/s", "TEB lateral limit; > 0 turns sidestepping on (walkers: at most 0.3)", 0.0, 0.3,
-      [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_y; });
-  p.set = [](NavigatorConfig& c, double v) {
-    c.local_planner.max_vel_y = v;
-    c.local_planner.drive_mode = v > 0.0 ? planning::DriveMode::kOmnidirectional : planning::DriveMode::kDifferential;
-  };
-  return p;
+  return NumberParameter<NavigatorConfig>("max_vel_y", "m/s", "TEB lateral limit; > 0 turns sidestepping on (walkers: at most 0.3)",
+                                          0.0, 0.3, [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_y; });
 }
 
 }  // namespace

@@ -115,9 +115,9 @@ TEST(ParameterTable, ChoicesAndSidestepping) {
   ASSERT_TRUE(cli::ApplySetOptions({"nav.localization=ground_truth", "sensors.ray_backend=culled", "nav.max_vel_y=0.2"}, o).ok());
   EXPECT_EQ(o.nav.localization, odometry::LocalizationSource::kGroundTruth);
   EXPECT_EQ(o.simulation.sensors.ray_backend, sim::RayBackend::kCulled);
-  EXPECT_EQ(o.nav.local_planner.drive_mode, planning::DriveMode::kOmnidirectional);
+  EXPECT_EQ(planning::DriveModeOf(o.nav.local_planner), planning::DriveMode::kOmnidirectional);
   ASSERT_TRUE(cli::ApplySetOptions({"nav.max_vel_y=0"}, o).ok());
-  EXPECT_EQ(o.nav.local_planner.drive_mode, planning::DriveMode::kDifferential);
+  EXPECT_EQ(planning::DriveModeOf(o.nav.local_planner), planning::DriveMode::kDifferential);
   const auto bad = cli::ApplySetOptions({"nav.localization=gps"}, o);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().find("nav.localization"), std::string::npos) << bad.error();

@@ -56,7 +56,7 @@ class GradientTest : public ::testing::TestWithParam<DriveMode> {};
 
 TEST_P(GradientTest, EveryTermAndTheObjectiveMatchCentralDifferences) {
   TebConfig c;
-  c.drive_mode = GetParam();
+  c.max_vel_y = GetParam() == DriveMode::kOmnidirectional ? 0.2 : 0.0;  // DriveModeOf
   c.weight_viapoint = 2.0;
   std::mt19937_64 rng(42);
   const ObstacleList obs = Obstacles();
@@ -95,7 +95,7 @@ TEST_P(GradientTest, EveryTermAndTheObjectiveMatchCentralDifferences) {
   // Every term of this mode was active (non-zero) at least once, so the check was not vacuous.
   for (std::size_t i = 0; i < seen.size(); ++i) {
     const bool forward_drive_term = i == 2;
-    if (c.drive_mode == DriveMode::kOmnidirectional && forward_drive_term) continue;
+    if (DriveModeOf(c) == DriveMode::kOmnidirectional && forward_drive_term) continue;
     EXPECT_TRUE(seen[i]) << "term " << i << " never active";
   }
 }

@@ -47,7 +47,7 @@ constexpr double kDistTol = 0.02;  // m below min_obstacle_dist
 void ExpectWithinLimits(const Band& band, const TebConfig& c, double v0, bool rest_at_end) {
   std::vector<SegmentVelocity> s;
   for (int k = 0; k < band.NumSegments(); ++k) {
-    s.push_back(ComputeSegmentVelocity(band, k, c.drive_mode, c.sigmoid_gain));
+    s.push_back(ComputeSegmentVelocity(band, k, DriveModeOf(c), c.sigmoid_gain));
     EXPECT_LE(s[k].vx, c.max_vel_x + kVelTol) << k;
     EXPECT_GE(s[k].vx, -c.max_vel_x_backwards - kVelTol) << k;
     EXPECT_LE(std::abs(s[k].vy), c.max_vel_y + kVelTol) << k;
@@ -84,8 +84,8 @@ TEST(TebPlanner, FreeSpaceStraightGoalIsTimeOptimalWithinLimits) {
   const double ve = c.max_vel_x - c.penalty_epsilon, ae = c.acc_lim_x - c.penalty_epsilon;
   int transitions = 0;
   for (int k = 0; k + 1 < band.NumSegments(); ++k) {
-    const double v0 = ComputeSegmentVelocity(band, k, c.drive_mode, c.sigmoid_gain).vx;
-    const double v1 = ComputeSegmentVelocity(band, k + 1, c.drive_mode, c.sigmoid_gain).vx;
+    const double v0 = ComputeSegmentVelocity(band, k, DriveModeOf(c), c.sigmoid_gain).vx;
+    const double v1 = ComputeSegmentVelocity(band, k + 1, DriveModeOf(c), c.sigmoid_gain).vx;
     const double a = 2.0 * (v1 - v0) / (band.Dt(k) + band.Dt(k + 1));
     const bool ramp = std::abs(a) > 0.75 * ae;
     const bool cruise = std::min(v0, v1) > ve - kVelTol;
@@ -188,7 +188,7 @@ TEST(TebPlanner, OmnidirectionalUsesLateralMotionDifferentialNever) {
   in.global_path = StraightPath({0, 0}, {0, 0.8});
   TebConfig diff;
   TebConfig omni;
-  omni.drive_mode = DriveMode::kOmnidirectional;
+  omni.max_vel_y = 0.2;  // omnidirectional (DriveModeOf)
   omni.weight_kinematics_nh = 1.0;  // teb_local_planner's advice for holonomic robots
   TebPlanner pd = MakePlanner(diff), po = MakePlanner(omni);
   const TebPlan plan_d = PlanCycles(pd, in, 4), plan_o = PlanCycles(po, in, 4);
@@ -199,7 +199,7 @@ TEST(TebPlanner, OmnidirectionalUsesLateralMotionDifferentialNever) {
   EXPECT_GT(plan_o.command.vy, 0.02);
   double max_vy = 0.0, max_abs_yaw = 0.0;
   for (int k = 0; k < bo.NumSegments(); ++k) {
-    const SegmentVelocity s = ComputeSegmentVelocity(bo, k, omni.drive_mode, omni.sigmoid_gain);
+    const SegmentVelocity s = ComputeSegmentVelocity(bo, k, DriveModeOf(omni), omni.sigmoid_gain);
     max_vy = std::max(max_vy, s.vy);
     max_abs_yaw = std::max(max_abs_yaw, std::abs(bo.Theta(k)));
   }

@@ -22,12 +22,12 @@ enum class DriveMode {
 };
 
 struct TebConfig {
-  DriveMode drive_mode = DriveMode::kDifferential;
-
   // --- Robot limits (body frame) ---
   double max_vel_x = 0.5;            // m/s forward
   double max_vel_x_backwards = 0.2;  // m/s backwards (positive number)
-  double max_vel_y = 0.2;            // m/s lateral, omnidirectional mode only
+  // m/s lateral. As in teb_local_planner, > 0 makes the band omnidirectional (DriveModeOf); 0 is
+  // the paper's differential walker.
+  double max_vel_y = 0.0;
   double max_vel_theta = 0.5;        // rad/s
   double acc_lim_x = 0.3;            // m/s²
   double acc_lim_y = 0.2;            // m/s², omnidirectional mode only
@@ -107,5 +107,11 @@ struct TebConfig {
 
 /// Ok, or an error naming the bad parameter (used by TebPlanner::Create).
 Result<void> Validate(const TebConfig& c);
+
+/// Omnidirectional exactly when a lateral speed is allowed (max_vel_y > 0), as teb_local_planner
+/// decides for holonomic robots; one knob, no separate mode field to disagree with it.
+inline DriveMode DriveModeOf(const TebConfig& c) {
+  return c.max_vel_y > 0.0 ? DriveMode::kOmnidirectional : DriveMode::kDifferential;
+}
 
 }  // namespace bipednav::planning

@@ -37,10 +37,10 @@ bool InputsFinite(const TebInputs& in) {
 }
 
 Twist2D CommandFromBand(const Band& band, const TebConfig& c) {
-  const SegmentVelocity s = ComputeSegmentVelocity(band, 0, c.drive_mode, c.sigmoid_gain);
+  const SegmentVelocity s = ComputeSegmentVelocity(band, 0, DriveModeOf(c), c.sigmoid_gain);
   Twist2D cmd;
   cmd.vx = std::clamp(s.vx, -c.max_vel_x_backwards, c.max_vel_x);
-  cmd.vy = c.drive_mode == DriveMode::kOmnidirectional ? std::clamp(s.vy, -c.max_vel_y, c.max_vel_y) : 0.0;
+  cmd.vy = DriveModeOf(c) == DriveMode::kOmnidirectional ? std::clamp(s.vy, -c.max_vel_y, c.max_vel_y) : 0.0;
   cmd.wz = std::clamp(s.w, -c.max_vel_theta, c.max_vel_theta);
   return cmd;
 }

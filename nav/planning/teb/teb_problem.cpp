@@ -6,25 +6,25 @@ namespace bipednav::planning {
 
 TebProblem BuildProblem(const Band& band, const ProblemInputs& in, const TebConfig& c) {
   TebProblem problem;
-  problem.kinematics.mode = c.drive_mode;
+  problem.kinematics.mode = DriveModeOf(c);
   problem.kinematics.sigmoid_gain = c.sigmoid_gain;
   std::vector<CostTerm>& terms = problem.terms;
   if (c.weight_optimaltime > 0.0) terms.push_back(TimeOptimalTerm{c.weight_optimaltime});
   // As in teb_local_planner, the arc term also applies to an omnidirectional robot, whose
   // weight_kinematics_nh is then small (it prefers walking forwards but may sidestep).
   if (c.weight_kinematics_nh > 0.0) terms.push_back(KinematicsNhTerm{c.weight_kinematics_nh});
-  if (c.drive_mode == DriveMode::kDifferential && c.weight_kinematics_forward_drive > 0.0) {
+  if (DriveModeOf(c) == DriveMode::kDifferential && c.weight_kinematics_forward_drive > 0.0) {
     terms.push_back(ForwardDriveTerm{c.weight_kinematics_forward_drive});
   }
   const VelocityTerm vel = VelocityTerm::FromConfig(c);
   if (vel.weight_x > 0.0 || vel.weight_theta > 0.0 ||
-      (c.drive_mode == DriveMode::kOmnidirectional && vel.weight_y > 0.0)) {
+      (DriveModeOf(c) == DriveMode::kOmnidirectional && vel.weight_y > 0.0)) {
     terms.push_back(vel);
   }
   const AccelerationTerm acc = AccelerationTerm::FromConfig(c, in.start_velocity,
                                                             in.goal_is_final && !c.free_goal_vel);
   if (acc.weight_x > 0.0 || acc.weight_theta > 0.0 ||
-      (c.drive_mode == DriveMode::kOmnidirectional && acc.weight_y > 0.0)) {
+      (DriveModeOf(c) == DriveMode::kOmnidirectional && acc.weight_y > 0.0)) {
     terms.push_back(acc);
   }
   if (in.obstacles && !in.obstacles->empty()) {
