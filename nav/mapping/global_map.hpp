@@ -29,8 +29,11 @@ struct GlobalMapConfig {
   double grow_margin = 2.0;      // m of room kept beyond the robot and the points when growing
   double max_size = 500.0;       // m, the map never grows beyond this along x or y
   ObstacleLayerConfig obstacle;  // unknown_cost must stay free for the paper's 2-state map
-  bool inflate = false;          // add an inflation layer (not in the paper's global map)
-  InflationLayerConfig inflation;
+  // An inflation layer (costs out to 0.6 m around occupied cells) so that D* Lite never routes
+  // the robot through a gap narrower than its footprint (doorways, forests). The paper's global
+  // map is two-state: inflate = false.
+  bool inflate = true;
+  InflationLayerConfig inflation{0.30, 0.6, 10.0};  // robot_radius, inflation_radius, cost_scaling_factor
 };
 
 /// Ok, or an error naming the first bad field (what Create checks).

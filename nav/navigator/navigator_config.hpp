@@ -1,22 +1,22 @@
-// Every parameter of the navigation stack in one place, with the defaults bipednav runs with.
-// Each sub-config is documented next to the class it configures; this struct only fixes the
-// stage rates, the localisation source and the few defaults that differ from the modules' own:
-//   - the global map is inflated (robot radius) so that D* Lite never routes the robot through a
-//     gap narrower than its footprint (doorways, forests); the paper's map is two-state, and the
-//     inflation only adds costs around its occupied cells;
-//   - RANSAC's inlier band is 8 cm (the simulated D430's far-range noise, see DefaultMapping);
-//     two module defaults beyond the paper serve the same noise: the chosen RANSAC plane is
-//     refit by least squares (ransac_ground_segmenter.hpp) and far depth ranges pass a 3x3
-//     median (depth_median_filter.hpp); together they raise the global map's IoU against the
-//     ground truth from 0.77 to 0.95 in paper sim 1 (tests/integration/mapping_in_sim_test.cpp);
-//   - TEB walks like the paper's differential robot; setting nav.max_vel_y > 0 (the parameter
-//     registry) switches it to omnidirectional, as teb_local_planner does for holonomic robots;
+// Every parameter of the navigation stack in one place. Each sub-config is documented next to
+// the class it configures, and its defaults are the ones bipednav runs with (no navigator-level
+// overrides); where they depart from the paper or from teb_local_planner, the module's header
+// says why:
+//   - the global map is inflated (global_map.hpp) so that D* Lite never routes the robot through
+//     a gap narrower than its footprint; the paper's map is two-state;
+//   - RANSAC's inlier band is 8 cm (ransac_ground_segmenter.hpp: the simulated D430's far-range
+//     noise); with the least-squares refit of the chosen plane and the 3x3 median of far depth
+//     ranges (depth_median_filter.hpp) they raise the global map's IoU against the ground truth
+//     from 0.77 to 0.95 in paper sim 1 (tests/integration/mapping_in_sim_test.cpp);
+//   - TEB walks like the paper's differential robot (max_vel_y = 0); nav.max_vel_y > 0 makes it
+//     omnidirectional, as teb_local_planner does for holonomic robots (planning::DriveModeOf);
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
 //   - footprint_radius is the one robot footprint: the inflation layers, TEB and the passing
 //     modules hold copies of it, set together by WithFootprintRadius, and the recovery's
 //     free-space check uses it; Navigator::Create refuses copies that disagree (it overwrites
-//     nothing). Likewise the passing decision's cruise speed and acceleration are TEB's max_vel_x
-//     and acc_lim_x (the parameter table sets both);
+//     nothing). Likewise the passing decision's cruise speed and acceleration and the
+//     executive's turn rate are TEB's max_vel_x, acc_lim_x and max_vel_theta (the parameter
+//     table sets both);
 //   - localisation is proprioceptive odometry fused with degeneracy-aware LOAM
 //     (nav/localization/localizer.hpp): the navigator never reads ground truth unless the
 //     source is ground_truth.
@@ -42,11 +42,11 @@ struct NavigatorConfig {
   // The navigator stops when its *estimate* is within this fraction of the scenario's goal
   // tolerances, so that the true pose (judged by the run) is inside them despite odometry error.
   double goal_tolerance_fraction = 0.5;
-  mapping::MapBuilderConfig mapping = DefaultMapping();
+  mapping::MapBuilderConfig mapping;
   localization::LocalizerConfig localizer;  // odometry filter, LOAM, moving-point margin
   planning::DStarLiteConfig global_planner;
   planning::PathSmootherConfig path_smoother;
-  planning::TebConfig local_planner = DefaultTeb();
+  planning::TebConfig local_planner;
   planning::CostGridObstacleConfig local_obstacles;
   // Time-aware passing of tracked movers (teb_local_planner.hpp); its robot radii, cruise speed
   // and acceleration are copies of footprint_radius and TEB's max_vel_x and acc_lim_x, set
@@ -66,25 +66,6 @@ struct NavigatorConfig {
     c.passing.head_on.robot_radius = r;
     c.passing.stop.robot_radius = r;
     return c;
-  }
-
-  // TEB's own goal check stays inside the executive's, which decides when the goal is reached.
-  static planning::TebConfig DefaultTeb() {
-    planning::TebConfig t;
-    t.xy_goal_tolerance = 0.05;
-    t.yaw_goal_tolerance = 0.05;
-    return t;
-  }
-
-  static mapping::MapBuilderConfig DefaultMapping() {
-    mapping::MapBuilderConfig m;
-    // D430 depth noise grows as 0.0036 z^2 (3 cm at the 2.9 m crop): a 4 cm inlier band would
-    // label a fifth of the far floor points obstacles. 8 cm keeps false marks rare and still
-    // catches anything a biped could trip over.
-    m.ground_segmentation.distance_threshold = 0.08;
-    m.global_map.inflate = true;
-    m.global_map.inflation.inflation_radius = 0.6;
-    return m;
   }
 };
 

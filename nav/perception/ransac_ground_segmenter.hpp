@@ -42,7 +42,10 @@
 namespace bipednav::perception {
 
 struct GroundSegmenterConfig {
-  double distance_threshold = 0.04;  // D_threshold, m
+  // D_threshold, m. The paper's is 4 cm; the simulated D430's noise grows as 0.0036 z^2 (3 cm at
+  // the 2.9 m crop), so a 4 cm band labels a fifth of the far floor points obstacles. 8 cm keeps
+  // false marks rare and still catches anything a biped could trip over.
+  double distance_threshold = 0.08;
   double alpha = 0.99;               // α, success probability (paper: 0.90 ... 0.99), in (0, 1)
   double epsilon = 0.5;              // ε = 1 − u, expected outlier ratio, in [0, 1)
   int max_iterations = 1000;         // cap on N (N grows without bound as ε → 1)

@@ -52,7 +52,7 @@ TEST(MappingInSim, MovingObstacleIsMappedWhileInViewAndLeavesNoGhost) {
   c.sensors.lidar.enabled = false;
   auto sim = sim::Simulation::Create(*scenario, c, std::make_unique<sim::StandInWalker>(*walker));
   ASSERT_TRUE(sim.ok()) << sim.error();
-  auto maps = mapping::MapBuilder::Create(nav::NavigatorConfig::DefaultMapping());
+  auto maps = mapping::MapBuilder::Create(mapping::MapBuilderConfig{});
   ASSERT_TRUE(maps.ok()) << maps.error();
   bool seen_in_passing = false;
   int static_hits = 0;
@@ -93,7 +93,7 @@ TEST(MappingInSim, LidarTrackerReportsTheCrossingCylindersVelocity) {
   auto walker = sim::StandInWalker::Create(sim::StandInWalkerConfig{}, scenario->robot.start, 0.0);
   auto sim = sim::Simulation::Create(*scenario, sim::SimulationConfig{}, std::make_unique<sim::StandInWalker>(*walker));
   ASSERT_TRUE(sim.ok()) << sim.error();
-  auto maps = mapping::MapBuilder::Create(nav::NavigatorConfig::DefaultMapping());
+  auto maps = mapping::MapBuilder::Create(mapping::MapBuilderConfig{});
   ASSERT_TRUE(maps.ok()) << maps.error();
   int checks = 0;
   while ((*sim)->time() < 6.0) {
@@ -143,7 +143,7 @@ TEST_P(GlobalMapRaster, MatchesTheGroundTruthRaster) {
     return std::move(*s);
   };
   auto noisy = make(true), exact = make(false);
-  const mapping::MapBuilderConfig mc = nav::NavigatorConfig::DefaultMapping();
+  const mapping::MapBuilderConfig mc = mapping::MapBuilderConfig{};
   auto maps = mapping::MapBuilder::Create(mc);
   ASSERT_TRUE(maps.ok()) << maps.error();
   std::set<std::pair<int, int>> truth;

@@ -27,8 +27,15 @@ TEST(GlobalMap, DefaultsAreThePapers) {
   for (auto c : m.grid().cells) ASSERT_EQ(c, cost::kFree);  // unexplored counts as free
 }
 
+// The paper's global map: two states, no inflation layer (bipednav's default inflates).
+GlobalMapConfig PaperGlobalMap() {
+  GlobalMapConfig c;
+  c.inflate = false;
+  return c;
+}
+
 TEST(GlobalMap, TwoStatesOnly) {
-  auto m = GlobalMap::Create({}).value();
+  auto m = GlobalMap::Create(PaperGlobalMap()).value();
   m.AddObservation(Obs(0, 0, {{1.02f, 0.52f}, {1.07f, 0.57f}, {-2.05f, 1.05f}}, {{2.5f, 0.0f}, {0.0f, -2.5f}}));
   m.Update(Pose2D{});
   int lethal = 0;
@@ -41,7 +48,7 @@ TEST(GlobalMap, TwoStatesOnly) {
 }
 
 TEST(GlobalMap, GrowthKeepsOldCells) {
-  auto m = GlobalMap::Create({}).value();
+  auto m = GlobalMap::Create(PaperGlobalMap()).value();
   m.AddObservation(Obs(0, 0, {{1.05f, 0.55f}, {-2.05f, 1.05f}, {2.05f, -2.05f}}, {}));
   m.Update(Pose2D{});
   const CostGrid before = m.grid();
@@ -74,7 +81,7 @@ TEST(GlobalMap, GrowthKeepsOldCells) {
 }
 
 TEST(GlobalMap, MapChangeListsExactlyTheChangedCells) {
-  GlobalMapConfig c;
+  GlobalMapConfig c = PaperGlobalMap();
   c.width = 6.0;
   c.height = 6.0;
   c.origin_x = -3.0;

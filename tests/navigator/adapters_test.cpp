@@ -152,7 +152,7 @@ TEST(DStarGlobalPlanner, StatusesArePassedOnUnfolded) {
 }
 
 TEST(TebLocalPlanner, PlansOnTheCallsInputsAndTimesEachCall) {
-  auto planner = TebLocalPlanner::Create(NavigatorConfig::DefaultTeb(), planning::CostGridObstacleConfig{},
+  auto planner = TebLocalPlanner::Create(planning::TebConfig{}, planning::CostGridObstacleConfig{},
                                          TimeAwarePassingConfig{})
                      .value();
   CostGrid local(GridGeometry{0.05, -3.0, -3.0, 120, 120}, cost::kFree);

@@ -82,12 +82,20 @@ Rates Score(const LabelledCloud& c, const GroundSegmentation& s) {
   return Rates{g ? double(gg) / double(g) : 1.0, o ? double(oo) / double(o) : 1.0};
 }
 
-RansacGroundSegmenter Segmenter(GroundSegmenterConfig c = {}) { return RansacGroundSegmenter::Create(c).value(); }
+// These cases are built around the paper's 4 cm inlier band (bipednav's default is 8 cm, for the
+// simulated D430's noise).
+GroundSegmenterConfig PaperConfig() {
+  GroundSegmenterConfig c;
+  c.distance_threshold = 0.04;
+  return c;
+}
+
+RansacGroundSegmenter Segmenter(GroundSegmenterConfig c = PaperConfig()) { return RansacGroundSegmenter::Create(c).value(); }
 
 TEST(GroundSegmentation, FloorWithBoxesMeetsTruth) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const LabelledCloud c = FloorWithBoxes(Eigen::Vector3f::UnitZ(), 0.0f, seed);
-    GroundSegmenterConfig cfg;
+    GroundSegmenterConfig cfg = PaperConfig();
     cfg.seed = seed;
     auto seg = Segmenter(cfg);
     const GroundSegmentation s = seg.Segment(c.points);

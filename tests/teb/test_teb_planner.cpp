@@ -311,6 +311,7 @@ TEST(TebPlanner, EnclosedGoalIsInfeasible) {
 
 TEST(TebPlanner, GoalReachedWithinTolerance) {
   TebConfig c;
+  c.xy_goal_tolerance = c.yaw_goal_tolerance = 0.2;  // teb_local_planner's (bipednav's are 0.05)
   TebPlanner planner = MakePlanner(c);
   TebInputs in;
   in.start = {1.0, 1.0, 0.1};

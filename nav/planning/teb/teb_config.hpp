@@ -35,8 +35,10 @@ struct TebConfig {
   double footprint_radius = 0.3;     // m, circle used for collision (feasibility) checks
 
   // --- Goal ---
-  double xy_goal_tolerance = 0.2;    // m (paper success criterion)
-  double yaw_goal_tolerance = 0.2;   // rad
+  // TEB's own goal check stays inside the executive's, which judges arrival with the scenario's
+  // tolerances (the paper's success criterion is 0.2 m / 0.2 rad; teb_local_planner's 0.2 / 0.2).
+  double xy_goal_tolerance = 0.05;   // m
+  double yaw_goal_tolerance = 0.05;  // rad
   bool free_goal_vel = false;        // false: the band must come to rest at the final goal
 
   // --- Trajectory (band) ---
