@@ -15,6 +15,11 @@ double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
 
 }  // namespace
 
+Result<void> Validate(const MoverMaskConfig& c) {
+  if (!(c.margin >= 0.0) || !(c.trail >= 0.0)) return MakeError("passing: mover mask margin and trail must be >= 0");
+  return {};
+}
+
 void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config) {
   const GridGeometry& g = grid.geometry;
   for (const planning::Mover& m : movers) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "nav/common/cost_grid.hpp"
+#include "nav/common/result.hpp"
 #include "nav/planning/passing/passing_decision.hpp"
 
 namespace bipednav::nav {
@@ -18,6 +19,9 @@ struct MoverMaskConfig {
   double margin = 0.15;  // m beyond the mover's radius
   double trail = 0.5;    // s of the mover's past track cleared too
 };
+
+/// Ok, or an error naming the first bad field.
+Result<void> Validate(const MoverMaskConfig& config);
 
 /// `grid` with the movers' cells cleared (see the header comment).
 void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config);

@@ -19,9 +19,7 @@ Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning:
   if (!head_on) return MakeError("passing: " + head_on.error());
   auto stop = planning::StopInTime::Create(passing.stop);
   if (!stop) return MakeError("passing: " + stop.error());
-  if (!(passing.mask.margin >= 0.0) || !(passing.mask.trail >= 0.0)) {
-    return MakeError("passing: mover mask margin and trail must be >= 0");
-  }
+  if (auto valid = Validate(passing.mask); !valid) return MakeError(valid.error());
   return std::shared_ptr<TebLocalPlanner>(
       new TebLocalPlanner(std::move(*planner), std::move(*extractor), std::move(*decider), std::move(*head_on), *stop, passing));
 }

@@ -34,7 +34,7 @@ struct TimeAwarePassingConfig {
   planning::PassingConfig decision;    // stand-off, time-to-collision threshold, hysteresis …
   MoverMaskConfig mask;
   planning::HeadOnOffsetConfig head_on;  // keeping to one side of head-on movers
-  planning::StopInTimeConfig stop;     // closing-speed limit near movers (robot radius, braking set by the navigator)
+  planning::StopInTimeConfig stop;     // closing-speed limit near movers (braking, reaction time, gap)
 };
 
 class TebLocalPlanner final : public LocalPlanner {

@@ -80,7 +80,7 @@ RouteProjection ProjectOntoRoute(const std::vector<Eigen::Vector2d>& route, cons
   return best;
 }
 
-Result<HeadOnOffset> HeadOnOffset::Create(const HeadOnOffsetConfig& c) {
+Result<void> Validate(const HeadOnOffsetConfig& c) {
   if (!(c.robot_radius >= 0.0) || !(c.clearance >= 0.0)) return MakeError("head_on: robot_radius and clearance must be >= 0");
   if (!(c.head_on_angle >= 0.0 && c.head_on_angle < M_PI / 2)) return MakeError("head_on: head_on_angle must be in [0, pi/2)");
   if (!(c.min_speed > 0.0)) return MakeError("head_on: min_speed must be > 0");
@@ -88,6 +88,11 @@ Result<HeadOnOffset> HeadOnOffset::Create(const HeadOnOffsetConfig& c) {
       !(c.min_wait_distance > 0.0)) {
     return MakeError("head_on: min_ahead, beyond and wait_back_off must be >= 0, ramp and min_wait_distance > 0");
   }
+  return {};
+}
+
+Result<HeadOnOffset> HeadOnOffset::Create(const HeadOnOffsetConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return HeadOnOffset(c);
 }
 

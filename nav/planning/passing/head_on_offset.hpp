@@ -44,6 +44,9 @@ struct HeadOnOffsetConfig {
   double min_wait_distance = 0.5;  // m; a waiting spot closer along the route is not used
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const HeadOnOffsetConfig& config);
+
 enum class PassSide { kNone, kLeft, kRight };
 const char* ToString(PassSide side);
 

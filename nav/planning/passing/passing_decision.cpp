@@ -96,7 +96,7 @@ ConflictZone FindConflictZone(const std::vector<Eigen::Vector2d>& route, const M
   return z;
 }
 
-Result<PassingDecider> PassingDecider::Create(const PassingConfig& c) {
+Result<void> Validate(const PassingConfig& c) {
   if (!(c.robot_radius >= 0.0)) return MakeError("passing: robot_radius must be >= 0");
   if (!(c.stand_off >= 0.0)) return MakeError("passing: stand_off must be >= 0");
   if (!(c.behind_gap >= 0.0 && c.behind_gap <= c.stand_off)) return MakeError("passing: behind_gap must be in [0, stand_off]");
@@ -112,6 +112,11 @@ Result<PassingDecider> PassingDecider::Create(const PassingConfig& c) {
     return MakeError("passing: longitudinal_angle must be in [0, pi/2)");
   }
   if (!(c.sample_step > 0.0) || !(c.lookahead > 0.0)) return MakeError("passing: sample_step and lookahead must be > 0");
+  return {};
+}
+
+Result<PassingDecider> PassingDecider::Create(const PassingConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return PassingDecider(c);
 }
 

@@ -56,6 +56,9 @@ struct PassingConfig {
   double lookahead = 5.0;             // m of route examined
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const PassingConfig& config);
+
 /// A tracked moving obstacle, world frame.
 struct Mover {
   int id = 0;                                          // stable across cycles (the tracker's id)

@@ -5,12 +5,17 @@
 
 namespace bipednav::planning {
 
-Result<StopInTime> StopInTime::Create(const StopInTimeConfig& c) {
+Result<void> Validate(const StopInTimeConfig& c) {
   if (!(c.robot_radius >= 0.0)) return MakeError("stop_in_time: robot_radius must be >= 0");
   if (!(c.min_gap >= 0.0)) return MakeError("stop_in_time: min_gap must be >= 0");
   if (!(c.reaction_time >= 0.0)) return MakeError("stop_in_time: reaction_time must be >= 0");
   if (!(c.brake_decel > 0.0)) return MakeError("stop_in_time: brake_decel must be > 0");
   if (!(c.head_on_angle >= 0.0 && c.head_on_angle < M_PI / 2)) return MakeError("stop_in_time: head_on_angle must be in [0, pi/2)");
+  return {};
+}
+
+Result<StopInTime> StopInTime::Create(const StopInTimeConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
   return StopInTime(c);
 }
 

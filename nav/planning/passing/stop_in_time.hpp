@@ -38,6 +38,9 @@ struct StopInTimeConfig {
   double head_on_angle = 0.6;  // rad; a mover moving this close to against the robot counts its approach
 };
 
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const StopInTimeConfig& config);
+
 struct StopInTimeResult {
   Twist2D command;         // the limited command, body frame
   double scale = 1.0;      // factor applied to (vx, vy): 1 when no mover limits the command
