@@ -1,8 +1,24 @@
 #include "nav/common/parallel_for.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace bipednav {
+
+template <typename Ready>
+bool ParallelFor::SpinUntil(const Ready& ready) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicroseconds);
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return ready();
+    std::this_thread::yield();  // a loaded machine's other threads go first
+  }
+}
 
 ParallelFor::ParallelFor(int num_threads) {
   if (num_threads <= 0) num_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -63,8 +79,10 @@ void ParallelFor::Start(int n, int block, const std::function<void(int, int)>& f
   }
   start_cv_.notify_all();
   Work(*job);
+  const auto all_done = [&] { return job->done.load() == job->blocks; };
+  SpinUntil(all_done);
   std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [&] { return job->done.load() == job->blocks; });
+  done_cv_.wait(lock, all_done);
   job_.reset();
 }
 
@@ -72,6 +90,7 @@ void ParallelFor::WorkerLoop() {
   long seen = 0;
   for (;;) {
     std::shared_ptr<Job> job;
+    SpinUntil([&] { return stop_.load() || generation_.load() != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });

@@ -10,6 +10,11 @@
 // another reads, and the caller combines their results afterwards in a fixed order. Used by the
 // sensor simulation (sim/sensors), LOAM (nav/odometry) and TEB's homotopy alternatives
 // (nav/planning/teb); no MuJoCo, no logging. Not re-entrant: a task must not call its own pool.
+// Waking: an idle worker, and a caller waiting for the last blocks, first poll for up to
+// kSpinMicroseconds (yielding between polls, so a loaded machine's other threads go first)
+// before sleeping on a condition variable. The loops come every few hundred microseconds (a 5 ms
+// sim step has three or four) and are small (a LiDAR step is ~0.1 ms of rays), while a sleeping
+// thread takes tens of microseconds to wake: without polling, sharing them gained nothing.
 #pragma once
 
 #include <atomic>
@@ -48,14 +53,18 @@ class ParallelFor {
   void Start(int n, int block, const std::function<void(int, int)>& fn);  // and wait
   void Work(Job& job);
   void WorkerLoop();
+  /// Polls `ready` for up to kSpinMicroseconds; true as soon as it holds.
+  template <typename Ready>
+  static bool SpinUntil(const Ready& ready);
+  static constexpr int kSpinMicroseconds = 200;
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_cv_;
   std::condition_variable done_cv_;
   std::shared_ptr<Job> job_;  // the current job; workers keep theirs alive while they look at it
-  long generation_ = 0;
-  bool stop_ = false;
+  std::atomic<long> generation_{0};  // written under mutex_, polled without it
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace bipednav

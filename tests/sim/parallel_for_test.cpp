@@ -1,10 +1,14 @@
 // ParallelFor covers every index exactly once, for any size and thread count, including loops
 // run back to back (a late worker must not take blocks of a finished loop); RunTasks runs every
-// task exactly once and returns only when all are done, also mixed with loops on the same pool.
+// task exactly once and returns only when all are done, also mixed with loops on the same pool;
+// loops that come while the workers poll and loops that come after they went to sleep (longer
+// pauses than the polling budget) are all covered, and a pool is destroyed in either state.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <functional>
+#include <thread>
 #include <vector>
 
 #include "nav/common/parallel_for.hpp"
@@ -52,6 +56,22 @@ TEST(ParallelForTest, RunTasksRunsEveryTaskOnceAndWaitsForAll) {
         ASSERT_EQ(covered.load(), 100);
       }
     }
+  }
+}
+
+TEST(ParallelForTest, LoopsWhileWorkersPollAndAfterTheySleep) {
+  for (int threads : {2, 3}) {
+    for (int pause_us : {0, 50, 400}) {  // within, near and beyond the polling budget (200 us)
+      ParallelFor pool(threads);
+      for (int repeat = 0; repeat < 30; ++repeat) {
+        std::atomic<int> covered{0};
+        pool.Run(1000, [&](int begin, int end) { covered.fetch_add(end - begin); });
+        ASSERT_EQ(covered.load(), 1000) << "threads " << threads << " pause " << pause_us;
+        if (pause_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(pause_us));
+      }
+    }  // destroyed right after a loop: its workers are polling
+    ParallelFor sleeping(threads);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // destroyed with its workers asleep
   }
 }
 
