@@ -43,7 +43,7 @@ FeatureSet FeatureExtractor::Extract(const LidarSweep& sweep, ParallelFor* pool)
   }
   // Gravity up in the sensor frame, the base frame being upright.
   const Eigen::Vector3f up = (sweep.sensor_to_base.linear().transpose() * Eigen::Vector3d::UnitZ()).cast<float>();
-  const std::vector<std::vector<char>> ground = LabelGround(by_ring, up, config_.ground);
+  const std::vector<std::vector<char>> ground = LabelGround(by_ring, up, config_.ground, pool);
   std::vector<FeatureSet> per_ring(by_ring.size());
   const auto extract = [&](int begin, int end) {
     for (int r = begin; r < end; ++r) ExtractRing(by_ring[r], ground[r], &per_ring[r]);

@@ -8,7 +8,8 @@
 namespace bipednav::odometry {
 
 std::vector<std::vector<char>> LabelGround(const std::vector<std::vector<const LidarPoint*>>& by_ring,
-                                           const Eigen::Vector3f& up, const GroundLabelConfig& config) {
+                                           const Eigen::Vector3f& up, const GroundLabelConfig& config,
+                                           ParallelFor* pool) {
   std::vector<std::vector<char>> ground(by_ring.size());
   for (std::size_t r = 0; r < by_ring.size(); ++r) ground[r].assign(by_ring[r].size(), 0);
   if (!config.enabled || by_ring.size() < 2 || !(config.azimuth_bin > 0.0)) return ground;
@@ -16,13 +17,21 @@ std::vector<std::vector<char>> LabelGround(const std::vector<std::vector<const L
   const float scale = static_cast<float>(bins / (2.0 * M_PI));
   // Azimuth bin of every return, computed once (FastAtan2: error < 1e-4 rad << one bin).
   std::vector<std::vector<int>> bin(by_ring.size());
-  for (std::size_t r = 0; r < by_ring.size(); ++r) {
-    bin[r].resize(by_ring[r].size());
-    for (std::size_t k = 0; k < by_ring[r].size(); ++k) {
-      const Eigen::Vector3f& p = by_ring[r][k]->position;
-      const float a = FastAtan2(p.y(), p.x()) + static_cast<float>(M_PI);  // [0, 2 pi]
-      bin[r][k] = std::min(bins - 1, std::max(0, static_cast<int>(a * scale)));
+  const auto bin_rings = [&](int begin, int end) {
+    for (std::size_t r = static_cast<std::size_t>(begin); r < static_cast<std::size_t>(end); ++r) {
+      bin[r].resize(by_ring[r].size());
+      for (std::size_t k = 0; k < by_ring[r].size(); ++k) {
+        const Eigen::Vector3f& p = by_ring[r][k]->position;
+        const float a = FastAtan2(p.y(), p.x()) + static_cast<float>(M_PI);  // [0, 2 pi]
+        bin[r][k] = std::min(bins - 1, std::max(0, static_cast<int>(a * scale)));
+      }
     }
+  };
+  const int rings = static_cast<int>(by_ring.size());
+  if (pool != nullptr) {
+    pool->Run(rings, bin_rings, /*min_size=*/2);
+  } else {
+    bin_rings(0, rings);
   }
   const float sin_slope = static_cast<float>(std::sin(config.max_slope));
   std::vector<int> upper(static_cast<std::size_t>(bins));

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "nav/common/parallel_for.hpp"
 #include "nav/common/sensor_data.hpp"
 
 namespace bipednav::odometry {
@@ -24,8 +25,10 @@ struct GroundLabelConfig {
 };
 
 /// by_ring[r] = the returns of ring r (0 = lowest) in firing order; returns ground[r][k] for
-/// by_ring[r][k]. Only returns below the sensor (p . up < 0) are considered.
+/// by_ring[r][k]. Only returns below the sensor (p . up < 0) are considered. With a pool the
+/// returns' azimuth bins are computed ring by ring on it (same result).
 std::vector<std::vector<char>> LabelGround(const std::vector<std::vector<const LidarPoint*>>& by_ring,
-                                           const Eigen::Vector3f& up, const GroundLabelConfig& config);
+                                           const Eigen::Vector3f& up, const GroundLabelConfig& config,
+                                           ParallelFor* pool = nullptr);
 
 }  // namespace bipednav::odometry

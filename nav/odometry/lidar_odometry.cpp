@@ -45,22 +45,28 @@ ScanMatch LidarOdometry::Match(const LidarSweep& sweep, const MotionPrior& prior
   out.less_sharp = static_cast<int>(raw.less_sharp.size());
   out.less_flat = static_cast<int>(raw.less_flat.size());
   const Eigen::Isometry3d lidar_motion = config_.deskew ? S.inverse() * prior.base_motion * S : Eigen::Isometry3d::Identity();
-  if (config_.deskew) {
-    DeskewToEnd(lidar_motion, period, &raw.less_sharp);
-    DeskewToEnd(lidar_motion, period, &raw.less_flat);
-  }
+  // Three independent pieces, side by side on the pool (each writes only its own result): the
+  // whole sweep's range image for carving, and the de-skewed, voxelised edges and planes.
   pending_image_.reset();
-  if (config_.map.carve) {
+  const auto carve_image = [&] {
+    if (!config_.map.carve) return;
     std::vector<std::uint16_t> rings;
     rings.reserve(sweep.points.size());
     for (const LidarPoint& p : sweep.points) rings.push_back(p.ring);
     pending_image_.emplace(DeskewSweepToEnd(sweep, lidar_motion), rings, sweep.num_rings, config_.map.carve_azimuth_bins,
                            config_.map.carve_elevation_tolerance);
-  }
+  };
+  const auto edges = [&] {
+    if (config_.deskew) DeskewToEnd(lidar_motion, period, &raw.less_sharp);
+    pending_edges_ = VoxelNearestToCentroid(raw.less_sharp, static_cast<float>(config_.mapping_edge_voxel));
+  };
+  const auto planes = [&] {
+    if (config_.deskew) DeskewToEnd(lidar_motion, period, &raw.less_flat);
+    pending_planes_ = VoxelNearestToCentroid(raw.less_flat, static_cast<float>(config_.mapping_plane_voxel));
+  };
+  pool_->RunTasks({carve_image, planes, edges});
   pending_ground_z_ = prior.ground_z;
   pending_stamp_ = out.stamp;
-  pending_edges_ = VoxelNearestToCentroid(raw.less_sharp, static_cast<float>(config_.mapping_edge_voxel));
-  pending_planes_ = VoxelNearestToCentroid(raw.less_flat, static_cast<float>(config_.mapping_plane_voxel));
   pending_ = true;
   out.map_edges = map_.edges().cloud.size();
   out.map_planes = map_.planes().cloud.size();

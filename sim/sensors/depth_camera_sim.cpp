@@ -70,7 +70,7 @@ DepthCloud DepthCameraSim::Capture(double now, const Eigen::Isometry3d& sensor_i
         keep_[i] = 1;
       }
     }
-  });
+  }, /*min_size=*/8);  // a row is width draws and divisions: worth sharing from a few rows on
   DepthCloud cloud;
   cloud.sensor_name = name_;
   cloud.stamp = now;

@@ -70,7 +70,7 @@ void EmbreeRayCaster::Cast(const std::vector<Ray>& rays, double max_range, std::
       const int first = p * kPacketSize;
       CastPacket(rays.data() + first, std::min(kPacketSize, n - first), max_range, ranges.data() + first);
     }
-  });
+  }, kMinPacketsToShare);
 }
 
 void EmbreeRayCaster::CastFan(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& directions,
@@ -87,7 +87,7 @@ void EmbreeRayCaster::CastFan(const Eigen::Isometry3d& pose, const std::vector<E
       for (int i = 0; i < count; ++i) rays[i] = Ray{origin, R * directions[first + i]};
       CastPacket(rays, count, max_range, ranges.data() + first);
     }
-  });
+  }, kMinPacketsToShare);
 }
 
 }  // namespace bipednav::sim

@@ -32,6 +32,7 @@ class EmbreeRayCaster final : public RayCaster {
                std::vector<double>& ranges) override;
 
   static constexpr int kPacketSize = 16;
+  static constexpr int kMinPacketsToShare = 2;  // a packet is ~2-5 us of work: two are worth sharing
 
  private:
   EmbreeRayCaster(const mjData* data, std::unique_ptr<EmbreeScene> scene, int num_threads);
