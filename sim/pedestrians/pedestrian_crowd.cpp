@@ -34,6 +34,7 @@ PedestrianCrowd::PedestrianCrowd(const Scenario& scenario, std::uint64_t seed, d
   for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
     const Obstacle& o = scenario.obstacles[i];
     states_[i] = StateAt(o, 0.0);
+    if (o.changes_over_time()) changing_.push_back(i);  // the others keep their state at t = 0
     if (!o.social_force) continue;
     Agent a;
     a.index = i;
@@ -84,7 +85,7 @@ void PedestrianCrowd::Advance(double t, const Eigen::Vector2d& robot, const Eige
   const double dt = started_ ? t - time_ : 0.0;
   started_ = true;
   time_ = t;
-  for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+  for (const std::size_t i : changing_) {
     const Obstacle& o = scenario_.obstacles[i];
     if (o.social_force) {
       states_[i].present = o.appear <= t && t < o.vanish;

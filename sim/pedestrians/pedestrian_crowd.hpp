@@ -56,6 +56,7 @@ class PedestrianCrowd {
   double robot_radius_;
   std::vector<Agent> agents_;
   std::vector<ObstacleState> states_;
+  std::vector<std::size_t> changing_;  // the obstacles whose state depends on time
   double time_ = 0.0;
   bool started_ = false;
 };

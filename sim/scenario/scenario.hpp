@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -93,6 +94,9 @@ struct Obstacle {
 
   /// Static when neither motion is set.
   bool is_dynamic() const { return motion.has_value() || social_force.has_value(); }
+  /// Whether its state depends on time (it moves, appears late or vanishes); otherwise it is the
+  /// state at t = 0 for every t >= 0.
+  bool changes_over_time() const { return is_dynamic() || appear > 0.0 || std::isfinite(vanish); }
 };
 
 enum class ControllerKind { kStandin, kDigit };

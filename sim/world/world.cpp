@@ -84,6 +84,14 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
   }
   const int joint = mj_name2id(m, mjOBJ_JOINT, "base_free");
   base_qpos_ = joint >= 0 ? m->jnt_qposadr[joint] : 0;
+  // The static world body's geoms are the model's last (world_xml.hpp): pose them once here.
+  moving_geoms_ = m->ngeom;
+  const int fixed = mj_name2id(m, mjOBJ_BODY, kStaticWorldBody);
+  if (fixed >= 0 && m->body_weldid[fixed] == 0 && m->body_geomnum[fixed] > 0 &&
+      m->body_geomadr[fixed] + m->body_geomnum[fixed] == m->ngeom) {
+    moving_geoms_ = m->body_geomadr[fixed];
+  }
+  mj_kinematics(m, d);
 }
 
 World::~World() {
@@ -134,7 +142,15 @@ void World::SetRobotPose(const Eigen::Isometry3d& base, const std::vector<std::p
 }
 
 void World::Forward() {
-  mj_kinematics(model_, data_);
+  const int all_geoms = model_->ngeom;
+  model_->ngeom = moving_geoms_;  // the static geoms keep the poses of construction
+  try {
+    mj_kinematics(model_, data_);
+  } catch (...) {
+    model_->ngeom = all_geoms;
+    throw;
+  }
+  model_->ngeom = all_geoms;
   // With no world collider near, no contact is possible (when only world colliders can touch
   // the robot): MuJoCo's pass over every geom pair, which grows with the world, is skipped.
   if (EnableNearColliders() || !only_world_touches_robot_) {

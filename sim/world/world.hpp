@@ -5,7 +5,8 @@
 // and collision detection.
 // Absent obstacles (before `appear` or after `vanish`) are parked far below the floor, where no
 // sensor ray and no robot geom can reach them.
-// Forward() keeps collision detection flat in the number of obstacles: before mj_collision, every
+// Forward() keeps kinematics and collision detection flat in the number of static obstacles: the
+// static world body's geoms are posed once, and before mj_collision, every
 // world geom whose bounding sphere cannot reach the sphere enclosing the robot's collision geoms
 // has its collision bits cleared for that call (restored when it comes near). MuJoCo discards such
 // pairs by the same bounding-sphere test, so the contacts are exactly those of the full model.
@@ -47,7 +48,11 @@ class World {
   /// Poses the robot: base (pelvis) pose in the world and named joint angles (rad).
   void SetRobotPose(const Eigen::Isometry3d& base_in_world, const std::vector<std::pair<std::string, double>>& joints);
   /// Kinematics and collision detection (skipped, with no contacts, while no world collider is
-  /// near the robot and nothing else can touch it); throws MujocoError on a MuJoCo error.
+  /// near the robot and nothing else can touch it); throws MujocoError on a MuJoCo error. The
+  /// kinematics leave out the static world body's geoms (walls, static obstacles), posed once
+  /// at construction: MuJoCo would recompute their unchanging poses every step, which grew the
+  /// step with the number of obstacles (mj_kinematics runs over m->ngeom, so the model's geom
+  /// count is lowered to the moving geoms for that call).
   void Forward();
 
   /// World pose of a site (sensor mount), after Forward().
@@ -69,8 +74,10 @@ class World {
   mjData* data_ = nullptr;
   std::vector<int> obstacle_mocap_;  // per scenario obstacle: mocap index, or -1 if static
   std::vector<int> obstacle_body_;   // per scenario obstacle: its mocap body, or -1
-  std::vector<char> body_absent_;
-  std::vector<ObstacleState> obstacle_states_;  // per scenario obstacle    // per body: 1 for an absent obstacle's (parked) body
+  std::vector<char> body_absent_;               // per body: 1 for an absent obstacle's (parked) body
+  std::vector<ObstacleState> obstacle_states_;  // per scenario obstacle
+  int moving_geoms_ = 0;  // geoms [0, moving_geoms_) are posed each Forward(); the rest, the
+                          // static world body's (world_xml.hpp), once at construction
   struct Collider {
     int geom;
     int contype, conaffinity;  // as compiled

@@ -53,7 +53,7 @@ std::string WallGeoms(const Walls& w) {
 
 }  // namespace
 
-bool NeedsMocap(const Obstacle& o) { return o.is_dynamic() || o.appear > 0.0 || std::isfinite(o.vanish); }
+bool NeedsMocap(const Obstacle& o) { return o.changes_over_time(); }
 
 Result<std::string> BuildWorldXml(const Scenario& s, const std::string& robot_mjcf) {
   const std::string tag = "<worldbody>";
@@ -73,17 +73,24 @@ Result<std::string> BuildWorldXml(const Scenario& s, const std::string& robot_mj
   std::ostringstream world;
   world << "\n    <light name=\"sun\" directional=\"true\" pos=\"0 0 10\" dir=\"0.3 0.2 -1\" castshadow=\"false\"/>\n";
   world << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" material=\"floor_mat\" group=\"0\" contype=\"0\" conaffinity=\"0\"/>\n";
-  if (s.walls) world << WallGeoms(*s.walls);
+  std::ostringstream fixed;  // the static body, last in the model
+  if (s.walls) fixed << WallGeoms(*s.walls);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
     if (NeedsMocap(o)) {
       world << "    <body name=\"obstacle_" << i << "\" mocap=\"true\" pos=\"" << o.xy.x() << ' ' << o.xy.y()
             << " 0\" euler=\"0 0 " << o.yaw << "\">" << ObstacleGeom(o, static_cast<int>(i), true) << "</body>\n";
     } else {
-      world << "    " << ObstacleGeom(o, static_cast<int>(i), false) << "\n";
+      fixed << "    " << ObstacleGeom(o, static_cast<int>(i), false) << "\n";
     }
   }
   std::string xml = robot_mjcf;
+  const std::string end_tag = "</worldbody>";
+  const std::size_t end = xml.rfind(end_tag);
+  if (end == std::string::npos || end < at) return MakeError("robot model has no </worldbody>");
+  if (!fixed.str().empty()) {
+    xml.insert(end, std::string("  <body name=\"") + kStaticWorldBody + "\">\n" + fixed.str() + "  </body>\n  ");
+  }
   xml.insert(at + tag.size(), world.str());
   xml.insert(at, head.str());
   return xml;

@@ -1,6 +1,9 @@
-// Builds the MJCF of a scenario's world around the robot model: ground, room walls, static
-// obstacles as world geoms, and every obstacle that moves, appears or vanishes as a mocap body
-// (named "obstacle_<index>") whose pose the World sets from the obstacle's schedule.
+// Builds the MJCF of a scenario's world around the robot model: ground, room walls and static
+// obstacles, and every obstacle that moves, appears or vanishes as a mocap body (named
+// "obstacle_<index>") whose pose the World sets from the obstacle's schedule. The walls and the
+// static obstacles are the geoms of one static body (kStaticWorldBody, no joint, welded to the
+// world) written last in <worldbody>, so that their geoms are the model's last ones: the World
+// poses them once and leaves them out of each step's kinematics (world.hpp).
 // Walls: four boxes outside the room rectangle (inner faces on its edges), 0.1 m thick, 1.5 m
 // high. Obstacle i's geom is named "obstacle_<i>" whichever kind it is.
 #pragma once
@@ -13,6 +16,7 @@
 namespace bipednav::sim {
 
 constexpr double kWallThickness = 0.1;  // m
+constexpr const char* kStaticWorldBody = "static_world";
 constexpr double kWallHeight = 1.5;     // m
 
 /// Colours (linear RGBA) of the world's geoms, for pictures and their legends.

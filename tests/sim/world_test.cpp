@@ -140,7 +140,8 @@ goals: [{time: 0, pose: [1.0, 0.0, 0.0]}]
 // Far obstacles change neither MuJoCo's contacts (Forward() clears the collision bits of geoms that
 // cannot reach the robot) nor the clearance (SafetyMonitor skips obstacles that cannot be the
 // nearest): both against references that see every obstacle, at robot poses all over a random
-// field of cylinders and boxes, touching ones included.
+// field of cylinders and boxes, touching ones included. Every geom's pose after Forward() (which
+// poses the static ones once, at construction) equals a full mj_kinematics pass.
 TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> u(-4.0, 4.0), r(0.05, 0.4), yaw(-1.5, 1.5), h(0.2, 1.5);
@@ -170,6 +171,7 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
   }
   mjModel* full = mj_copyModel(nullptr, w.model());  // every collision bit as compiled
   mjData* ref = mj_makeData(full);
+  mjData* posed = mj_makeData(full);
   int touching = 0, compared = 0;
   for (int k = 0; k < 400; ++k) {
     const Pose2D p{u(rng), u(rng), 3.0 * yaw(rng)};
@@ -179,6 +181,15 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
     w.SetObstacleTime(0.0);
     w.SetRobotPose(base, {});
     w.Forward();
+    // The static geoms, posed once and left out of Forward()'s kinematics, are where a full
+    // pass over every geom puts them (to rounding: the second pass starts from the quaternions
+    // the first one normalised).
+    mj_copyData(posed, full, w.data());
+    mj_kinematics(full, posed);
+    for (int g = 0; g < full->ngeom; ++g) {
+      for (int i = 0; i < 3; ++i) ASSERT_NEAR(w.data()->geom_xpos[3 * g + i], posed->geom_xpos[3 * g + i], 1e-12) << "geom " << g;
+      for (int i = 0; i < 9; ++i) ASSERT_NEAR(w.data()->geom_xmat[9 * g + i], posed->geom_xmat[9 * g + i], 1e-12) << "geom " << g;
+    }
     mj_copyData(ref, full, w.data());
     mj_collision(full, ref);
     ASSERT_EQ(w.RobotContacts(), ref->ncon) << "pose " << k;
@@ -204,6 +215,7 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
     ++compared;
   }
   mj_deleteData(ref);
+  mj_deleteData(posed);
   mj_deleteModel(full);
   EXPECT_GT(touching, 10);
   EXPECT_GT(compared, 100);
