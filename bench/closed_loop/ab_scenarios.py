@@ -43,9 +43,11 @@ def run_once(binary, threads, scenario, extra):
         path = f.name
     cmd = [binary, "run", scenario, "--metrics", path, "--no-progress", "--threads", str(threads)] + extra
     start = time.monotonic()
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    err = tempfile.TemporaryFile()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err)
     # The main thread's on-CPU time (schedstat, ns), sampled every 10 ms until the process ends:
-    # the part of the work that did not run beside it, a load-robust view of the critical path.
+    # the part of the work that did not run beside it, a load-robust view of the critical path
+    # (it includes the time the thread polls for the pool's last blocks, up to 200 us a loop).
     main_run_ns = 0
     status = usage = None
     while True:
@@ -59,9 +61,16 @@ def run_once(binary, threads, scenario, extra):
             break
         time.sleep(0.01)
     wall = time.monotonic() - start
-    with open(path) as f:
-        metrics = json.load(f)
-    os.unlink(path)
+    try:
+        with open(path) as f:
+            metrics = json.load(f)
+    except (OSError, ValueError):
+        err.seek(0)
+        tail = err.read().decode(errors="replace").strip().splitlines()[-5:]
+        sys.exit("ab_scenarios.py: no metrics from " + " ".join(cmd) + "\n  " + "\n  ".join(tail))
+    finally:
+        if os.path.exists(path):
+            os.unlink(path)
     return {"status": status, "wall": wall, "cpu": usage.ru_utime + usage.ru_stime, "main_cpu": main_run_ns * 1e-9,
             "metrics": metrics}
 
