@@ -20,40 +20,19 @@ bool Due(double now, double start, double frequency, long& count) {
 
 // The values several modules hold a copy of must agree (NavigatorConfig::WithFootprintRadius
 // sets the footprint's; the parameter table sets TEB's limits and the passing decision's together).
-Result<void> CheckSharedValues(const NavigatorConfig& c) {
-  struct Copy {
-    const char* name;
-    double value;
-  };
-  const auto disagree = [](const char* owner, double expected, std::initializer_list<Copy> copies) -> Result<void> {
-    for (const Copy& copy : copies) {
-      if (copy.value != expected) {
-        std::ostringstream out;
-        out << copy.name << " (" << copy.value << ") differs from " << owner << " (" << expected
-            << "); set the copies together (NavigatorConfig::WithFootprintRadius, the parameter table)";
-        return MakeError(out.str());
-      }
+Result<void> CheckSharedValues(const NavigatorConfig& given) {
+  NavigatorConfig c = given;  // (the fields are reached through mutable accessors)
+  for (const SharedValue& shared : SharedValues()) {
+    const double expected = shared.value(c);
+    for (const auto& [name, field] : shared.copies) {
+      if (field(c) == expected) continue;
+      std::ostringstream out;
+      out << name << " (" << field(c) << ") differs from nav." << shared.key << " (" << expected
+          << "); set the copies together (NavigatorConfig::WithFootprintRadius, the parameter table)";
+      return MakeError(out.str());
     }
-    return {};
-  };
-  const double r = c.footprint_radius;
-  if (auto e = disagree("nav.footprint_radius", r,
-                        {{"mapping.global_map.inflation.robot_radius", c.mapping.global_map.inflation.robot_radius},
-                         {"mapping.local_map.inflation.robot_radius", c.mapping.local_map.inflation.robot_radius},
-                         {"local_planner.footprint_radius", c.local_planner.footprint_radius},
-                         {"passing.decision.robot_radius", c.passing.decision.robot_radius},
-                         {"passing.head_on.robot_radius", c.passing.head_on.robot_radius},
-                         {"passing.stop.robot_radius", c.passing.stop.robot_radius}});
-      !e) {
-    return e;
   }
-  if (auto e = disagree("nav.max_vel_x", c.local_planner.max_vel_x, {{"passing.decision.max_speed", c.passing.decision.max_speed}}); !e) {
-    return e;
-  }
-  if (auto e = disagree("nav.max_vel_theta", c.local_planner.max_vel_theta, {{"executive.max_vel_theta", c.executive.max_vel_theta}}); !e) {
-    return e;
-  }
-  return disagree("nav.acc_lim_x", c.local_planner.acc_lim_x, {{"passing.decision.accel_limit", c.passing.decision.accel_limit}});
+  return {};
 }
 
 }  // namespace

@@ -12,15 +12,19 @@
 //     omnidirectional, as teb_local_planner does for holonomic robots (planning::DriveModeOf);
 //   - TEB's goal tolerances are tight (the executive judges arrival with the scenario's);
 //   - footprint_radius is the one robot footprint: the inflation layers, TEB and the passing
-//     modules hold copies of it, set together by WithFootprintRadius, and the recovery's
-//     free-space check uses it; Navigator::Create refuses copies that disagree (it overwrites
-//     nothing). Likewise the passing decision's cruise speed and acceleration and the
-//     executive's turn rate are TEB's max_vel_x, acc_lim_x and max_vel_theta (the parameter
-//     table sets both);
+//     modules hold copies of it, and the recovery's free-space check uses it. Likewise the
+//     passing decision's cruise speed and acceleration and the executive's turn rate are TEB's
+//     max_vel_x, acc_lim_x and max_vel_theta. SharedValues() lists every such copy: it sets
+//     them together (WithFootprintRadius, the parameter table) and Navigator::Create refuses
+//     copies that disagree (it overwrites nothing);
 //   - localisation is proprioceptive odometry fused with degeneracy-aware LOAM
 //     (nav/localization/localizer.hpp): the navigator never reads ground truth unless the
 //     source is ground_truth.
 #pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "nav/executive/executive_config.hpp"
 #include "nav/mapping/map_builder.hpp"
@@ -55,18 +59,66 @@ struct NavigatorConfig {
   ExecutiveConfig executive;
 
   /// This config for a robot of footprint radius `r` (m): sets footprint_radius and every copy
-  /// of it (both inflation layers, TEB, passing decision, head-on offset, stop in time).
-  NavigatorConfig WithFootprintRadius(double r) const {
-    NavigatorConfig c = *this;
-    c.footprint_radius = r;
-    c.mapping.global_map.inflation.robot_radius = r;
-    c.mapping.local_map.inflation.robot_radius = r;
-    c.local_planner.footprint_radius = r;
-    c.passing.decision.robot_radius = r;
-    c.passing.head_on.robot_radius = r;
-    c.passing.stop.robot_radius = r;
-    return c;
-  }
+  /// of it (SharedValues: both inflation layers, TEB, passing decision, head-on offset, stop in
+  /// time).
+  NavigatorConfig WithFootprintRadius(double r) const;
 };
+
+/// A value several modules keep a copy of: the robot's footprint radius, and TEB's limits that
+/// time-aware passing and the executive count on. `key` names it (the parameter table's key,
+/// nav. omitted), `value` is where it lives, `copies` where its copies do. This one list is what
+/// sets them together (SetShared: WithFootprintRadius, the parameter table's entries) and what
+/// Navigator::Create checks (it refuses copies that disagree, naming them).
+struct SharedValue {
+  using Field = double& (*)(NavigatorConfig&);
+  const char* key;
+  Field value;
+  std::vector<std::pair<const char*, Field>> copies;
+};
+
+inline const std::vector<SharedValue>& SharedValues() {
+  static const std::vector<SharedValue> kShared = {
+      {"footprint_radius",
+       [](NavigatorConfig& c) -> double& { return c.footprint_radius; },
+       {{"mapping.global_map.inflation.robot_radius",
+         [](NavigatorConfig& c) -> double& { return c.mapping.global_map.inflation.robot_radius; }},
+        {"mapping.local_map.inflation.robot_radius",
+         [](NavigatorConfig& c) -> double& { return c.mapping.local_map.inflation.robot_radius; }},
+        {"local_planner.footprint_radius", [](NavigatorConfig& c) -> double& { return c.local_planner.footprint_radius; }},
+        {"passing.decision.robot_radius", [](NavigatorConfig& c) -> double& { return c.passing.decision.robot_radius; }},
+        {"passing.head_on.robot_radius", [](NavigatorConfig& c) -> double& { return c.passing.head_on.robot_radius; }},
+        {"passing.stop.robot_radius", [](NavigatorConfig& c) -> double& { return c.passing.stop.robot_radius; }}}},
+      {"max_vel_x",
+       [](NavigatorConfig& c) -> double& { return c.local_planner.max_vel_x; },
+       {{"passing.decision.max_speed", [](NavigatorConfig& c) -> double& { return c.passing.decision.max_speed; }}}},
+      {"acc_lim_x",
+       [](NavigatorConfig& c) -> double& { return c.local_planner.acc_lim_x; },
+       {{"passing.decision.accel_limit", [](NavigatorConfig& c) -> double& { return c.passing.decision.accel_limit; }}}},
+      {"max_vel_theta",
+       [](NavigatorConfig& c) -> double& { return c.local_planner.max_vel_theta; },
+       {{"executive.max_vel_theta", [](NavigatorConfig& c) -> double& { return c.executive.max_vel_theta; }}}},
+  };
+  return kShared;
+}
+
+/// The shared value named `key` (one of SharedValues()); nullptr for any other key.
+inline const SharedValue* FindSharedValue(const std::string& key) {
+  for (const SharedValue& s : SharedValues()) {
+    if (key == s.key) return &s;
+  }
+  return nullptr;
+}
+
+/// Sets a shared value and all its copies to v.
+inline void SetShared(const SharedValue& shared, NavigatorConfig& c, double v) {
+  shared.value(c) = v;
+  for (const auto& copy : shared.copies) copy.second(c) = v;
+}
+
+inline NavigatorConfig NavigatorConfig::WithFootprintRadius(double r) const {
+  NavigatorConfig c = *this;
+  SetShared(*FindSharedValue("footprint_radius"), c, r);
+  return c;
+}
 
 }  // namespace bipednav::nav

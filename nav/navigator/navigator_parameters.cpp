@@ -16,33 +16,27 @@ Parameter<NavigatorConfig> Localization() {
   return p;
 }
 
-// A TEB limit another module holds a copy of (the passing decision's cruise speed and
+// A TEB limit another module holds a copy of (SharedValues: the passing decision's cruise speed and
 // acceleration, the executive's rotate-in-place limit): one value, set in both
 // (Navigator::Create refuses copies that disagree).
-template <class Teb, class Copy>
-Parameter<NavigatorConfig> SharedLimit(const char* key, const char* unit, const char* meaning, double lo, double hi,
-                                             Teb teb, Copy copy) {
-  Parameter<NavigatorConfig> p = NumberParameter<NavigatorConfig>(key, unit, meaning, lo, hi, teb);
-  p.set = [teb, copy](NavigatorConfig& c, double v) { teb(c) = copy(c) = v; };
+Parameter<NavigatorConfig> SharedLimit(const char* key, const char* unit, const char* meaning, double lo, double hi) {
+  const SharedValue* shared = FindSharedValue(key);
+  Parameter<NavigatorConfig> p = NumberParameter<NavigatorConfig>(key, unit, meaning, lo, hi, shared->value);
+  p.set = [shared](NavigatorConfig& c, double v) { SetShared(*shared, c, v); };
   return p;
 }
 
 Parameter<NavigatorConfig> MaxVelX() {
-  return SharedLimit("max_vel_x", "m/s", "TEB forward limit (also the cruise speed of time-aware passing)", 0.01, 2.0,
-                           [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_x; },
-                           [](NavigatorConfig& c) -> auto& { return c.passing.decision.max_speed; });
+  return SharedLimit("max_vel_x", "m/s", "TEB forward limit (also the cruise speed of time-aware passing)", 0.01, 2.0);
 }
 
 Parameter<NavigatorConfig> MaxVelTheta() {
   return SharedLimit("max_vel_theta", "rad/s", "TEB yaw-rate limit (also the executive's when it turns in place)", 0.01,
-                     3.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.max_vel_theta; },
-                     [](NavigatorConfig& c) -> auto& { return c.executive.max_vel_theta; });
+                     3.0);
 }
 
 Parameter<NavigatorConfig> AccLimX() {
-  return SharedLimit("acc_lim_x", "m/s^2", "TEB acceleration limit (also counted on by time-aware passing)", 0.01,
-                           5.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.acc_lim_x; },
-                           [](NavigatorConfig& c) -> auto& { return c.passing.decision.accel_limit; });
+  return SharedLimit("acc_lim_x", "m/s^2", "TEB acceleration limit (also counted on by time-aware passing)", 0.01, 5.0);
 }
 
 // TEB is omnidirectional exactly when a lateral speed is allowed (planning::DriveModeOf).
