@@ -65,9 +65,13 @@ function(bipednav_test)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
+  # ::testing::TempDir() is TEST_TMPDIR: the tests' scratch files stay in the build tree (and go
+  # with it) instead of piling up in /tmp.
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
   gtest_discover_tests(${A_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${A_LABELS}" TIMEOUT ${A_TIMEOUT} ${A_PROPERTIES}
+    PROPERTIES LABELS "${A_LABELS}" TIMEOUT ${A_TIMEOUT} ENVIRONMENT "TEST_TMPDIR=${CMAKE_BINARY_DIR}/test-tmp/"
+               ${A_PROPERTIES}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
