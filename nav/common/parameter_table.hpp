@@ -108,6 +108,26 @@ Parameter<C> FlagParameter(std::string key, std::string meaning, F field) {
   return p;
 }
 
+/// A choice among the enum values `values` (in the order `bipednav config` lists them), each
+/// named by its ToString (found by argument-dependent lookup beside the enum).
+template <class C, class E, class F>
+Parameter<C> ChoiceParameter(std::string key, std::string meaning, std::vector<E> values, F field) {
+  Parameter<C> p;
+  p.key = std::move(key);
+  p.kind = ParameterKind::kChoice;
+  p.meaning = std::move(meaning);
+  for (const E e : values) p.choices.emplace_back(ToString(e));
+  p.get = [field, values](const C& c) {
+    const E e = field(const_cast<C&>(c));
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (values[i] == e) return static_cast<double>(i);
+    }
+    return static_cast<double>(values.size());  // not a choice: Admits refuses it
+  };
+  p.set = [field, values](C& c, double v) { field(c) = values.at(static_cast<std::size_t>(v)); };
+  return p;
+}
+
 /// Every value of `c` against its parameter's range; the error names each offending key with
 /// `prefix` ("nav.max_vel_x must be in [0.01, 2], got 9"), one per line.
 template <class C>

@@ -1,7 +1,6 @@
 #include "nav/navigator/navigator.hpp"
 
 #include <cmath>
-#include <initializer_list>
 #include <sstream>
 
 #include "nav/common/stage_timer.hpp"
@@ -37,9 +36,8 @@ Result<void> CheckSharedValues(const NavigatorConfig& given) {
 
 }  // namespace
 
-Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& given, const Eigen::Isometry3d& start,
+Result<std::unique_ptr<Navigator>> Navigator::Create(const NavigatorConfig& c, const Eigen::Isometry3d& start,
                                                      double start_time) {
-  const NavigatorConfig& c = given;
   if (!(c.footprint_radius > 0.0 && c.footprint_radius < 2.0)) return MakeError("nav.footprint_radius must be in (0, 2) m");
   // The ranges a scenario file must meet hold for a config built in code too (one table).
   if (const auto valid = ValidateParameters(c); !valid) return MakeError(valid.error());

@@ -4,16 +4,11 @@ namespace bipednav::nav {
 namespace {
 
 Parameter<NavigatorConfig> Localization() {
-  Parameter<NavigatorConfig> p;
-  p.key = "localization";
-  p.kind = ParameterKind::kChoice;
-  p.meaning = "where the pose comes from: odometry fused with LOAM (the paper) or the simulator's truth";
-  p.choices = {"loam", "ground_truth"};
-  p.get = [](const NavigatorConfig& c) { return c.localization == odometry::LocalizationSource::kLoam ? 0.0 : 1.0; };
-  p.set = [](NavigatorConfig& c, double v) {
-    c.localization = v == 0.0 ? odometry::LocalizationSource::kLoam : odometry::LocalizationSource::kGroundTruth;
-  };
-  return p;
+  using odometry::LocalizationSource;
+  return ChoiceParameter<NavigatorConfig>(
+      "localization", "where the pose comes from: odometry fused with LOAM (the paper) or the simulator's truth",
+      std::vector<LocalizationSource>{LocalizationSource::kLoam, LocalizationSource::kGroundTruth},
+      [](NavigatorConfig& c) -> auto& { return c.localization; });
 }
 
 // A TEB limit another module holds a copy of (SharedValues: the passing decision's cruise speed and

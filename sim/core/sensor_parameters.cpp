@@ -8,16 +8,10 @@ namespace {
 using Config = SensorSuiteConfig;
 
 Parameter<Config> RayBackendChoice() {
-  Parameter<Config> p;
-  p.key = "ray_backend";
-  p.kind = ParameterKind::kChoice;
-  p.meaning = "ray casting: embree (BVH, exact primitives), culled (sphere culling + mju_rayGeom), mujoco (mj_ray per ray)";
-  p.choices = {"embree", "culled", "mujoco"};
-  p.get = [](const Config& c) { return static_cast<double>(c.ray_backend == RayBackend::kEmbree ? 0 : c.ray_backend == RayBackend::kCulled ? 1 : 2); };
-  p.set = [](Config& c, double v) {
-    c.ray_backend = v == 0.0 ? RayBackend::kEmbree : v == 1.0 ? RayBackend::kCulled : RayBackend::kMujoco;
-  };
-  return p;
+  return ChoiceParameter<Config>(
+      "ray_backend", "ray casting: embree (BVH, exact primitives), culled (sphere culling + mju_rayGeom), mujoco (mj_ray per ray)",
+      std::vector<RayBackend>{RayBackend::kEmbree, RayBackend::kCulled, RayBackend::kMujoco},
+      [](Config& c) -> auto& { return c.ray_backend; });
 }
 
 // A depth-camera value, read from the front camera and written to both.
