@@ -25,6 +25,7 @@ struct PlanningInputs {
   const CostGrid* local_costmap = nullptr;  // odometry frame; null before the first local map
   std::vector<planning::Mover> movers;      // tracked movers, positions predicted to the tick's time
   StageTimings* timings = nullptr;          // where the planners time themselves (StageTimer); null: untimed
+  double stamp = 0.0;                       // s, the tick's time (the navigator's clock)
 };
 
 struct GlobalPlan {

@@ -111,6 +111,7 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
         planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
   }
   world.timings = &timings_;  // the planners time themselves ("global_planner", "local_planner")
+  world.stamp = now;
   return executive_.Tick(now, pose, velocity, world);
 }
 

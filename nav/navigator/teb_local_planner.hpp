@@ -11,9 +11,16 @@
 // a band that is infeasible because of it is answered with a zero command (wait), not with a
 // failure that would start the executive's recovery (stop, back off, replan): the recovery stays
 // for blockages that do not clear by themselves. A head-on mover near the robot's line shifts
-// the route TEB follows to one side, kept per mover (head_on_offset.hpp). Last, the command is limited so that the robot
-// can always stop before a tracked mover (stop_in_time.hpp). Off, the planner behaves as before this
-// decision existed (movers also in the costmap, no speed limit).
+// the route TEB follows to one side, kept per mover (head_on_offset.hpp). A mover pacing between
+// two walls across the route is handled by the bounded crossing first (bounded_crossing.hpp,
+// `bounded_crossing`): its passing decision is void, the route becomes the lane beside the
+// pacer's track (through, or ending at the hold point), TEB sees the pacer standing while the
+// robot holds and not at all once it goes (the go check cleared the run against its to-and-fro
+// walk, which a straight-line prediction cannot represent), at the hold point the robot stands
+// and turns along the lane instead of running a band, and once committed the pacer does not
+// limit the command (braking would leave the robot in its track). Last, the command is limited
+// so that the robot can always stop before a tracked mover (stop_in_time.hpp). Off, the planner
+// behaves as before this decision existed (movers also in the costmap, no speed limit).
 // Frame: odometry; command: body frame.
 #pragma once
 
@@ -21,6 +28,7 @@
 
 #include "nav/executive/planner_interfaces.hpp"
 #include "nav/navigator/mover_mask.hpp"
+#include "nav/planning/passing/bounded_crossing.hpp"
 #include "nav/planning/passing/head_on_offset.hpp"
 #include "nav/planning/passing/passing_decision.hpp"
 #include "nav/planning/passing/stop_in_time.hpp"
@@ -35,6 +43,8 @@ struct TimeAwarePassingConfig {
   MoverMaskConfig mask;
   planning::HeadOnOffsetConfig head_on;  // keeping to one side of head-on movers
   planning::StopInTimeConfig stop;     // closing-speed limit near movers (braking, reaction time, gap)
+  bool bounded_crossing = true;        // cross a pacer's wall-to-wall track behind it (bounded_crossing.hpp)
+  planning::BoundedCrossingConfig bounded;
 };
 
 class TebLocalPlanner final : public LocalPlanner {
@@ -51,30 +61,37 @@ class TebLocalPlanner final : public LocalPlanner {
     teb_.Reset();
     passing_.Reset();
     head_on_.Reset();
+    bounded_.Reset();
   }
 
   const planning::TebPlan& last_plan() const { return last_; }
-  /// The passing decision of the last Compute() (empty when time-aware passing is off).
+  /// The passing decision of the last Compute() (empty when time-aware passing is off; a pacer
+  /// handled by the bounded crossing has no decision in it).
   const planning::PassingResult& last_passing() const { return last_passing_; }
   /// The head-on shift of the last Compute() (side kNone when nothing was shifted).
   const planning::HeadOnShift& last_head_on() const { return last_head_on_; }
+  /// The bounded crossing of the last Compute() (inactive when there was none).
+  const planning::BoundedCrossingPlan& last_bounded() const { return last_bounded_; }
 
  private:
   TebLocalPlanner(planning::TebPlanner teb, planning::CostGridObstacleExtractor extractor,
                   planning::PassingDecider passing, planning::HeadOnOffset head_on, planning::StopInTime stop,
-                  const TimeAwarePassingConfig& config)
+                  planning::BoundedCrossing bounded, const TimeAwarePassingConfig& config)
       : teb_(std::move(teb)), extractor_(std::move(extractor)), passing_(std::move(passing)),
-        head_on_(std::move(head_on)), stop_(stop), config_(config) {}
+        head_on_(std::move(head_on)), stop_(stop), bounded_(std::move(bounded)), config_(config) {}
   planning::TebPlanner teb_;
   planning::CostGridObstacleExtractor extractor_;
   planning::PassingDecider passing_;
   planning::HeadOnOffset head_on_;
   planning::StopInTime stop_;
+  planning::BoundedCrossing bounded_;
   TimeAwarePassingConfig config_;
   CostGrid masked_;  // the costmap without the movers (time-aware passing), reused buffer
+  CostGrid walls_;   // the costmap without any mover: where bounded tracks end
   planning::TebPlan last_;
   planning::PassingResult last_passing_;
   planning::HeadOnShift last_head_on_;
+  planning::BoundedCrossingPlan last_bounded_;
 };
 
 }  // namespace bipednav::nav

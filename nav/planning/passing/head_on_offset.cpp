@@ -4,43 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "nav/planning/passing/route_samples.hpp"
+
 namespace bipednav::planning {
 namespace {
 
 constexpr double kSampleStep = 0.25;  // m between route samples checked for free space and shifted
 constexpr double kOnLine = 0.05;      // m; a mover this close to the route: the walking convention
-
-Eigen::Vector2d LeftNormal(const Eigen::Vector2d& t) { return Eigen::Vector2d(-t.y(), t.x()); }
-
-// The route resampled every kSampleStep (vertices kept) with arc lengths and unit tangents.
-struct Sampled {
-  std::vector<Eigen::Vector2d> points;
-  std::vector<double> s;
-  std::vector<Eigen::Vector2d> tangent;
-};
-
-Sampled Resample(const std::vector<Eigen::Vector2d>& route) {
-  Sampled out;
-  double s0 = 0.0;
-  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
-    const Eigen::Vector2d a = route[k], b = route[k + 1];
-    const double len = (b - a).norm();
-    if (len < 1e-9) continue;
-    const Eigen::Vector2d t = (b - a) / len;
-    for (double u = 0.0; u < len - 1e-9; u += kSampleStep) {
-      out.points.push_back(a + u * t);
-      out.s.push_back(s0 + u);
-      out.tangent.push_back(t);
-    }
-    s0 += len;
-  }
-  if (!route.empty()) {
-    out.points.push_back(route.back());
-    out.s.push_back(s0);
-    out.tangent.push_back(out.tangent.empty() ? Eigen::Vector2d::UnitX() : out.tangent.back());
-  }
-  return out;
-}
 
 double Weight(double s, double s_full_end, double ramp) {
   if (s <= s_full_end) return std::min(1.0, s / ramp);
@@ -124,7 +94,7 @@ HeadOnShift HeadOnOffset::Shift(const std::vector<Eigen::Vector2d>& route, const
   const double e = target_proj.lateral;
   if (std::abs(e) >= needed) return out;
 
-  const Sampled samples = Resample(route);
+  const RouteSamples samples = RouteSamples::Of(route, kSampleStep);
   const double full_end = target_proj.s + c.beyond;
   // The route shifted to `side` with the shift growing over `ramp` and ending (truncated) at
   // `end`; false when a shifted sample up to min(end, full_end) is not free.

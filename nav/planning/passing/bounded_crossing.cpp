@@ -1,0 +1,335 @@
+#include "nav/planning/passing/bounded_crossing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "nav/planning/passing/head_on_offset.hpp"
+#include "nav/planning/passing/route_samples.hpp"
+
+namespace bipednav::planning {
+namespace {
+
+constexpr double kRouteStep = 0.05;        // m between route samples
+constexpr double kSurfaceStart = 0.05;     // m beyond the mover's inflated radius where the march starts
+constexpr double kOnTrack = 0.35;          // m; a mover this close to a remembered track walks on it
+constexpr double kAlongTrack = 0.6;        // rad; ... and moves this close to its axis
+constexpr double kSameLane = 1.0;          // m; a new track with an end this close keeps the lane there
+constexpr double kWallExtent = 0.7;        // m to each side of a track's end where a wall has marks too
+constexpr double kWallDepth = 0.2;         // m beyond the hit those cells may lie (an oblique or rough wall)
+constexpr double kMinCrossingSine = 0.3;   // a route more parallel to the track counts as this steep
+constexpr double kAlignedHeading = 0.2;    // rad; a smaller heading error is walked out, not turned first
+constexpr double kStanding = 0.05;         // m/s; slower, the robot turns in place before it walks
+constexpr double kStationAhead = 0.05;     // m; a lane point no further ahead of the robot is dropped
+constexpr double kHoldRunUp = 0.3;         // m of the held route's last leg along the lane (its heading)
+constexpr double kMinHoldRunUp = 0.05;     // m, that leg at least
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + u * ab)).norm();
+}
+
+// Index of the first point within `reach` of the track's segment, or −1.
+long FirstWithin(const std::vector<Eigen::Vector2d>& points, const BoundedTrack& t, double reach) {
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (DistanceToSegment(points[k], t.a, t.b) < reach) return static_cast<long>(k);
+  return -1;
+}
+
+// Metres from `from` along `dir` to the obstacle it meets, or none when the line leaves the grid
+// or runs longer than `max_length` first. The marks of a wall seen at a slant have gaps a line
+// can slip through; its inflation has none: the line stops at the first lethal or inscribed
+// cell, and the obstacle is the first lethal cell within `inflation` + a cell beyond that, or
+// `inflation` beyond it.
+std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
+                                      double start, double max_length, double inflation) {
+  const double step = 0.5 * grid.geometry.resolution;
+  const auto cost_at = [&](double d) -> std::optional<std::uint8_t> {
+    const Eigen::Vector2d p = from + d * dir;
+    const auto cell = grid.geometry.WorldToCell(p.x(), p.y());
+    if (!cell) return std::nullopt;
+    return grid.At(*cell);
+  };
+  for (double d = start; d <= max_length; d += step) {
+    const auto cost = cost_at(d);
+    if (!cost) return std::nullopt;
+    if (!cost::IsLethal(*cost)) continue;
+    for (double e = d; e <= d + inflation + grid.geometry.resolution; e += step) {
+      const auto beyond = cost_at(e);
+      if (beyond && *beyond == cost::kLethal) return e;
+    }
+    return d + inflation;
+  }
+  return std::nullopt;
+}
+
+// Whether the lethal cell hit at `hit` (marching along u) is part of a wall: lethal or inscribed
+// cells (the marks of a wall seen at a slant have gaps, its inflation has none) also kWallExtent
+// to both sides across u, within kWallDepth beyond the hit, or those points beyond the map. A
+// standing person or a post is narrower (0.25 m + the inscribed 0.3 m < kWallExtent); a track
+// ending at one is not bounded by walls.
+bool IsWall(const CostGrid& grid, const Eigen::Vector2d& hit, const Eigen::Vector2d& u) {
+  const Eigen::Vector2d n = LeftNormal(u);
+  const auto lethal_near = [&](const Eigen::Vector2d& p) {
+    for (double depth = 0.0; depth <= kWallDepth + 1e-9; depth += grid.geometry.resolution) {
+      const Eigen::Vector2d q = p + depth * u;
+      const auto cell = grid.geometry.WorldToCell(q.x(), q.y());
+      if (!cell || cost::IsLethal(grid.At(*cell))) return true;  // (beyond the map: cannot tell)
+    }
+    return false;
+  };
+  return lethal_near(hit + kWallExtent * n) && lethal_near(hit - kWallExtent * n);
+}
+
+}  // namespace
+
+Result<void> Validate(const BoundedCrossingConfig& c) {
+  if (!(c.robot_radius >= 0.0)) return MakeError("bounded_crossing: robot_radius must be >= 0");
+  if (!(c.max_speed > 0.0) || !(c.accel_limit > 0.0) || !(c.turn_rate > 0.0))
+    return MakeError("bounded_crossing: max_speed, accel_limit and turn_rate must be > 0");
+  if (!(c.min_speed > 0.0) || !(c.max_track_length > 0.0))
+    return MakeError("bounded_crossing: min_speed and max_track_length must be > 0");
+  if (!(c.wall_clearance >= 0.0) || !(c.max_shift >= 0.0) || !(c.wait_gap >= 0.0) || !(c.run_up >= 0.0) ||
+      !(c.go_gap >= 0.0) || !(c.turn_margin >= 0.0))
+    return MakeError("bounded_crossing: wall_clearance, max_shift, wait_gap, run_up, go_gap and turn_margin must be >= 0");
+  if (!(c.hysteresis_gap >= 0.0 && c.hysteresis_gap <= c.go_gap))
+    return MakeError("bounded_crossing: hysteresis_gap must be in [0, go_gap]");
+  if (!(c.ramp > 0.0) || !(c.speed_margin >= 1.0) || !(c.accel_factor > 0.0 && c.accel_factor <= 1.0) || !(c.memory >= 0.0))
+    return MakeError("bounded_crossing: need ramp > 0, speed_margin >= 1, accel_factor in (0, 1], memory >= 0");
+  if (!(c.lookahead > 0.0) || !(c.dt > 0.0) || !(c.horizon > c.dt))
+    return MakeError("bounded_crossing: need lookahead > 0, dt > 0, horizon > dt");
+  return {};
+}
+
+Result<BoundedCrossing> BoundedCrossing::Create(const BoundedCrossingConfig& c) {
+  if (auto valid = Validate(c); !valid) return MakeError(valid.error());
+  return BoundedCrossing(c);
+}
+
+std::optional<BoundedTrack> FindBoundedTrack(const CostGrid& grid, const Mover& mover, double min_speed,
+                                             double max_track_length, double inflation) {
+  const double speed = mover.velocity.norm();
+  if (!(speed >= min_speed) || grid.geometry.size() == 0) return std::nullopt;
+  const Eigen::Vector2d u = mover.velocity / speed;
+  const double start = mover.radius + inflation + kSurfaceStart;  // beyond the mover's own marks
+  const auto ahead = MarchToObstacle(grid, mover.position, u, start, max_track_length, inflation);
+  if (!ahead || !IsWall(grid, mover.position + *ahead * u, u)) return std::nullopt;
+  const auto behind = MarchToObstacle(grid, mover.position, -u, start, max_track_length - *ahead, inflation);
+  if (!behind || !IsWall(grid, mover.position - *behind * u, -u)) return std::nullopt;
+  const double pull = mover.radius + 0.5 * grid.geometry.resolution;
+  return BoundedTrack{mover.position - std::max(0.0, *behind - pull) * u, mover.position + std::max(0.0, *ahead - pull) * u,
+                      mover.position - *behind * u, mover.position + *ahead * u};
+}
+
+Eigen::Vector2d PingPong(const BoundedTrack& track, const Eigen::Vector2d& p, bool towards_b, double speed, double t) {
+  const Eigen::Vector2d ab = track.b - track.a;
+  const double len = ab.norm();
+  if (len < 1e-9) return track.a;
+  const Eigen::Vector2d u = ab / len;
+  const double x = std::clamp((p - track.a).dot(u), 0.0, len);
+  // Unfolded onto a loop of length 2 len: [0, len] walking to b, [len, 2 len] walking back.
+  const double phase = std::fmod((towards_b ? x : 2.0 * len - x) + speed * std::max(0.0, t), 2.0 * len);
+  return track.a + (phase <= len ? phase : 2.0 * len - phase) * u;
+}
+
+RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, double dt, double horizon) {
+  RunThrough out;
+  out.min_gap = std::numeric_limits<double>::infinity();
+  if (run.path.empty()) return out;
+  const RouteSamples path = RouteSamples::Of(run.path, kRouteStep);
+  double s = 0.0, v = std::clamp(run.speed, 0.0, run.max_speed);
+  std::size_t k = 0;
+  for (double t = 0.0; t <= horizon; t += dt) {
+    while (k + 1 < path.points.size() && path.s[k + 1] <= s) ++k;
+    const Eigen::Vector2d p =
+        k + 1 < path.points.size()
+            ? Eigen::Vector2d(path.points[k] + std::clamp(s - path.s[k], 0.0, path.s[k + 1] - path.s[k]) * path.tangent[k])
+            : path.points.back();
+    const Eigen::Vector2d q = PingPong(pacer.track, pacer.position, pacer.towards_b, pacer.speed, pacer.elapsed + t);
+    out.min_gap = std::min(out.min_gap, (p - q).norm() - run.radius - pacer.radius);
+    if (s >= run.s_exit) {
+      out.through = true;
+      return out;
+    }
+    if (t < run.start_delay) continue;
+    v = std::min(run.max_speed, v + run.accel * dt);
+    s += v * dt;
+  }
+  return out;
+}
+
+void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid& grid, double stamp) {
+  const BoundedCrossingConfig& c = config_;
+  State& st = *state_;
+  const double length = (st.track.b - st.track.a).norm();
+  const Eigen::Vector2d axis = length > 1e-9 ? Eigen::Vector2d((st.track.b - st.track.a) / length) : Eigen::Vector2d::UnitX();
+  for (const Mover& m : movers) {
+    const double along = (m.position - st.track.a).dot(axis);
+    const double across = std::abs((m.position - st.track.a).dot(LeftNormal(axis)));
+    if (across > kOnTrack || along < -kOnTrack || along > length + kOnTrack) continue;
+    const double speed = m.velocity.norm();
+    if (speed >= c.min_speed && std::abs(m.velocity.dot(axis)) < speed * std::cos(kAlongTrack)) continue;
+    st.position = m.position;
+    if (speed >= c.min_speed) {
+      st.towards_b = m.velocity.dot(axis) > 0.0;
+      st.speed = std::max(st.speed, speed);
+      // The longest bounded track of this line (a short one ends at cells the mask left).
+      if (const auto t = FindBoundedTrack(grid, m, c.min_speed, c.max_track_length, c.robot_radius)) {
+        const bool same_way = (t->b - t->a).dot(axis) > 0.0;
+        const Eigen::Vector2d lo_end = same_way ? t->a : t->b, hi_end = same_way ? t->b : t->a;
+        const Eigen::Vector2d lo_wall = same_way ? t->wall_a : t->wall_b, hi_wall = same_way ? t->wall_b : t->wall_a;
+        const double lo = std::min(0.0, (lo_end - st.track.a).dot(axis));
+        const double hi = std::max(length, (hi_end - st.track.a).dot(axis));
+        if (hi - lo <= c.max_track_length) {
+          const Eigen::Vector2d a0 = st.track.a;
+          st.track = BoundedTrack{a0 + lo * axis, a0 + hi * axis, lo < 0.0 ? lo_wall : st.track.wall_a,
+                                  hi > length ? hi_wall : st.track.wall_b};
+        }
+      }
+    }
+    st.radius = std::max(st.radius, m.radius);
+    st.seen = stamp;
+    st.id = m.id;
+    break;
+  }
+  if (stamp - st.seen > c.memory) state_.reset();
+}
+
+void BoundedCrossing::Start(const std::vector<Eigen::Vector2d>& route_points, const std::vector<Mover>& movers,
+                            const CostGrid& grid, double stamp) {
+  const BoundedCrossingConfig& c = config_;
+  const Mover* first = nullptr;
+  BoundedTrack first_track;
+  long first_k = -1;
+  for (const Mover& m : movers) {
+    const auto track = FindBoundedTrack(grid, m, c.min_speed, c.max_track_length, c.robot_radius);
+    if (!track) continue;
+    // Ahead of the robot, not at it: a track the robot is within reach of already (one it is
+    // passing, seen again from its far side) is left to the other rules.
+    const long k = FirstWithin(route_points, *track, c.robot_radius + m.radius + c.wait_gap);
+    if (k <= 0 || (first != nullptr && k >= first_k)) continue;
+    first = &m;
+    first_track = *track;
+    first_k = k;
+  }
+  if (first == nullptr) return;
+  State s;
+  s.track = first_track;
+  s.position = first->position;
+  s.towards_b = first->velocity.dot(first_track.b - first_track.a) > 0.0;
+  s.speed = first->velocity.norm();
+  s.radius = first->radius;
+  s.seen = stamp;
+  s.id = first->id;
+  s.lane_end = s.towards_b ? first_track.a : first_track.b;  // behind the mover
+  if (lane_end_) {  // this crossing had a lane already
+    if ((*lane_end_ - first_track.a).norm() < kSameLane) s.lane_end = first_track.a;
+    if ((*lane_end_ - first_track.b).norm() < kSameLane) s.lane_end = first_track.b;
+  }
+  state_ = s;
+}
+
+BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& route, double robot_yaw, double robot_speed,
+                                          const std::vector<Mover>& movers, const CostGrid& grid, double stamp) {
+  const BoundedCrossingConfig& c = config_;
+  BoundedCrossingPlan out;
+  out.route = route;
+  if (route.size() < 2) {
+    Reset();
+    return out;
+  }
+  const RouteSamples samples = RouteSamples::Of(route, kRouteStep, c.lookahead);
+  if (state_) Continue(movers, grid, stamp);
+  if (!state_) Start(samples.points, movers, grid, stamp);
+  if (!state_) return out;
+  State& st = *state_;
+  const double reach = c.robot_radius + st.radius + c.wait_gap;
+  const long k_reach = FirstWithin(samples.points, st.track, reach);
+  if (k_reach < 0) {  // the robot is past the track (or the route no longer meets it)
+    Reset();
+    return out;
+  }
+  st.lane_end = (st.lane_end - st.track.a).norm() < (st.lane_end - st.track.b).norm() ? st.track.a : st.track.b;
+  lane_end_ = st.lane_end;
+
+  // The lane (header comment): through L along d, with its stations.
+  const bool lane_at_a = st.lane_end == st.track.a;
+  const Eigen::Vector2d towards_end = lane_at_a ? Eigen::Vector2d(st.track.a - st.track.b) : Eigen::Vector2d(st.track.b - st.track.a);
+  const Eigen::Vector2d u = towards_end.norm() > 1e-9 ? Eigen::Vector2d(towards_end.normalized()) : Eigen::Vector2d::UnitY();
+  const Eigen::Vector2d lane = (lane_at_a ? st.track.wall_a : st.track.wall_b) - (c.robot_radius + c.wall_clearance) * u;
+  std::size_t k_meet = static_cast<std::size_t>(k_reach);
+  for (std::size_t k = k_meet; k < samples.points.size(); ++k) {
+    if (DistanceToSegment(samples.points[k], st.track.a, st.track.b) <
+        DistanceToSegment(samples.points[k_meet], st.track.a, st.track.b))
+      k_meet = k;
+  }
+  const Eigen::Vector2d d = samples.tangent[k_meet];
+  const double sin_theta = std::max(kMinCrossingSine, std::abs(d.x() * u.y() - d.y() * u.x()));
+  const double wait_at = -reach / sin_theta, hold_at = wait_at - c.run_up;
+  const double leave_at = (c.robot_radius + st.radius + c.go_gap) / sin_theta;
+  out.lateral = std::clamp((lane - samples.points[k_meet]).dot(LeftNormal(d)), -c.max_shift, c.max_shift);
+  const Eigen::Vector2d lane_point = samples.points[k_meet] + out.lateral * LeftNormal(d);
+  const Eigen::Vector2d robot = route.front();
+  const double robot_at = (robot - lane_point).dot(d);
+  const bool before_wait = robot_at < wait_at, before_hold = robot_at < hold_at;
+  out.wait_s = std::max(0.0, (before_hold ? hold_at : wait_at) - robot_at);
+
+  // The run through: the stations ahead of the robot, then back onto the route.
+  RobotRun run;
+  run.path = {robot};
+  for (const double at : {hold_at, wait_at, 0.0, leave_at, leave_at + c.ramp}) {
+    if (at <= robot_at + kStationAhead) continue;  // behind the robot: never walk back to it
+    run.path.push_back(lane_point + at * d);
+    if (at <= leave_at) run.s_exit += (run.path[run.path.size() - 1] - run.path[run.path.size() - 2]).norm();
+  }
+  const std::size_t lane_stations = run.path.size();
+  const double rejoin = samples.s[k_meet] + leave_at + 2.0 * c.ramp;
+  for (const Eigen::Vector2d& p : route)
+    if (ProjectOntoRoute(route, p).s >= rejoin) run.path.push_back(p);
+  if (run.path.size() == lane_stations && (route.back() - run.path.back()).norm() > 1e-6) run.path.push_back(route.back());
+  run.speed = robot_speed;
+  const double heading = std::atan2(d.y(), d.x());
+  const double turn = std::abs(std::remainder(heading - robot_yaw, 2.0 * M_PI));
+  run.start_delay = robot_speed < kStanding ? std::max(0.0, turn - kAlignedHeading) / c.turn_rate : 0.0;
+  run.accel = c.accel_factor * c.accel_limit;
+  run.max_speed = c.max_speed;
+  run.radius = c.robot_radius;
+
+  PacerPrediction pacer;
+  const Eigen::Vector2d ab = st.track.b - st.track.a;
+  const double len = ab.norm();
+  const double cut = len > 1e-9 ? std::min(c.turn_margin, 0.25 * len) / len : 0.0;
+  pacer.track = st.track;
+  pacer.track.a = st.track.a + cut * ab;
+  pacer.track.b = st.track.b - cut * ab;
+  pacer.position = st.position;
+  pacer.towards_b = st.towards_b;
+  pacer.speed = c.speed_margin * st.speed;
+  pacer.radius = st.radius;
+  pacer.elapsed = stamp - st.seen;
+  const RunThrough check = CheckRunThrough(run, pacer, c.dt, c.horizon);
+
+  out.min_gap = check.min_gap;
+  const double needed = st.going ? c.go_gap - c.hysteresis_gap : c.go_gap;
+  st.going = (check.through && check.min_gap >= needed) || (!before_wait && st.going);
+  out.active = true;
+  out.go = st.going;
+  out.committed = st.going && !before_wait;
+  out.lane_heading = heading;
+  out.mover_id = st.id;
+  out.track = st.track;
+  if (out.go) {
+    out.route = std::move(run.path);
+  } else if (before_hold) {
+    const Eigen::Vector2d hold = lane_point + hold_at * d;
+    const double leg = std::clamp((hold - robot).dot(d) - kMinHoldRunUp, kMinHoldRunUp, kHoldRunUp);
+    out.route = {robot, hold - leg * d, hold};
+  } else {
+    out.route = {robot, robot + 0.01 * d};  // in the run-up or within reach already: stand
+  }
+  return out;
+}
+
+}  // namespace bipednav::planning

@@ -1,0 +1,182 @@
+// Crossing the track of a person who walks to and fro between two walls: someone pacing across
+// a corridor or a narrow hall. The stand-off rules of passing_decision.hpp, fed straight-line
+// predictions, find no lasting window there: the pacer turns at a wall and is back before the
+// robot is through, and a robot caught inside the track gets walked into. A person instead
+// waits beside the pacer's track near one wall, out of reach, and walks through behind the pacer
+// as it leaves that wall, past before it comes back. World (odometry) frame; m, s, rad.
+//
+// Bounded track: a mover of speed ≥ min_speed whose line through its centre along its velocity
+// meets an obstacle of the grid (the costmap without the movers) on both sides, within
+// max_track_length wall to wall, marching outwards every half cell from beyond its own inflated
+// marks; the line stops at the first lethal or inscribed cell (a slanted wall's marks have gaps,
+// its inflation has none) and the obstacle is the first lethal cell within the inscribed radius
+// (r) beyond it, else r beyond it. A line that leaves the grid first is not bounded, nor one
+// that ends at something
+// narrower than a wall (no lethal or inscribed cells 0.7 m to both sides of the hit, within
+// 0.2 m beyond it: people standing, a post). Its centre turns at A and B, the hits
+// W_A, W_B pulled back by its radius plus half a cell. A track is taken up when the route, ahead
+// of the robot and not at it, comes within reach = r + r_m + wait_gap of segment AB (r the
+// robot's, r_m the mover's radius); the first such along the route. A mover within 0.35 m of the
+// remembered track and moving along it (within 0.6 rad) continues it whatever its id (the tracker
+// loses people near walls and at their turns); the track grows to the longest seen, speed and
+// radius keep their largest values; unseen for `memory` s, the track is dropped, and so it is
+// once the route no longer comes within reach of it (the robot is past).
+// Lane: d is the route's direction where it meets the track, E the track's end the mover walked
+// away from when the track was taken up (the robot passes behind it; kept while the robot has
+// not passed, across re-detections within 1 m), u the unit vector from the far end towards E,
+// L = W_E − (r + wall_clearance) u the lane point, and the lane the line through L along d
+// (L's offset from the route, |offset| ≤ max_shift). Along it, from L (sin θ = |d × u|, at least
+// 0.3): the wait point at −reach / sin θ, the hold point run_up before it, the leave point at
+// pass / sin θ (pass = r + r_m + go_gap) and the lane's end `ramp` beyond; the route rejoins
+// 2 ramp beyond the leave point.
+// Prediction: the mover walks to and fro between A and B shortened by turn_margin at each end
+// (people turn short of walls) at speed_margin · its largest speed, from its last position.
+// Go check (CheckRunThrough): the robot walks the lane from where it is, first turning onto d in
+// place at turn_rate if it stands facing more than 0.2 rad away, then accelerating at
+// accel_factor · accel_limit (the band turns, the walker lags) to max_speed, sampled every dt
+// until past the leave point; its footprint must keep go_gap (go_gap − hysteresis_gap once going)
+// from the predicted mover. Go: the route is the lane (robot, stations ahead, rejoin). Hold: the
+// route ends at the hold point, facing along d (the local planner's goal is there). A robot past
+// the wait point that was going is committed (it goes on: standing in the track is the worst
+// choice); one past the hold point that is not going stands.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "nav/common/cost_grid.hpp"
+#include "nav/common/result.hpp"
+#include "nav/planning/passing/passing_decision.hpp"
+
+namespace bipednav::planning {
+
+struct BoundedCrossingConfig {
+  double robot_radius = 0.3;       // m, footprint circle
+  double max_speed = 0.5;          // m/s, the robot's cruise speed (TEB max_vel_x)
+  double accel_limit = 0.3;        // m/s², the robot's acceleration (TEB acc_lim_x)
+  double turn_rate = 0.5;          // rad/s, the robot's turn rate (TEB max_vel_theta)
+  double min_speed = 0.15;         // m/s; slower movers are left to the other rules
+  double max_track_length = 4.5;   // m wall to wall; wider crossings: passing_decision's rules
+  double wall_clearance = 0.3;     // m between the footprint and the wall on the lane
+  double max_shift = 1.5;          // m, the largest sideways offset of the lane from the route
+  double ramp = 1.0;               // m the lane runs on beyond the leave point
+  double wait_gap = 0.0;           // m between the footprint and the track at the wait point
+  double run_up = 0.5;             // m before the wait point where the robot holds (to go at speed)
+  double go_gap = 0.25;            // m kept from the predicted mover on the run through
+  double hysteresis_gap = 0.15;    // m less required once going
+  double speed_margin = 1.15;      // factor on the mover's largest measured speed
+  double turn_margin = 0.15;       // m short of the walls where the prediction turns the mover
+  double accel_factor = 0.5;       // fraction of accel_limit the go check counts on
+  double memory = 3.0;             // s a lost mover's track is still predicted
+  double lookahead = 5.0;          // m of route examined
+  double dt = 0.05;                // s between samples of the go check
+  double horizon = 15.0;           // s; a run through taking longer is not a go
+};
+
+/// Ok, or an error naming the first bad field (what Create checks).
+Result<void> Validate(const BoundedCrossingConfig& config);
+
+/// A mover's track between walls: its centre turns at a and b, the walls were hit at wall_a
+/// beyond a and wall_b beyond b.
+struct BoundedTrack {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  Eigen::Vector2d wall_a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d wall_b = Eigen::Vector2d::Zero();
+};
+
+/// The mover's bounded track on `grid` (header comment), or none; `inflation` is the grid's
+/// inscribed radius (m: the robot's footprint radius).
+std::optional<BoundedTrack> FindBoundedTrack(const CostGrid& grid, const Mover& mover, double min_speed,
+                                             double max_track_length, double inflation);
+
+/// Where a mover walking to and fro on [a, b] at `speed` is after `t` s, starting at `p`
+/// (projected onto the segment) towards b when `towards_b`.
+Eigen::Vector2d PingPong(const BoundedTrack& track, const Eigen::Vector2d& p, bool towards_b, double speed, double t);
+
+/// The pacer as the go check predicts it: PingPong on `track` from `position` (seen `elapsed`
+/// s ago) at `speed`.
+struct PacerPrediction {
+  BoundedTrack track;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  bool towards_b = true;
+  double speed = 0.0;    // m/s
+  double radius = 0.0;   // m
+  double elapsed = 0.0;  // s since `position` was seen
+};
+
+/// The robot's run along `path` (path[0] = the robot): it stands `start_delay` s (turning), then
+/// accelerates from `speed` at `accel` to `max_speed`; the run is through at arc length `s_exit`.
+struct RobotRun {
+  std::vector<Eigen::Vector2d> path;
+  double s_exit = 0.0;       // m
+  double speed = 0.0;        // m/s now
+  double start_delay = 0.0;  // s
+  double accel = 0.0;        // m/s²
+  double max_speed = 0.0;    // m/s
+  double radius = 0.0;       // m
+};
+
+struct RunThrough {
+  bool through = false;  // the run reached s_exit within the horizon
+  double min_gap = 0.0;  // m, the smallest footprint-to-mover gap on the way
+};
+
+/// The go check's run sampled every dt up to `horizon` s.
+RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, double dt, double horizon);
+
+struct BoundedCrossingPlan {
+  bool active = false;         // a bounded crossing ahead is being handled
+  bool go = false;             // the robot walks through now (else it holds)
+  bool committed = false;      // going and past the wait point: the go check alone judges the mover
+  int mover_id = -1;           // the mover last seen on the track (its passing decision is void)
+  BoundedTrack track;
+  double lateral = 0.0;        // m, the lane's offset from the route (left positive)
+  double wait_s = 0.0;         // m to the hold point (0 there or beyond it)
+  double lane_heading = 0.0;   // rad, d (world frame)
+  double min_gap = -1.0;       // m, the go check's smallest gap (−1 when not run)
+  std::vector<Eigen::Vector2d> route;  // the lane while going; ends at the hold point while holding
+};
+
+class BoundedCrossing {
+ public:
+  static Result<BoundedCrossing> Create(const BoundedCrossingConfig& config);
+
+  /// One cycle at time `stamp` (s): the route (route[0] = the robot), the robot's heading (rad)
+  /// and speed along the route (m/s), the movers and the costmap without them. Inactive (route
+  /// unchanged) without a track.
+  BoundedCrossingPlan Plan(const std::vector<Eigen::Vector2d>& route, double robot_yaw, double robot_speed,
+                           const std::vector<Mover>& movers, const CostGrid& grid, double stamp);
+  void Reset() {
+    state_.reset();
+    lane_end_.reset();
+  }
+  const BoundedCrossingConfig& config() const { return config_; }
+
+ private:
+  explicit BoundedCrossing(const BoundedCrossingConfig& c) : config_(c) {}
+  struct State {
+    BoundedTrack track;
+    Eigen::Vector2d lane_end = Eigen::Vector2d::Zero();  // E: a or b
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the mover when last seen
+    bool towards_b = true;
+    double speed = 0.0;   // m/s, largest seen
+    double radius = 0.0;  // m, largest seen
+    double seen = 0.0;    // s
+    int id = -1;
+    bool going = false;
+  };
+  /// Continues the remembered track with a mover on it (header comment); drops it when unseen
+  /// for longer than memory.
+  void Continue(const std::vector<Mover>& movers, const CostGrid& grid, double stamp);
+  /// Takes up the first bounded track along the route.
+  void Start(const std::vector<Eigen::Vector2d>& route_points, const std::vector<Mover>& movers,
+             const CostGrid& grid, double stamp);
+
+  BoundedCrossingConfig config_;
+  std::optional<State> state_;
+  std::optional<Eigen::Vector2d> lane_end_;  // the lane's end while the robot has not passed
+};
+
+}  // namespace bipednav::planning

@@ -1,0 +1,259 @@
+// Crossing a pacer's wall-to-wall track (bounded_crossing.hpp), against analytic geometry and
+// independent brute-force references: the track found on a corridor grid, the to-and-fro
+// prediction against a stepped reflection, the go check's gap against the closed-form run, and a
+// point robot that follows the plan cycle by cycle past a scripted pacer without ever touching it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "nav/common/cost_values.hpp"
+#include "nav/planning/passing/bounded_crossing.hpp"
+
+namespace bipednav::planning {
+namespace {
+
+constexpr double kResolution = 0.05;
+
+// A corridor along +x between walls at y = 0 and y = width, marked as the costmap marks walls:
+// lethal cells beyond them, the face row with every other cell missing (a wall seen at a slant),
+// and inscribed cells within 0.3 m (the footprint) of the face; the grid reaches `margin` m
+// beyond each wall; without the top wall when `top_wall` is false.
+constexpr double kInflation = 0.3;
+CostGrid Corridor(double width, bool top_wall = true, double margin = 0.5) {
+  GridGeometry g;
+  g.resolution = kResolution;
+  g.origin_x = -1.0;
+  g.origin_y = -margin;
+  g.width = static_cast<int>(std::lround(12.0 / kResolution));
+  g.height = static_cast<int>(std::lround((width + 2.0 * margin) / kResolution));
+  CostGrid grid(g, cost::kFree);
+  for (int j = 0; j < g.height; ++j) {
+    const double y = g.CellCenterY(j);
+    const bool below = y < 0.0, above = top_wall && y > width;
+    const bool face = (below && y > -kResolution) || (above && y < width + kResolution);
+    const bool inscribed = y < kInflation || (top_wall && y > width - kInflation);
+    for (int i = 0; i < g.width; ++i) {
+      if ((below || above) && !(face && i % 2 == 0)) grid.At(Cell{i, j}) = cost::kLethal;
+      else if (inscribed) grid.At(Cell{i, j}) = cost::kInscribed;
+    }
+  }
+  return grid;
+}
+
+Mover Person(double x, double y, double vx, double vy, int id = 1, double radius = 0.25) {
+  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), radius};
+}
+
+BoundedCrossing Crossing(BoundedCrossingConfig c = {}) { return BoundedCrossing::Create(c).value(); }
+
+// A track from a to b (its walls where it ends).
+BoundedTrack Segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return BoundedTrack{a, b, a, b}; }
+
+TEST(BoundedCrossing, FindsTheTrackBetweenTheWallsOfACorridor) {
+  const CostGrid grid = Corridor(2.4);
+  const auto track = FindBoundedTrack(grid, Person(5.0, 1.2, 0.0, 0.6), 0.15, 4.5, kInflation);
+  ASSERT_TRUE(track.has_value());
+  // The walls' lethal cells start at y = 2.4 (above) and end at y = 0 (below), the face row
+  // with gaps (x = 5.0 lies in a gap: cell 120 of an origin at −1 m): each hit lies within two
+  // cells of the wall, through the gap into the row behind.
+  EXPECT_NEAR(track->wall_b.y(), 2.4, 2.0 * kResolution + 1e-9);
+  EXPECT_NEAR(track->wall_a.y(), 0.0, 2.0 * kResolution + 1e-9);
+  EXPECT_NEAR(track->b.y(), track->wall_b.y() - 0.25 - 0.5 * kResolution, 1e-9);
+  EXPECT_NEAR(track->a.y(), track->wall_a.y() + 0.25 + 0.5 * kResolution, 1e-9);
+  EXPECT_NEAR(track->a.x(), 5.0, 1e-12);
+  EXPECT_NEAR(track->b.x(), 5.0, 1e-12);
+}
+
+TEST(BoundedCrossing, NoTrackWhenTheLineIsOpenTooLongOrTheMoverSlow) {
+  EXPECT_FALSE(FindBoundedTrack(Corridor(2.4, /*top_wall=*/false), Person(5.0, 1.2, 0.0, 0.6), 0.15, 4.5, kInflation));
+  EXPECT_FALSE(FindBoundedTrack(Corridor(2.4), Person(5.0, 1.2, 0.0, 0.6), 0.15, 2.0, kInflation));  // 2.4 m wall to wall
+  EXPECT_FALSE(FindBoundedTrack(Corridor(2.4), Person(5.0, 1.2, 0.0, 0.1), 0.15, 4.5, kInflation));
+  // Along the corridor the line leaves the grid: not a crossing.
+  EXPECT_FALSE(FindBoundedTrack(Corridor(2.4), Person(5.0, 1.2, 0.6, 0.0), 0.15, 4.5, kInflation));
+}
+
+TEST(BoundedCrossing, ToAndFroMatchesASteppedReflection) {
+  const BoundedTrack track = Segment(Eigen::Vector2d(2.0, 0.5), Eigen::Vector2d(2.0, 2.5));
+  const double speed = 0.6;
+  for (const bool towards_b : {true, false}) {
+    // Brute force: step a point at 1e-4 s, reversing at the ends.
+    double y = 1.1, v = towards_b ? speed : -speed, t = 0.0;
+    for (const double check : {0.5, 1.7, 3.3, 6.0, 9.9}) {
+      while (t < check - 1e-9) {
+        y += v * 1e-4;
+        if (y > 2.5) { y = 5.0 - y; v = -v; }
+        if (y < 0.5) { y = 1.0 - y; v = -v; }
+        t += 1e-4;
+      }
+      const Eigen::Vector2d p = PingPong(track, Eigen::Vector2d(2.0, 1.1), towards_b, speed, check);
+      EXPECT_NEAR(p.y(), y, 1e-3) << "t " << check << " towards_b " << towards_b;
+      EXPECT_NEAR(p.x(), 2.0, 1e-12);
+    }
+  }
+}
+
+TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
+  // A standing "pacer" 2 m beside a straight run: the smallest gap is where the robot passes it.
+  RobotRun run;
+  run.path = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(10.0, 0.0)};
+  run.s_exit = 5.0;
+  run.accel = 0.3;
+  run.max_speed = 0.5;
+  run.radius = 0.3;
+  PacerPrediction still;
+  still.track = Segment(Eigen::Vector2d(2.5, 2.0), Eigen::Vector2d(2.5, 2.0));
+  still.position = still.track.a;
+  still.radius = 0.25;
+  const RunThrough r = CheckRunThrough(run, still, 0.01, 30.0);
+  EXPECT_TRUE(r.through);
+  EXPECT_NEAR(r.min_gap, 2.0 - 0.55, 1e-3);
+  // Not through within a horizon shorter than the run: from rest, 5 m at 0.3 m/s² and 0.5 m/s
+  // take 0.5/0.3 + (5 − 0.5²/0.6)/0.5 = 10.83 s.
+  EXPECT_FALSE(CheckRunThrough(run, still, 0.01, 10.7).through);
+  EXPECT_TRUE(CheckRunThrough(run, still, 0.01, 10.95).through);
+  // A pacer crossing the run at x = 2.5: the gap against an independent evaluation of both
+  // motions in closed form at every 1 ms.
+  PacerPrediction pacer;
+  pacer.track = Segment(Eigen::Vector2d(2.5, -1.5), Eigen::Vector2d(2.5, 1.5));
+  pacer.position = Eigen::Vector2d(2.5, -1.5);
+  pacer.towards_b = true;
+  pacer.speed = 0.4;
+  pacer.radius = 0.25;
+  run.start_delay = 1.0;
+  const RunThrough crossing = CheckRunThrough(run, pacer, 0.001, 30.0);
+  double brute = INFINITY;
+  for (double t = 0.0; t <= 30.0; t += 0.001) {
+    const double moving = std::max(0.0, t - 1.0);
+    const double s = moving < 0.5 / 0.3 ? 0.15 * moving * moving : 0.5 * 0.5 / 0.6 + 0.5 * (moving - 0.5 / 0.3);
+    double phase = std::fmod(0.4 * t, 6.0);
+    const double y = phase <= 3.0 ? -1.5 + phase : 1.5 - (phase - 3.0);
+    brute = std::min(brute, std::hypot(s - 2.5, y) - 0.55);
+    if (s >= 5.0) break;
+  }
+  EXPECT_NEAR(crossing.min_gap, brute, 5e-3);
+}
+
+// A point robot that does what each cycle's plan says (walk its route at up to 0.5 m/s,
+// accelerating and braking at 0.3 m/s², stop at its end) along a corridor with a scripted pacer
+// on x = 5; returns the smallest centre distance and whether it got past x = 6.
+struct Outcome {
+  double min_distance = INFINITY;
+  bool passed = false;
+  int holds = 0;
+};
+Outcome FollowPlans(double width, double pacer_speed, double seconds) {
+  const CostGrid grid = Corridor(width);
+  BoundedCrossing crossing = Crossing();
+  const double low = 0.4, high = width - 0.4, span = high - low;
+  Eigen::Vector2d robot(1.0, width / 2.0);
+  double v = 0.0;
+  Outcome out;
+  for (double t = 0.0; t < seconds; t += 0.1) {
+    double phase = std::fmod(pacer_speed * t, 2.0 * span);
+    const double py = phase <= span ? low + phase : high - (phase - span);
+    const double vy = phase <= span ? pacer_speed : -pacer_speed;
+    const Eigen::Vector2d pacer(5.0, py);
+    out.min_distance = std::min(out.min_distance, (robot - pacer).norm());
+    if (robot.x() > 6.0) {
+      out.passed = true;
+      break;
+    }
+    const std::vector<Eigen::Vector2d> route{robot, Eigen::Vector2d(9.0, width / 2.0)};
+    const BoundedCrossingPlan plan = crossing.Plan(route, 0.0, v, {Person(5.0, py, 0.0, vy)}, grid, t);
+    const std::vector<Eigen::Vector2d>& path = plan.active ? plan.route : route;
+    out.holds += plan.active && !plan.go ? 1 : 0;
+    // Holding at the hold point (or past it) the robot stands, as TebLocalPlanner makes it;
+    // otherwise it walks 0.1 s along the path, braking so as to stop at its end.
+    if (plan.active && !plan.go && plan.wait_s < 0.1) {
+      v = 0.0;
+      continue;
+    }
+    double left = 0.0;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) left += (path[k + 1] - path[k]).norm();
+    v = std::min({0.5, v + 0.3 * 0.1, std::sqrt(2.0 * 0.3 * left)});
+    double step = std::min(v * 0.1, left);
+    for (std::size_t k = 0; k + 1 < path.size() && step > 1e-12; ++k) {
+      const double seg = (path[k + 1] - path[k]).norm();
+      if (seg < 1e-12) continue;
+      const double move = std::min(step, seg);
+      robot += move * (path[k + 1] - path[k]) / seg;
+      step -= move;
+      if (move < seg) break;
+    }
+  }
+  return out;
+}
+
+TEST(BoundedCrossing, APointRobotFollowingThePlanPassesAPacerWithoutContact) {
+  // 3.6 m corridor, 0.4 m/s pacer: a window exists; the robot waits, then crosses.
+  const Outcome wide = FollowPlans(3.6, 0.4, 60.0);
+  EXPECT_TRUE(wide.passed);
+  EXPECT_GT(wide.holds, 0);
+  EXPECT_GT(wide.min_distance, 0.55);
+}
+
+TEST(BoundedCrossing, WithoutAWindowTheRobotWaitsOutOfReach) {
+  // 1.8 m corridor: the pacer is always within reach of any lane; the robot never goes.
+  const Outcome narrow = FollowPlans(1.8, 0.6, 60.0);
+  EXPECT_FALSE(narrow.passed);
+  EXPECT_GT(narrow.min_distance, 0.55);
+}
+
+TEST(BoundedCrossing, KeepsTheLaneWhenTheTrackerRenamesThePacer) {
+  const CostGrid grid = Corridor(3.0);
+  BoundedCrossing crossing = Crossing();
+  const std::vector<Eigen::Vector2d> route{Eigen::Vector2d(2.0, 1.5), Eigen::Vector2d(9.0, 1.5)};
+  // Walking up: the lane is at the end it walks away from (the bottom: the robot passes behind
+  // it), clear of the wall by the footprint and wall_clearance.
+  const BoundedCrossingPlan up = crossing.Plan(route, 0.0, 0.0, {Person(5.0, 1.5, 0.0, 0.5, 7)}, grid, 0.0);
+  ASSERT_TRUE(up.active);
+  EXPECT_LT(up.lateral, 0.0);
+  const BoundedCrossingConfig c;
+  EXPECT_NEAR(1.5 + up.lateral, c.robot_radius + c.wall_clearance, kResolution + 1e-9);
+  // Lost for 2 s, then seen walking down under a new id: the same track, the same lane.
+  const BoundedCrossingPlan down = crossing.Plan(route, 0.0, 0.0, {Person(5.0, 2.0, 0.0, -0.5, 8)}, grid, 2.0);
+  ASSERT_TRUE(down.active);
+  EXPECT_EQ(down.mover_id, 8);
+  EXPECT_NEAR(down.lateral, up.lateral, 1e-9);
+}
+
+TEST(BoundedCrossing, NoTrackWhenItEndsAtSomeoneStandingRatherThanAWall) {
+  // An open hall side (no top wall) with a person standing on the walker's line, marked as the
+  // costmap marks one: lethal within 0.25 m, inscribed within 0.25 + 0.3 m.
+  CostGrid grid = Corridor(3.0, /*top_wall=*/false, /*margin=*/1.5);
+  for (int j = 0; j < grid.geometry.height; ++j) {
+    for (int i = 0; i < grid.geometry.width; ++i) {
+      const double r = std::hypot(grid.geometry.CellCenterX(i) - 5.0, grid.geometry.CellCenterY(j) - 3.0);
+      if (r < 0.25) grid.At(Cell{i, j}) = cost::kLethal;
+      else if (r < 0.55 && grid.At(Cell{i, j}) == cost::kFree) grid.At(Cell{i, j}) = cost::kInscribed;
+    }
+  }
+  EXPECT_FALSE(FindBoundedTrack(grid, Person(5.0, 1.5, 0.0, 0.5), 0.15, 4.5, kInflation));
+  // The same line between two walls is bounded.
+  EXPECT_TRUE(FindBoundedTrack(Corridor(3.0), Person(5.0, 1.5, 0.0, 0.5), 0.15, 4.5, kInflation));
+}
+
+TEST(BoundedCrossing, ATrackTheRobotIsAlreadyAtIsNotTakenUp) {
+  const CostGrid grid = Corridor(3.0);
+  BoundedCrossing crossing = Crossing();
+  // The robot 0.3 m past the pacer's line (seen again from its far side): inactive.
+  const std::vector<Eigen::Vector2d> route{Eigen::Vector2d(5.3, 1.5), Eigen::Vector2d(9.0, 1.5)};
+  EXPECT_FALSE(crossing.Plan(route, 0.0, 0.3, {Person(5.0, 2.2, 0.0, 0.5)}, grid, 0.0).active);
+  // Behind the robot altogether: inactive too.
+  const std::vector<Eigen::Vector2d> on{Eigen::Vector2d(6.5, 1.5), Eigen::Vector2d(9.0, 1.5)};
+  EXPECT_FALSE(crossing.Plan(on, 0.0, 0.3, {Person(5.0, 2.2, 0.0, 0.5)}, grid, 0.1).active);
+}
+
+TEST(BoundedCrossing, ValidateNamesTheBadField) {
+  BoundedCrossingConfig c;
+  c.hysteresis_gap = c.go_gap + 0.1;
+  EXPECT_NE(Validate(c).error().find("hysteresis_gap"), std::string::npos);
+  c = {};
+  c.accel_factor = 0.0;
+  EXPECT_NE(Validate(c).error().find("accel_factor"), std::string::npos);
+  EXPECT_TRUE(Validate(BoundedCrossingConfig{}).ok());
+}
+
+}  // namespace
+}  // namespace bipednav::planning
