@@ -55,10 +55,10 @@ TEST(BoundedCrossing, FindsTheTrackBetweenTheWallsOfACorridor) {
   const auto track = FindBoundedTrack(grid, Person(5.0, 1.2, 0.0, 0.6), 0.15, 4.5, kInflation);
   ASSERT_TRUE(track.has_value());
   // The walls' lethal cells start at y = 2.4 (above) and end at y = 0 (below), the face row
-  // with gaps (x = 5.0 lies in a gap: cell 120 of an origin at −1 m): each hit lies within two
-  // cells of the wall, through the gap into the row behind.
-  EXPECT_NEAR(track->wall_b.y(), 2.4, 2.0 * kResolution + 1e-9);
-  EXPECT_NEAR(track->wall_a.y(), 0.0, 2.0 * kResolution + 1e-9);
+  // with gaps (x = 5.0 lies in a gap: cell 120 of an origin at −1 m): the face is found on the
+  // neighbouring lines, each hit within a cell of the wall.
+  EXPECT_NEAR(track->wall_b.y(), 2.4, kResolution + 1e-9);
+  EXPECT_NEAR(track->wall_a.y(), 0.0, kResolution + 1e-9);
   EXPECT_NEAR(track->b.y(), track->wall_b.y() - 0.25 - 0.5 * kResolution, 1e-9);
   EXPECT_NEAR(track->a.y(), track->wall_a.y() + 0.25 + 0.5 * kResolution, 1e-9);
   EXPECT_NEAR(track->a.x(), 5.0, 1e-12);

@@ -16,6 +16,7 @@ constexpr double kOnTrack = 0.35;          // m; a mover this close to a remembe
 constexpr double kAlongTrack = 0.6;        // rad; ... and moves this close to its axis
 constexpr double kSameLane = 1.0;          // m; a new track with an end this close keeps the lane there
 constexpr double kWallExtent = 0.7;        // m to each side of a track's end where a wall has marks too
+constexpr int kFaceLines = 2;              // cells to either side of a march searched for a wall's face
 constexpr double kWallDepth = 0.2;         // m beyond the hit those cells may lie (an oblique or rough wall)
 constexpr double kMinCrossingSine = 0.3;   // a route more parallel to the track counts as this steep
 constexpr double kAlignedHeading = 0.2;    // rad; a smaller heading error is walked out, not turned first
@@ -55,10 +56,16 @@ std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2
   for (double d = start; d <= max_length; d += step) {
     const auto cost = cost_at(d);
     if (!cost) return std::nullopt;
-    if (!cost::IsLethal(*cost)) continue;
+    if (!cost::IsLethal(*cost)) continue;  // the first inscribed (or lethal) cell: a wall is near
+    // The wall's face: the first lethal cell on this line or on the lines a cell or two to
+    // either side (a gap in the marks lets a single line slip one row deeper).
+    const Eigen::Vector2d across(-dir.y(), dir.x());
     for (double e = d; e <= d + inflation + grid.geometry.resolution; e += step) {
-      const auto beyond = cost_at(e);
-      if (beyond && *beyond == cost::kLethal) return e;
+      for (int k = -kFaceLines; k <= kFaceLines; ++k) {
+        const Eigen::Vector2d q = from + e * dir + (k * grid.geometry.resolution) * across;
+        const auto cell = grid.geometry.WorldToCell(q.x(), q.y());
+        if (cell && grid.At(*cell) == cost::kLethal) return e;
+      }
     }
     return d + inflation;
   }

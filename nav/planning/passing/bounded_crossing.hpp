@@ -10,7 +10,7 @@
 // max_track_length wall to wall, marching outwards every half cell from beyond its own inflated
 // marks; the line stops at the first lethal or inscribed cell (a slanted wall's marks have gaps,
 // its inflation has none) and the obstacle is the first lethal cell within the inscribed radius
-// (r) beyond it, else r beyond it. A line that leaves the grid first is not bounded, nor one that
+// (r) beyond it on that line or one within two cells beside it, else r beyond it. A line that leaves the grid first is not bounded, nor one that
 // ends at something narrower than a wall (no lethal or inscribed cells 0.7 m to both sides of the
 // hit, within 0.2 m beyond it: people standing, a post). Its centre turns at A and B, the hits
 // W_A, W_B pulled back by its radius plus half a cell. A track is taken up when the route, ahead
@@ -57,7 +57,7 @@ struct BoundedCrossingConfig {
   double turn_rate = 0.5;          // rad/s, the robot's turn rate (TEB max_vel_theta)
   double min_speed = 0.15;         // m/s; slower movers are left to the other rules
   double max_track_length = 4.5;   // m wall to wall; wider crossings: passing_decision's rules
-  double wall_clearance = 0.3;     // m between the footprint and the wall on the lane
+  double wall_clearance = 0.25;    // m between the footprint and the wall on the lane
   double max_shift = 1.5;          // m, the largest sideways offset of the lane from the route
   double ramp = 1.0;               // m the lane runs on beyond the leave point
   double wait_gap = 0.0;           // m between the footprint and the track at the wait point
