@@ -50,7 +50,7 @@ def variant(doc, planner):
     return doc
 
 
-def run_one(bipednav, doc, planner, seed, out_dir, reuse):
+def run_one(bipednav, doc, planner, seed, out_dir, reuse, threads):
     name = doc["name"]
     path = os.path.join(out_dir, planner, f"{name}_{seed}.json")
     if reuse and os.path.exists(path):
@@ -60,7 +60,8 @@ def run_one(bipednav, doc, planner, seed, out_dir, reuse):
         yaml.safe_dump(variant(doc, planner), f)
         scenario = f.name
     try:
-        subprocess.run([bipednav, "run", scenario, "--seed", str(seed), "--metrics", path, "--no-progress"],
+        subprocess.run([bipednav, "run", scenario, "--seed", str(seed), "--metrics", path, "--no-progress",
+                        "--threads", str(threads)],
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
     finally:
         os.unlink(scenario)
@@ -115,8 +116,10 @@ def main():
     jobs = [(d, p, s) for d in docs for s in args.seeds for p in planners]
     results = {p: [] for p in planners}
     done = 0
+    # Each run gets its share of the cores (any thread count gives the same run).
+    threads = max(1, (os.cpu_count() or 1) // args.jobs)
     with futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        pending = [pool.submit(run_one, args.bipednav, d, p, s, args.out, args.reuse_empty and p == "empty")
+        pending = [pool.submit(run_one, args.bipednav, d, p, s, args.out, args.reuse_empty and p == "empty", threads)
                    for d, p, s in jobs]
         for fut in futures.as_completed(pending):
             planner, _, _, metrics = fut.result()
