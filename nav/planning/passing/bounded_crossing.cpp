@@ -72,14 +72,15 @@ std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2
   return std::nullopt;
 }
 
-// Whether the lethal cell hit at `hit` (marching along u) is part of a wall: lethal or inscribed
+// Whether the obstacle hit at `hit` (marching along u) is part of a wall: lethal or inscribed
 // cells (the marks of a wall seen at a slant have gaps, its inflation has none) also kWallExtent
 // to both sides across u, within kWallDepth beyond the hit, or those points beyond the map. A
 // standing person or a post is narrower (0.25 m + the inscribed 0.3 m < kWallExtent); a track
-// ending at one is not bounded by walls.
+// ending at one is not bounded by walls. (People standing side by side, their inflation merged,
+// pass for a wall.)
 bool IsWall(const CostGrid& grid, const Eigen::Vector2d& hit, const Eigen::Vector2d& u) {
   const Eigen::Vector2d n = LeftNormal(u);
-  const auto lethal_near = [&](const Eigen::Vector2d& p) {
+  const auto marked_near = [&](const Eigen::Vector2d& p) {
     for (double depth = 0.0; depth <= kWallDepth + 1e-9; depth += grid.geometry.resolution) {
       const Eigen::Vector2d q = p + depth * u;
       const auto cell = grid.geometry.WorldToCell(q.x(), q.y());
@@ -87,7 +88,7 @@ bool IsWall(const CostGrid& grid, const Eigen::Vector2d& hit, const Eigen::Vecto
     }
     return false;
   };
-  return lethal_near(hit + kWallExtent * n) && lethal_near(hit - kWallExtent * n);
+  return marked_near(hit + kWallExtent * n) && marked_near(hit - kWallExtent * n);
 }
 
 }  // namespace

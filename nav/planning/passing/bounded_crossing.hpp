@@ -10,16 +10,17 @@
 // max_track_length wall to wall, marching outwards every half cell from beyond its own inflated
 // marks; the line stops at the first lethal or inscribed cell (a slanted wall's marks have gaps,
 // its inflation has none) and the obstacle is the first lethal cell within the inscribed radius
-// (r) beyond it on that line or one within two cells beside it, else r beyond it. A line that leaves the grid first is not bounded, nor one that
-// ends at something narrower than a wall (no lethal or inscribed cells 0.7 m to both sides of the
-// hit, within 0.2 m beyond it: people standing, a post). Its centre turns at A and B, the hits
-// W_A, W_B pulled back by its radius plus half a cell. A track is taken up when the route, ahead
-// of the robot and not at it, comes within reach = r + r_m + wait_gap of segment AB (r_m the
-// mover's radius); the first such along the route. A mover within 0.35 m of the remembered track
-// and moving along it (within 0.6 rad, or too slowly to tell) continues it whatever its id (the
-// tracker loses people near walls and at their turns); the track grows to the longest seen, speed
-// and radius keep their largest values; unseen for `memory` s, the track is dropped, and so it is
-// once the route no longer comes within reach of it (the robot is past).
+// (r) beyond it on that line or on one within two cells beside it, else r beyond it. A line that
+// leaves the grid first is not bounded, nor one that ends at something narrower than a wall (no
+// lethal or inscribed cells 0.7 m to both sides of the hit, within 0.2 m beyond it: someone
+// standing, a post; people standing side by side do pass for a wall). Its centre turns at A and
+// B, the hits W_A, W_B pulled back by its radius plus half a cell. A track is taken up when the
+// route, ahead of the robot and not at it, comes within reach = r + r_m + wait_gap of segment AB
+// (r_m the mover's radius); the first such along the route. A mover within 0.35 m of the
+// remembered track and moving along it (within 0.6 rad, or too slowly to tell) continues it
+// whatever its id (the tracker loses people near walls and at their turns); the track grows to
+// the longest seen, speed and radius keep their largest values; unseen for `memory` s, the track
+// is dropped, and so it is once the route no longer comes within reach of it (the robot is past).
 // Lane: d is the route's direction where it meets the track, E the track's end the mover walked
 // away from when the track was taken up (the robot passes behind it; kept while the robot has
 // not passed, across re-detections within 1 m), u the unit vector from the far end towards E,
