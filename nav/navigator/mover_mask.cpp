@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nav/common/segment_distance.hpp"
+
 namespace bipednav::nav {
-namespace {
-
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + u * ab)).norm();
-}
-
-}  // namespace
 
 Result<void> Validate(const MoverMaskConfig& c) {
   if (!(c.margin >= 0.0) || !(c.trail >= 0.0)) return MakeError("passing: mover mask margin and trail must be >= 0");
@@ -33,7 +25,7 @@ void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, con
       for (int i = std::max(c0.i, 0); i <= std::min(c1.i, g.width - 1); ++i) {
         std::uint8_t& cell = grid.At(Cell{i, j});
         if (!cost::IsLethal(cell)) continue;
-        if (SegmentDistance(Eigen::Vector2d(g.CellCenterX(i), g.CellCenterY(j)), tail, head) <= r) cell = cost::kFree;
+        if (PointSegmentDistance(Eigen::Vector2d(g.CellCenterX(i), g.CellCenterY(j)), tail, head) <= r) cell = cost::kFree;
       }
     }
   }

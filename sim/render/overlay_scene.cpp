@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "nav/common/segment_distance.hpp"
+
 namespace bipednav::sim::render {
 namespace {
 
@@ -64,14 +66,6 @@ class GeomSink {
 
 int RingSegments(const OverlayStyle& style) { return std::max(3, style.ring_segments); }
 
-double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 }  // namespace
 
 std::vector<CellRun> MergeCellRuns(const CellLayer& layer) {
@@ -112,7 +106,7 @@ std::vector<Eigen::Vector2d> SimplifyPolyline(const std::vector<Eigen::Vector2d>
     // Can the segment anchor -> next replace every point strictly between them?
     bool fits = true;
     for (std::size_t k = anchor + 1; k < next && fits; ++k) {
-      fits = DistanceToSegment(points[k], points[anchor], points[next]) <= tolerance_m;
+      fits = PointSegmentDistance(points[k], points[anchor], points[next]) <= tolerance_m;
     }
     if (!fits) {
       anchor = next - 1;

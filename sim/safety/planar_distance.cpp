@@ -24,13 +24,6 @@ bool SegmentsIntersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, con
 
 }  // namespace
 
-double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 double StadiumCircleDistance(const Stadium& s, const Eigen::Vector2d& center, double radius) {
   return std::max(0.0, PointSegmentDistance(center, s.a, s.b) - radius - s.radius);
 }

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "nav/common/segment_distance.hpp"  // PointSegmentDistance
+
 namespace bipednav::sim {
 
 struct Stadium {
@@ -20,8 +22,6 @@ struct OrientedRect {
   double yaw = 0.0;
 };
 
-/// Distance from point p to segment [a, b].
-double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 double StadiumCircleDistance(const Stadium& s, const Eigen::Vector2d& center, double radius);
 double StadiumRectDistance(const Stadium& s, const OrientedRect& rect);
 double RectRectDistance(const OrientedRect& a, const OrientedRect& b);

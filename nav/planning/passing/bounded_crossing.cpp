@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "nav/planning/passing/head_on_offset.hpp"
+#include "nav/common/segment_distance.hpp"
 #include "nav/planning/passing/route_samples.hpp"
 
 namespace bipednav::planning {
@@ -25,17 +25,10 @@ constexpr double kStationAhead = 0.05;     // m; a lane point no further ahead o
 constexpr double kHoldRunUp = 0.3;         // m of the held route's last leg along the lane (its heading)
 constexpr double kMinHoldRunUp = 0.05;     // m, that leg at least
 
-double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + u * ab)).norm();
-}
-
 // Index of the first point within `reach` of the track's segment, or −1.
 long FirstWithin(const std::vector<Eigen::Vector2d>& points, const BoundedTrack& t, double reach) {
   for (std::size_t k = 0; k < points.size(); ++k)
-    if (DistanceToSegment(points[k], t.a, t.b) < reach) return static_cast<long>(k);
+    if (PointSegmentDistance(points[k], t.a, t.b) < reach) return static_cast<long>(k);
   return -1;
 }
 
@@ -269,8 +262,8 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   const Eigen::Vector2d lane = (lane_at_a ? st.track.wall_a : st.track.wall_b) - (c.robot_radius + c.wall_clearance) * u;
   std::size_t k_meet = static_cast<std::size_t>(k_reach);
   for (std::size_t k = k_meet; k < samples.points.size(); ++k) {
-    if (DistanceToSegment(samples.points[k], st.track.a, st.track.b) <
-        DistanceToSegment(samples.points[k_meet], st.track.a, st.track.b))
+    if (PointSegmentDistance(samples.points[k], st.track.a, st.track.b) <
+        PointSegmentDistance(samples.points[k_meet], st.track.a, st.track.b))
       k_meet = k;
   }
   const Eigen::Vector2d d = samples.tangent[k_meet];
@@ -294,8 +287,11 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   }
   const std::size_t lane_stations = run.path.size();
   const double rejoin = samples.s[k_meet] + leave_at + 2.0 * c.ramp;
-  for (const Eigen::Vector2d& p : route)
-    if (ProjectOntoRoute(route, p).s >= rejoin) run.path.push_back(p);
+  double vertex_s = 0.0;  // arc length of route[k]
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    if (k > 0) vertex_s += (route[k] - route[k - 1]).norm();
+    if (vertex_s >= rejoin) run.path.push_back(route[k]);
+  }
   if (run.path.size() == lane_stations && (route.back() - run.path.back()).norm() > 1e-6) run.path.push_back(route.back());
   run.speed = robot_speed;
   const double heading = std::atan2(d.y(), d.x());
