@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
+
+#include "nav/perception/circle_fit.hpp"
 
 namespace bipednav::perception {
 
@@ -38,6 +41,7 @@ Result<void> Validate(const MovingObstacleTrackerConfig& c) {
   if (c.min_cluster_points < 1) return MakeError("MovingObstacleTrackerConfig: min_cluster_points must be >= 1");
   if (!std::isfinite(c.max_range)) return MakeError("MovingObstacleTrackerConfig: max_range must be finite");
   if (!positive(c.max_fit_residual)) return MakeError("MovingObstacleTrackerConfig: max_fit_residual must be > 0");
+  if (!positive(c.max_circle_rms)) return MakeError("MovingObstacleTrackerConfig: max_circle_rms must be > 0");
   if (!(c.min_thickness >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_thickness must be >= 0");
   if (!(c.min_travel >= 0.0)) return MakeError("MovingObstacleTrackerConfig: min_travel must be >= 0");
   return {};
@@ -112,12 +116,50 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
     const double det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
     const double minor = half_trace - std::sqrt(std::max(0.0, half_trace * half_trace - det));
     c.thickness = std::sqrt(std::max(0.0, minor));
+    c.spread = std::sqrt(std::max(0.0, 2.0 * half_trace - minor));
     for (const Bin* b : members) {
       const Eigen::Vector2d centre((b->i + 0.5) * config_.cell_size, (b->j + 0.5) * config_.cell_size);
       c.radius = std::max(c.radius, (centre - c.position).norm());
     }
     c.radius += 0.5 * config_.cell_size;
+    c.mean = c.position;
+    c.extent_radius = c.radius;
     clusters.push_back(c);
+  }
+  if (!config_.fit_circles) return clusters;
+  // Second pass: each cluster's circle (circle_fit.hpp) from its points, relative to its mean.
+  std::vector<CircleMoments> moments;
+  moments.reserve(clusters.size());
+  for (const Cluster& c : clusters) moments.emplace_back(c.mean);
+  for (const Eigen::Vector3f& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+    const auto i = static_cast<std::int32_t>(std::floor(p.x() * inv));
+    const auto j = static_cast<std::int32_t>(std::floor(p.y() * inv));
+    moments[static_cast<std::size_t>(bins.find(Key(i, j))->second.label)].Add(Eigen::Vector2d(p.x(), p.y()));
+  }
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    Cluster& c = clusters[k];
+    const std::optional<Circle> circle = FitCircle(moments[k]);
+    // An arc's mean lies inside its circle; no circle is narrower than the points' spread
+    // (points on a circle of radius R have variance at most R² / 2 along any axis, R² / 2
+    // exactly for a half or a full circle: the floor sqrt(2 λ_major)), which also bounds the
+    // fit's shrinking of a noisy, smeared arc.
+    if (!circle || !(circle->rms <= config_.max_circle_rms) || circle->radius > config_.max_cluster_radius ||
+        (circle->centre - c.mean).norm() > circle->radius) {
+      continue;
+    }
+    c.position = circle->centre;
+    c.radius = std::max(circle->radius, std::sqrt(2.0) * c.spread) + 0.5 * config_.cell_size;
+    c.fitted = true;
+  }
+  // The disc about a fitted centre covers the cluster's cells too (the largest distance to a
+  // member cell's centre plus half a cell), as the extent covers them about the mean.
+  for (const auto& kv : bins) {
+    const Bin& b = kv.second;
+    Cluster& c = clusters[static_cast<std::size_t>(b.label)];
+    if (!c.fitted) continue;
+    const Eigen::Vector2d centre((b.i + 0.5) * config_.cell_size, (b.j + 0.5) * config_.cell_size);
+    c.radius = std::max(c.radius, (centre - c.position).norm() + 0.5 * config_.cell_size);
   }
   return clusters;
 }
@@ -171,12 +213,24 @@ void MovingObstacleTracker::UpdateImpl(const PointList& obstacle_points, double 
   std::vector<Cluster> clusters = ClusterPoints(obstacle_points);
   clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
                                 [&](const Cluster& c) {
-                                  if (c.radius > config_.max_cluster_radius || c.points < config_.min_cluster_points) return true;
+                                  if (c.extent_radius > config_.max_cluster_radius || c.points < config_.min_cluster_points) return true;
                                   if (c.thickness < config_.min_thickness) return true;
                                   return sensor_origin != nullptr && config_.max_range > 0.0 &&
-                                         (c.position - *sensor_origin).norm() > config_.max_range;
+                                         (c.mean - *sensor_origin).norm() > config_.max_range;
                                 }),
                  clusters.end());
+  // A visible arc bulges towards the sensor: a circle centred nearer to it than the points' mean
+  // was fitted to a concave piece (the inside of a corner or of a curved wall), so the cluster
+  // keeps its mean.
+  if (sensor_origin != nullptr) {
+    for (Cluster& c : clusters) {
+      if (c.fitted && (c.position - *sensor_origin).norm() < (c.mean - *sensor_origin).norm()) {
+        c.position = c.mean;
+        c.radius = c.extent_radius;
+        c.fitted = false;
+      }
+    }
+  }
   // Greedy association, nearest (track, cluster) pairs first; ties by track then cluster index.
   struct Pair {
     double distance;

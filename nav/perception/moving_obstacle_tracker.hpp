@@ -6,14 +6,25 @@
 //
 // Per Update() (one fused frame of obstacle points, odometry frame, at `stamp`):
 //   1. clustering: points are binned into cell_size squares on the x-y plane; 8-connected
-//      occupied cells form a cluster; its position is the mean of its points and its radius the
-//      largest distance from that mean to a member cell's centre plus half a cell. Clusters
-//      wider than max_cluster_radius are structure (walls, large furniture) and are not tracked,
+//      occupied cells form a cluster; its extent is the largest distance from the mean of its
+//      points to a member cell's centre plus half a cell. Its position is the centre of the
+//      circle fitted to its points (circle_fit.hpp) when fit_circles, the fit's RMS radial
+//      residual is at most max_circle_rms (a LiDAR sweep smears a walking person by up to
+//      0.1 s of motion), its radius at most max_cluster_radius, the mean inside it and (given a sensor
+//      origin) its centre no nearer the sensor than the mean; the cluster's radius is then the
+//      largest of: the fitted radius, sqrt(2) times the points' spread along their principal
+//      axis (no circle is narrower), and the distance to a member cell's centre, each plus half
+//      a cell (the disc covers the cluster's cells as the extent does about the mean). That is
+//      a person's or a post's visible arc, whose mean lies towards the sensor (2r/π: 0.16 m for
+//      a 0.25 m cylinder seen from the front), which puts a person that much nearer than they
+//      are. Otherwise (a fragment, a flat face) position and radius are the mean and the extent.
+//      Clusters whose extent exceeds max_cluster_radius are structure (walls, large
+//      furniture) and are not tracked,
 //      nor are straight, thin clusters (the standard deviation across their principal axis under
 //      min_thickness: a piece of wall between the shadows of nearer objects slides along the
 //      wall as the robot moves; the visible arc of a person or a pole is curved, a box shows a
 //      corner), nor clusters of fewer than min_cluster_points points (stray returns) or, when a sensor
-//      origin is given, clusters farther than max_range from it (a wall cut by the sensor's
+//      origin is given, clusters whose mean is farther than max_range from it (a wall cut by the sensor's
 //      range limit, or seen between the shadows of nearer objects, leaves fragments that slide
 //      as the robot moves);
 //   2. association: each track's position, predicted to `stamp` with its velocity, takes the
@@ -57,6 +68,8 @@ struct MovingObstacleTrackerConfig {
   int min_hits = 4;                 // observations before a track may be reported
   double min_speed = 0.15;          // m/s; slower tracks are static
   double min_travel = 0.25;         // m net displacement since the track started
+  bool fit_circles = true;          // cluster position and radius from a circle fit (step 1)
+  double max_circle_rms = 0.08;     // m, RMS radial residual above which a cluster keeps its mean
 };
 
 /// Ok, or an error naming the first bad field (what Create checks).
@@ -93,10 +106,14 @@ class MovingObstacleTracker {
   const MovingObstacleTrackerConfig& config() const { return config_; }
 
   struct Cluster {
-    Eigen::Vector2d position = Eigen::Vector2d::Zero();
-    double radius = 0.0;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m: the fitted circle's centre, else the mean
+    double radius = 0.0;                                 // m: covering about the fitted centre, else extent_radius
     int points = 0;
     double thickness = 0.0;  // m, std-dev of the points across the principal axis (x-y)
+    double spread = 0.0;     // m, std-dev of the points along the principal axis
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();      // m, the points' mean
+    double extent_radius = 0.0;  // m, largest distance from the mean to a member cell's centre + half a cell
+    bool fitted = false;         // position and radius are the fitted circle's
   };
   /// Step 1 alone (every cluster, wide ones included), ordered by their lowest cell.
   std::vector<Cluster> ClusterPoints(const PointList& points) const;

@@ -82,10 +82,10 @@ TEST(MappingInSim, MovingObstacleIsMappedWhileInViewAndLeavesNoGhost) {
 }
 
 // The tracker on the simulated VLP-16 (the default tracking source): the cylinder crossing at
-// 0.8 m/s along +y is reported as one mover with that velocity while in range, and the static
-// cylinder is not reported. Checked from t = 3.5 s: before, the mover touches the static
-// cylinder (one merged cluster). Tolerance 0.15 m/s: the tracker follows the centroid of the
-// visible side, which turns with the bearing as the cylinder passes 2 m in front (up to ~15 %).
+// 0.8 m/s along +y is reported as one mover with that velocity while in range, at its centre
+// (the circle fitted to its visible side), and the static cylinder is not reported. Checked
+// from t = 4.5 s: until ~3.4 s the mover touches the static cylinder (one merged cluster, which
+// may go to either track), and the track's velocity fit spans its last second.
 TEST(MappingInSim, LidarTrackerReportsTheCrossingCylindersVelocity) {
   sim::InstallMujocoMessageHandlers();
   auto scenario = sim::ParseScenario(kCrossing, "crossing_in_view.yaml");
@@ -96,19 +96,19 @@ TEST(MappingInSim, LidarTrackerReportsTheCrossingCylindersVelocity) {
   auto maps = mapping::MapBuilder::Create(mapping::MapBuilderConfig{});
   ASSERT_TRUE(maps.ok()) << maps.error();
   int checks = 0;
-  while ((*sim)->time() < 6.0) {
+  while ((*sim)->time() < 7.0) {
     sim::SensorOutput out = (*sim)->Step(Twist2D{});
     if (!out.lidar) continue;
     maps->AddSensorFrames(std::vector<const DepthCloud*>{}, &*out.lidar, (*sim)->ControllerState().base_in_world);
     const double t = (*sim)->time();
     const double y = -2.5 + 0.8 * (t - 1.0);  // the mover's centre; it walks for t in [1, 9]
-    if (t < 3.5 || std::abs(y) > 2.5) continue;
+    if (t < 4.5 || std::abs(y) > 2.5) continue;
     const auto moving = maps->moving_obstacles();
     ASSERT_EQ(moving.size(), 1u) << "t = " << t;
-    EXPECT_NEAR(moving[0].velocity.x(), 0.0, 0.15) << "t = " << t;
-    EXPECT_NEAR(moving[0].velocity.y(), 0.8, 0.15) << "t = " << t;
-    // The LiDAR sees the side facing the robot: the centroid is within the radius of the centre.
-    EXPECT_LT(std::hypot(moving[0].position.x() - 2.0, moving[0].position.y() - y), 0.25 + 0.1) << "t = " << t;
+    EXPECT_NEAR(moving[0].velocity.x(), 0.0, 0.1) << "t = " << t;
+    EXPECT_NEAR(moving[0].velocity.y(), 0.8, 0.1) << "t = " << t;
+    // The LiDAR sees the side facing the robot; the fitted circle's centre is the cylinder's.
+    EXPECT_LT(std::hypot(moving[0].position.x() - 2.0, moving[0].position.y() - y), 0.06) << "t = " << t;
     ++checks;
   }
   EXPECT_GT(checks, 15);

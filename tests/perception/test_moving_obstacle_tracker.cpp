@@ -1,5 +1,6 @@
 // MovingObstacleTracker against analytic truth: clusters of hand-placed points (centroid,
-// radius, 8-connectivity), a half-visible cylinder moving at a known velocity (the estimate
+// radius, 8-connectivity), a cylinder's visible arc fitted as its circle (a box corner's circle
+// inside the box and covering it, a concave arc keeps its mean), a half-visible cylinder moving at a known velocity (the estimate
 // converges to it), static and wall-like objects (never reported), two movers passing each
 // other (no identity swap), coasting and track loss, and config validation.
 #include <gtest/gtest.h>
@@ -81,12 +82,76 @@ TEST(MovingObstacleTracker, EstimatesTheVelocityOfAWalkingCylinder) {
   EXPECT_NEAR(moving[0].velocity.y(), velocity.y(), 0.05);
   EXPECT_EQ(moving[0].hits, 21);
   EXPECT_DOUBLE_EQ(moving[0].stamp, 2.0);
-  // The visible arc's centroid lies 2r/π in front of the centre, towards the viewer.
+  // The circle fitted to the visible arc is the cylinder (its centroid would lie 2r/π = 0.16 m
+  // in front of the centre, towards the viewer); the radius covers the arc's cells about it.
   const Eigen::Vector2d centre = start + velocity * 2.0;
-  const Eigen::Vector2d arc_centroid = centre + (viewer - centre).normalized() * (2.0 * 0.25 / M_PI);
-  EXPECT_NEAR((moving[0].position - arc_centroid).norm(), 0.0, 0.04);
-  EXPECT_GT(moving[0].radius, 0.2);
-  EXPECT_LT(moving[0].radius, 0.45);
+  EXPECT_NEAR((moving[0].position - centre).norm(), 0.0, 0.02);
+  EXPECT_GE(moving[0].radius, 0.25 + 0.05 - 0.01);
+  EXPECT_LE(moving[0].radius, 0.25 + 0.05 + 0.1);
+}
+
+TEST(MovingObstacleTracker, ACylindersClusterIsItsCircleAndABoxCornerKeepsItsMean) {
+  std::mt19937 rng(11);
+  const Eigen::Vector2d centre(2.5, 1.5), viewer(0.0, 0.0);
+  PointList arc;
+  AddVisibleArc(&arc, centre, 0.25, viewer, 0.015, rng);
+  const auto fitted = Tracker().ClusterPoints(arc);
+  ASSERT_EQ(fitted.size(), 1u);
+  EXPECT_TRUE(fitted[0].fitted);
+  EXPECT_NEAR((fitted[0].position - centre).norm(), 0.0, 0.02);
+  // At least the fitted radius plus half a cell, and covering every point (a point lies within
+  // half a cell's diagonal of its cell's centre, the disc reaches half a cell beyond it).
+  EXPECT_GE(fitted[0].radius, 0.25 + 0.05 - 0.01);
+  EXPECT_LE(fitted[0].radius, 0.25 + 0.05 + 0.1);
+  for (const Eigen::Vector3f& p : arc) {
+    EXPECT_LE((Eigen::Vector2d(p.x(), p.y()) - fitted[0].position).norm(), fitted[0].radius + 0.021);
+  }
+  // The mean and the extent are what the cluster had without the fit: the mean 2r/π towards
+  // the viewer, the extent beyond the radius.
+  EXPECT_NEAR((fitted[0].mean - (centre + (viewer - centre).normalized() * (2.0 * 0.25 / M_PI))).norm(), 0.0, 0.02);
+  EXPECT_GT(fitted[0].extent_radius, 0.3);
+  MovingObstacleTrackerConfig no_fit;
+  no_fit.fit_circles = false;
+  const auto plain = Tracker(no_fit).ClusterPoints(arc);
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_FALSE(plain[0].fitted);
+  EXPECT_NEAR((plain[0].position - fitted[0].mean).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(plain[0].radius, fitted[0].extent_radius, 1e-9);
+
+  // A box's corner seen from the viewer: two 0.4 m faces meeting at (3, 0) towards the viewer.
+  // Its circle lies behind the corner, inside the box, and its disc covers the faces' points.
+  PointList corner;
+  for (double s = 0.0; s <= 0.4; s += 0.01) {
+    for (double z = 0.2; z <= 1.4; z += 0.1) {
+      corner.emplace_back(static_cast<float>(3.0 + s * M_SQRT1_2), static_cast<float>(s * M_SQRT1_2), static_cast<float>(z));
+      corner.emplace_back(static_cast<float>(3.0 + s * M_SQRT1_2), static_cast<float>(-s * M_SQRT1_2), static_cast<float>(z));
+    }
+  }
+  const auto box = Tracker().ClusterPoints(corner);
+  ASSERT_EQ(box.size(), 1u);
+  EXPECT_GT(box[0].position.x(), box[0].mean.x());
+  EXPECT_LT(box[0].position.x(), 3.0 + 0.4 * M_SQRT2);
+  for (const Eigen::Vector3f& p : corner) {
+    EXPECT_LE((Eigen::Vector2d(p.x(), p.y()) - box[0].position).norm(), box[0].radius + 0.021);
+  }
+}
+
+TEST(MovingObstacleTracker, ACircleNearerTheSensorThanTheMeanIsNotTaken) {
+  // The inside of a ring seen from its centre (a concave arc): the fitted circle's centre is the
+  // viewer, nearer to it than the points' mean, so the cluster keeps its mean.
+  PointList concave;
+  const Eigen::Vector2d viewer(0.0, 0.0);
+  for (double a = -1.2; a <= 1.2; a += 0.01) {
+    for (double z = 0.2; z <= 1.4; z += 0.1) {
+      concave.emplace_back(static_cast<float>(0.3 * std::cos(a)), static_cast<float>(0.3 * std::sin(a)), static_cast<float>(z));
+    }
+  }
+  auto t = Tracker();
+  ASSERT_TRUE(t.ClusterPoints(concave)[0].fitted) << "without a sensor origin the fit is taken";
+  t.Update(concave, 0.0, viewer);
+  const auto tracks = t.Tracks();
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_NEAR(tracks[0].position.x(), 0.3 * std::sin(1.2) / 1.2, 0.01) << "the mean of the arc, not the ring's centre at the viewer";
 }
 
 TEST(MovingObstacleTracker, StaticObjectsAndWallsAreNeverReported) {
