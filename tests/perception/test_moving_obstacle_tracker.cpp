@@ -90,7 +90,7 @@ TEST(MovingObstacleTracker, EstimatesTheVelocityOfAWalkingCylinder) {
   EXPECT_LE(moving[0].radius, 0.25 + 0.05 + 0.1);
 }
 
-TEST(MovingObstacleTracker, ACylindersClusterIsItsCircleAndABoxCornerKeepsItsMean) {
+TEST(MovingObstacleTracker, ACylindersClusterIsItsCircleAndABoxCornersCircleCoversIt) {
   std::mt19937 rng(11);
   const Eigen::Vector2d centre(2.5, 1.5), viewer(0.0, 0.0);
   PointList arc;
