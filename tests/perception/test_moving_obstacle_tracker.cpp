@@ -1,8 +1,9 @@
 // MovingObstacleTracker against analytic truth: clusters of hand-placed points (centroid,
 // radius, 8-connectivity), a cylinder's visible arc fitted as its circle (a box corner's circle
-// inside the box and covering it, a concave arc keeps its mean), a half-visible cylinder moving at a known velocity (the estimate
-// converges to it), static and wall-like objects (never reported), two movers passing each
-// other (no identity swap), coasting and track loss, and config validation.
+// inside the box and covering it, a concave arc keeps its mean), a half-visible cylinder
+// moving at a known velocity (the estimate converges to it, at the cylinder's centre), static
+// and wall-like objects (never reported), two movers passing each other (no identity swap),
+// coasting and track loss, and config validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
