@@ -52,7 +52,8 @@ Result<MovingObstacleTracker> MovingObstacleTracker::Create(const MovingObstacle
   return MovingObstacleTracker(c);
 }
 
-std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints(const PointList& points) const {
+std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints(const PointList& points,
+                                                                              const Eigen::Vector2d* sensor_origin) const {
   struct Bin {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     Eigen::Matrix2d sum_sq = Eigen::Matrix2d::Zero();
@@ -63,11 +64,16 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
   const double inv = 1.0 / config_.cell_size;
   std::unordered_map<std::int64_t, Bin> bins;
   bins.reserve(points.size());
-  for (const Eigen::Vector3f& p : points) {
+  // Each point's bin (none for a non-finite point), for the circle fit's pass over the points
+  // (references into an unordered_map survive its rehashing).
+  std::vector<const Bin*> point_bin(points.size(), nullptr);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector3f& p = points[k];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
     const auto i = static_cast<std::int32_t>(std::floor(p.x() * inv));
     const auto j = static_cast<std::int32_t>(std::floor(p.y() * inv));
     Bin& b = bins[Key(i, j)];
+    point_bin[k] = &b;
     const Eigen::Vector2d q(p.x(), p.y());
     b.sum += q;
     b.sum_sq += q * q.transpose();
@@ -131,11 +137,9 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
   std::vector<CircleMoments> moments;
   moments.reserve(clusters.size());
   for (const Cluster& c : clusters) moments.emplace_back(c.mean);
-  for (const Eigen::Vector3f& p : points) {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
-    const auto i = static_cast<std::int32_t>(std::floor(p.x() * inv));
-    const auto j = static_cast<std::int32_t>(std::floor(p.y() * inv));
-    moments[static_cast<std::size_t>(bins.find(Key(i, j))->second.label)].Add(Eigen::Vector2d(p.x(), p.y()));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (point_bin[k] == nullptr) continue;
+    moments[static_cast<std::size_t>(point_bin[k]->label)].Add(Eigen::Vector2d(points[k].x(), points[k].y()));
   }
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     Cluster& c = clusters[k];
@@ -143,11 +147,14 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
     // An arc's mean lies inside its circle; no circle is narrower than the points' spread
     // (points on a circle of radius R have variance at most R² / 2 along any axis, R² / 2
     // exactly for a half or a full circle: the floor sqrt(2 λ_major)), which also bounds the
-    // fit's shrinking of a noisy, smeared arc.
+    // fit's shrinking of a noisy, smeared arc. A visible arc bulges towards the sensor: a
+    // circle centred nearer to it than the mean was fitted to a concave piece (the inside of a
+    // corner or of a curved wall).
     if (!circle || !(circle->rms <= config_.max_circle_rms) || circle->radius > config_.max_cluster_radius ||
         (circle->centre - c.mean).norm() > circle->radius) {
       continue;
     }
+    if (sensor_origin != nullptr && (circle->centre - *sensor_origin).norm() < (c.mean - *sensor_origin).norm()) continue;
     c.position = circle->centre;
     c.radius = std::max(circle->radius, std::sqrt(2.0) * c.spread) + 0.5 * config_.cell_size;
     c.fitted = true;
@@ -210,7 +217,7 @@ void MovingObstacleTracker::UpdateImpl(const PointList& obstacle_points, double 
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const Track& t) { return stamp - t.state.stamp > config_.max_coast; }),
                 tracks_.end());
-  std::vector<Cluster> clusters = ClusterPoints(obstacle_points);
+  std::vector<Cluster> clusters = ClusterPoints(obstacle_points, sensor_origin);
   clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
                                 [&](const Cluster& c) {
                                   if (c.extent_radius > config_.max_cluster_radius || c.points < config_.min_cluster_points) return true;
@@ -219,18 +226,6 @@ void MovingObstacleTracker::UpdateImpl(const PointList& obstacle_points, double 
                                          (c.mean - *sensor_origin).norm() > config_.max_range;
                                 }),
                  clusters.end());
-  // A visible arc bulges towards the sensor: a circle centred nearer to it than the points' mean
-  // was fitted to a concave piece (the inside of a corner or of a curved wall), so the cluster
-  // keeps its mean.
-  if (sensor_origin != nullptr) {
-    for (Cluster& c : clusters) {
-      if (c.fitted && (c.position - *sensor_origin).norm() < (c.mean - *sensor_origin).norm()) {
-        c.position = c.mean;
-        c.radius = c.extent_radius;
-        c.fitted = false;
-      }
-    }
-  }
   // Greedy association, nearest (track, cluster) pairs first; ties by track then cluster index.
   struct Pair {
     double distance;

@@ -115,8 +115,9 @@ class MovingObstacleTracker {
     double extent_radius = 0.0;  // m, largest distance from the mean to a member cell's centre + half a cell
     bool fitted = false;         // position and radius are the fitted circle's
   };
-  /// Step 1 alone (every cluster, wide ones included), ordered by their lowest cell.
-  std::vector<Cluster> ClusterPoints(const PointList& points) const;
+  /// Step 1 alone (every cluster, wide ones included), ordered by their lowest cell; without a
+  /// sensor origin (odometry frame x-y) a circle is not refused for lying nearer to it.
+  std::vector<Cluster> ClusterPoints(const PointList& points, const Eigen::Vector2d* sensor_origin = nullptr) const;
 
  private:
   struct Track {

@@ -149,6 +149,7 @@ TEST(MovingObstacleTracker, ACircleNearerTheSensorThanTheMeanIsNotTaken) {
   }
   auto t = Tracker();
   ASSERT_TRUE(t.ClusterPoints(concave)[0].fitted) << "without a sensor origin the fit is taken";
+  EXPECT_FALSE(t.ClusterPoints(concave, &viewer)[0].fitted);
   t.Update(concave, 0.0, viewer);
   const auto tracks = t.Tracks();
   ASSERT_EQ(tracks.size(), 1u);

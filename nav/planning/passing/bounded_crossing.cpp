@@ -261,10 +261,13 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   const Eigen::Vector2d u = towards_end.norm() > 1e-9 ? Eigen::Vector2d(towards_end.normalized()) : Eigen::Vector2d::UnitY();
   const Eigen::Vector2d lane = (lane_at_a ? st.track.wall_a : st.track.wall_b) - (c.robot_radius + c.wall_clearance) * u;
   std::size_t k_meet = static_cast<std::size_t>(k_reach);
+  double meet_distance = PointSegmentDistance(samples.points[k_meet], st.track.a, st.track.b);
   for (std::size_t k = k_meet; k < samples.points.size(); ++k) {
-    if (PointSegmentDistance(samples.points[k], st.track.a, st.track.b) <
-        PointSegmentDistance(samples.points[k_meet], st.track.a, st.track.b))
+    const double distance = PointSegmentDistance(samples.points[k], st.track.a, st.track.b);
+    if (distance < meet_distance) {
       k_meet = k;
+      meet_distance = distance;
+    }
   }
   const Eigen::Vector2d d = samples.tangent[k_meet];
   const double sin_theta = std::max(kMinCrossingSine, std::abs(d.x() * u.y() - d.y() * u.x()));
