@@ -84,12 +84,23 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
   }
   const int joint = mj_name2id(m, mjOBJ_JOINT, "base_free");
   base_qpos_ = joint >= 0 ? m->jnt_qposadr[joint] : 0;
-  // The static world body's geoms are the model's last (world_xml.hpp): pose them once here.
+  // The static bodies' geoms are the model's last (world_xml.hpp): pose them once here.
   moving_geoms_ = m->ngeom;
-  const int fixed = mj_name2id(m, mjOBJ_BODY, kStaticWorldBody);
-  if (fixed >= 0 && m->body_weldid[fixed] == 0 && m->body_geomnum[fixed] > 0 &&
-      m->body_geomadr[fixed] + m->body_geomnum[fixed] == m->ngeom) {
-    moving_geoms_ = m->body_geomadr[fixed];
+  moving_bodies_ = m->nbody;
+  const int first = mj_name2id(m, mjOBJ_BODY, (std::string(kStaticWorldBodyPrefix) + "0").c_str());
+  if (first >= 0 && m->body_geomnum[first] > 0) {
+    bool last_and_static = true;
+    int geoms = 0;
+    for (int b = first; b < m->nbody; ++b) {
+      last_and_static = last_and_static && m->body_weldid[b] == 0 && m->body_geomadr[b] == m->body_geomadr[first] + geoms;
+      geoms += m->body_geomnum[b];
+    }
+    for (int j = 0; j < m->njnt; ++j) last_and_static = last_and_static && m->jnt_bodyid[j] < first;
+    for (int i = 0; i < m->nsite; ++i) last_and_static = last_and_static && m->site_bodyid[i] < first;
+    if (last_and_static && m->body_geomadr[first] + geoms == m->ngeom) {
+      moving_geoms_ = m->body_geomadr[first];
+      moving_bodies_ = first;
+    }
   }
   mj_kinematics(m, d);
 }
@@ -142,15 +153,18 @@ void World::SetRobotPose(const Eigen::Isometry3d& base, const std::vector<std::p
 }
 
 void World::Forward() {
-  const int all_geoms = model_->ngeom;
-  model_->ngeom = moving_geoms_;  // the static geoms keep the poses of construction
+  const int all_geoms = model_->ngeom, all_bodies = model_->nbody;
+  model_->ngeom = moving_geoms_;  // the static bodies and geoms keep the poses of construction
+  model_->nbody = moving_bodies_;
   try {
     mj_kinematics(model_, data_);
   } catch (...) {
     model_->ngeom = all_geoms;
+    model_->nbody = all_bodies;
     throw;
   }
   model_->ngeom = all_geoms;
+  model_->nbody = all_bodies;
   // With no world collider near, no contact is possible (when only world colliders can touch
   // the robot): MuJoCo's pass over every geom pair, which grows with the world, is skipped.
   if (EnableNearColliders() || !only_world_touches_robot_) {

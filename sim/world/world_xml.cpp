@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace bipednav::sim {
 namespace {
@@ -31,9 +34,13 @@ std::string ObstacleGeom(const Obstacle& o, int index, bool local) {
   return g.str();
 }
 
-std::string WallGeoms(const Walls& w) {
-  std::ostringstream g;
-  g << std::setprecision(9);
+// One static geom's MJCF line and the ground point that chooses its tile.
+struct StaticGeom {
+  Eigen::Vector2d centre;
+  std::string xml;
+};
+
+void AddWallGeoms(const Walls& w, std::vector<StaticGeom>* out) {
   const double t = kWallThickness, h = kWallHeight;
   const double sx = w.max.x() - w.min.x(), sy = w.max.y() - w.min.y();
   const double cx = 0.5 * (w.min.x() + w.max.x()), cy = 0.5 * (w.min.y() + w.max.y());
@@ -45,10 +52,30 @@ std::string WallGeoms(const Walls& w) {
       {"wall_ymax", cx, w.max.y() + 0.5 * t, 0.5 * sx + t, 0.5 * t},
   };
   for (const Box& b : boxes) {
-    g << "    <geom name=\"" << b.name << "\" " << kObstacleClass << " type=\"box\" size=\"" << b.hx << ' ' << b.hy
-      << ' ' << 0.5 * h << "\" pos=\"" << b.x << ' ' << b.y << ' ' << 0.5 * h << "\"" << Rgba(kWallRgba) << "/>\n";
+    std::ostringstream g;
+    g << std::setprecision(9);
+    g << "<geom name=\"" << b.name << "\" " << kObstacleClass << " type=\"box\" size=\"" << b.hx << ' ' << b.hy
+      << ' ' << 0.5 * h << "\" pos=\"" << b.x << ' ' << b.y << ' ' << 0.5 * h << "\"" << Rgba(kWallRgba) << "/>";
+    out->push_back(StaticGeom{Eigen::Vector2d(b.x, b.y), g.str()});
   }
-  return g.str();
+}
+
+// The static bodies: one per occupied tile, tiles in (row, column) order, geoms in input order.
+std::string StaticBodies(const std::vector<StaticGeom>& geoms) {
+  std::map<std::pair<long, long>, std::vector<const StaticGeom*>> tiles;
+  for (const StaticGeom& g : geoms) {
+    const auto key = std::make_pair(static_cast<long>(std::floor(g.centre.y() / kStaticTileSize)),
+                                    static_cast<long>(std::floor(g.centre.x() / kStaticTileSize)));
+    tiles[key].push_back(&g);
+  }
+  std::ostringstream out;
+  int k = 0;
+  for (const auto& [key, members] : tiles) {
+    out << "  <body name=\"" << kStaticWorldBodyPrefix << k++ << "\">\n";
+    for (const StaticGeom* g : members) out << "    " << g->xml << "\n";
+    out << "  </body>\n";
+  }
+  return out.str();
 }
 
 }  // namespace
@@ -73,24 +100,22 @@ Result<std::string> BuildWorldXml(const Scenario& s, const std::string& robot_mj
   std::ostringstream world;
   world << "\n    <light name=\"sun\" directional=\"true\" pos=\"0 0 10\" dir=\"0.3 0.2 -1\" castshadow=\"false\"/>\n";
   world << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" material=\"floor_mat\" group=\"0\" contype=\"0\" conaffinity=\"0\"/>\n";
-  std::ostringstream fixed;  // the static body, last in the model
-  if (s.walls) fixed << WallGeoms(*s.walls);
+  std::vector<StaticGeom> fixed;  // the static bodies' geoms, last in the model
+  if (s.walls) AddWallGeoms(*s.walls, &fixed);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
     if (NeedsMocap(o)) {
       world << "    <body name=\"obstacle_" << i << "\" mocap=\"true\" pos=\"" << o.xy.x() << ' ' << o.xy.y()
             << " 0\" euler=\"0 0 " << o.yaw << "\">" << ObstacleGeom(o, static_cast<int>(i), true) << "</body>\n";
     } else {
-      fixed << "    " << ObstacleGeom(o, static_cast<int>(i), false) << "\n";
+      fixed.push_back(StaticGeom{o.xy, ObstacleGeom(o, static_cast<int>(i), false)});
     }
   }
   std::string xml = robot_mjcf;
   const std::string end_tag = "</worldbody>";
   const std::size_t end = xml.rfind(end_tag);
   if (end == std::string::npos || end < at) return MakeError("robot model has no </worldbody>");
-  if (!fixed.str().empty()) {
-    xml.insert(end, std::string("  <body name=\"") + kStaticWorldBody + "\">\n" + fixed.str() + "  </body>\n  ");
-  }
+  if (!fixed.empty()) xml.insert(end, StaticBodies(fixed) + "  ");
   xml.insert(at + tag.size(), world.str());
   xml.insert(at, head.str());
   return xml;

@@ -3,10 +3,12 @@
 // contacts and measures clearance against analytic distances.
 #include <cmath>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "sim/core/simulation.hpp"
 #include "sim/walker/standin_walker.hpp"
+#include "sim/world/world_xml.hpp"
 #include "backend_params.hpp"
 #include "sim_test_util.hpp"
 
@@ -186,6 +188,10 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
     // the first one normalised).
     mj_copyData(posed, full, w.data());
     mj_kinematics(full, posed);
+    for (int b = 0; b < full->nbody; ++b) {
+      for (int i = 0; i < 3; ++i) ASSERT_NEAR(w.data()->xpos[3 * b + i], posed->xpos[3 * b + i], 1e-12) << "body " << b;
+      for (int i = 0; i < 9; ++i) ASSERT_NEAR(w.data()->xmat[9 * b + i], posed->xmat[9 * b + i], 1e-12) << "body " << b;
+    }
     for (int g = 0; g < full->ngeom; ++g) {
       for (int i = 0; i < 3; ++i) ASSERT_NEAR(w.data()->geom_xpos[3 * g + i], posed->geom_xpos[3 * g + i], 1e-12) << "geom " << g;
       for (int i = 0; i < 9; ++i) ASSERT_NEAR(w.data()->geom_xmat[9 * g + i], posed->geom_xmat[9 * g + i], 1e-12) << "geom " << g;
@@ -219,6 +225,48 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
   mj_deleteModel(full);
   EXPECT_GT(touching, 10);
   EXPECT_GT(compared, 100);
+}
+
+// The walls and static obstacles are tiled into static bodies (world_xml.hpp): each body holds
+// the geoms whose centre lies in one kStaticTileSize square, no square is split over two bodies,
+// every static geom is in one, moving obstacles are in none, and the static bodies (welded to the
+// world) and their geoms are the model's last, as Forward() needs.
+TEST_F(WorldTest, StaticGeomsAreTiledIntoOneBodyPerSquare) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-15.0, 15.0);
+  std::ostringstream yaml;
+  yaml << "name: tiles\nduration: 10\nworld:\n  walls: [[-16, -16], [16, 16]]\n  obstacles:\n";
+  for (int i = 0; i < 120; ++i)
+    yaml << "    - {shape: cylinder, xy: [" << u(rng) << ", " << u(rng) << "], radius: 0.2, height: 1.5}\n";
+  yaml << "    - {shape: cylinder, radius: 0.2, height: 1.0, motion: {waypoints: [[2, 0], [4, 0]], speed: 0.5}}\n";
+  yaml << "robot: {start: [0.0, -3.0, 0.0]}\ngoals: [{time: 0, pose: [1.0, -3.0, 0.0]}]\n";
+  auto world = World::Create(ScenarioFromYaml(yaml.str()), kModelPath);
+  ASSERT_TRUE(world.ok()) << world.error();
+  const mjModel* m = (*world)->model();
+  const int first = mj_name2id(m, mjOBJ_BODY, "static_world_0");
+  ASSERT_GE(first, 0);
+  std::set<std::pair<long, long>> squares;
+  int static_geoms = 0;
+  for (int b = first; b < m->nbody; ++b) {
+    EXPECT_EQ(std::string(mj_id2name(m, mjOBJ_BODY, b)), "static_world_" + std::to_string(b - first));
+    EXPECT_EQ(m->body_weldid[b], 0);
+    EXPECT_EQ(m->body_geomadr[b], m->body_geomadr[first] + static_geoms);
+    std::set<std::pair<long, long>> mine;
+    for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+      // Geoms are placed in the body's frame, which is the world's: their pos is their centre.
+      mine.emplace(static_cast<long>(std::floor(m->geom_pos[3 * g + 1] / kStaticTileSize)),
+                   static_cast<long>(std::floor(m->geom_pos[3 * g] / kStaticTileSize)));
+    }
+    ASSERT_EQ(mine.size(), 1u) << "body " << b;
+    EXPECT_TRUE(squares.insert(*mine.begin()).second) << "a square split over two bodies";
+    static_geoms += m->body_geomnum[b];
+  }
+  EXPECT_EQ(static_geoms, 4 + 120);  // the four walls and every static obstacle
+  EXPECT_EQ(m->body_geomadr[first] + static_geoms, m->ngeom);
+  EXPECT_GT(squares.size(), 30u);  // 120 trees over 30 x 30 m: many squares
+  const int mover = mj_name2id(m, mjOBJ_GEOM, "obstacle_120");
+  ASSERT_GE(mover, 0);
+  EXPECT_LT(m->geom_bodyid[mover], first);
 }
 
 }  // namespace
