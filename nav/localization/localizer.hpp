@@ -10,11 +10,25 @@
 // A sweep that ends inside the cycle splits the cycle's reading at the sweep's end, so the fix
 // is fused at its own time. The 6-DoF base pose is the filter's planar pose with the odometry's
 // attitude and height. Frames: odometry frame (anchored at the start pose); m, rad, s.
+//
+// Deferred fixes (`deferred_fixes`, the default): a sweep's match runs while the next sweep is
+// simulated (on a background thread when LOAM has more than one thread), and its fix is fused
+// when the next sweep completes, one sweep period (0.1 s) after the sweep's end, as a LiDAR
+// odometry running beside the robot delivers it. The fix still acts at its own time: the filter
+// goes back to its state at the sweep's end, fuses the fix there and replays the odometry
+// predictions since (the filter is linearised per step, so the replay equals fusing on time and
+// predicting afterwards). Meanwhile the pose is proprioception's from the last fused fix on. The
+// result is the same with or without the thread (the match reads only what it was given at its
+// start; nothing reads its output before the next sweep).
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "nav/common/background_task.hpp"
 #include "nav/localization/odometry_track.hpp"
 #include "nav/localization/planar_pose_filter.hpp"
 #include "nav/odometry/lidar_odometry.hpp"
@@ -26,6 +40,7 @@ struct LocalizerConfig {
   PlanarPoseFilterConfig filter;
   odometry::LidarOdometryConfig loam;
   double mover_margin = 0.25;  // m around a tracked mover whose returns LOAM does not see
+  bool deferred_fixes = true;  // fuse a sweep's fix when the next sweep completes (header comment)
 };
 
 /// Ok, or an error naming the first bad field (what Create checks).
@@ -43,9 +58,12 @@ struct SweepReport {
 class Localizer {
  public:
   static Result<Localizer> Create(const LocalizerConfig& config, const Eigen::Isometry3d& start_base, double start_time);
+  ~Localizer();  // waits for a match in flight
+  Localizer(Localizer&&) noexcept;
 
   /// One control cycle: its odometry reading and the sweep completed in it (or null), with the
-  /// tracked moving obstacles (odometry frame). Returns the sweep's report (default without one).
+  /// tracked moving obstacles (odometry frame). Returns the report of the sweep fused in this
+  /// cycle (default without one): this sweep's, or with deferred fixes the previous sweep's.
   SweepReport Update(const ProprioceptiveOdometry& reading, const LidarSweep* sweep,
                      const std::vector<perception::TrackedObstacle>& movers);
 
@@ -61,13 +79,36 @@ class Localizer {
   int rejected_fixes() const { return rejected_fixes_; }
 
  private:
+  // LOAM and the sweep it is matching: what the match task reads and writes (on the heap, so a
+  // moved Localizer's task keeps its address).
+  struct Matching {
+    odometry::LidarOdometry loam;
+    std::optional<Eigen::Isometry3d> insert;  // where the previous sweep enters the map (first)
+    LidarSweep sweep;                         // without the movers' returns
+    odometry::MotionPrior prior;
+    odometry::ScanMatch match;                // the task's output
+    explicit Matching(odometry::LidarOdometry l) : loam(std::move(l)) {}
+  };
+  // The sweep in flight: the filter at its end (before any fix) and the predictions applied since.
+  struct InFlight {
+    PlanarPoseFilter filter_at_end;
+    std::vector<std::pair<Twist2D, double>> replay;  // (velocity, dt)
+    int removed_points = 0;
+  };
+
   Localizer(const LocalizerConfig& c, PlanarPoseFilter filter, odometry::LidarOdometry loam, const Eigen::Isometry3d& start,
             double t);
-  SweepReport Fuse(const LidarSweep& sweep, const std::vector<perception::TrackedObstacle>& movers);
+  void Predict(const Twist2D& velocity, double dt);
+  /// Removes the movers' returns and starts matching the sweep from the filter's pose now.
+  void StartMatch(const LidarSweep& sweep, const std::vector<perception::TrackedObstacle>& movers);
+  /// Waits for the sweep in flight, fuses its fix at its time and decides where it enters the map.
+  SweepReport FuseInFlight();
 
   LocalizerConfig config_;
   PlanarPoseFilter filter_;
-  odometry::LidarOdometry loam_;
+  std::unique_ptr<Matching> matching_;
+  std::unique_ptr<BackgroundTask> task_;
+  std::optional<InFlight> in_flight_;
   OdometryTrack track_;
   ProprioceptiveOdometry last_reading_;  // attitude and height of the base
   int sweeps_ = 0, degenerate_sweeps_ = 0, rejected_fixes_ = 0;

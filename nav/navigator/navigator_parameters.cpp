@@ -112,6 +112,7 @@ const std::vector<Parameter<NavigatorConfig>>& NavigatorParameters() {
       NumberParameter<NavigatorConfig>("localizer.min_information", "", "LOAM: correspondences per m^2 a planar direction needs to count as constrained", 0.0, 10000.0, [](NavigatorConfig& c) -> auto& { return c.localizer.loam.registration.localizability.min_information; }),
       NumberParameter<NavigatorConfig>("localizer.residual_stddev", "m", "LOAM residual stddev turning the normal matrix into the fix's information", 0.001, 1.0, [](NavigatorConfig& c) -> auto& { return c.localizer.loam.residual_stddev; }),
       FlagParameter<NavigatorConfig>("localizer.use_edges", "LOAM: point-to-line correspondences for edge features", [](NavigatorConfig& c) -> auto& { return c.localizer.loam.matching.use_edges; }),
+      FlagParameter<NavigatorConfig>("localizer.deferred_fixes", "LOAM matches a sweep beside the next one's simulation and its fix is fused (at its own time) when the next sweep completes; false: matched and fused at once", [](NavigatorConfig& c) -> auto& { return c.localizer.deferred_fixes; }),
       NumberParameter<NavigatorConfig>("localizer.mover_margin", "m", "margin around tracked movers whose LiDAR returns LOAM ignores", 0.0, 2.0, [](NavigatorConfig& c) -> auto& { return c.localizer.mover_margin; }),
   };
   return kTable;

@@ -12,5 +12,5 @@ bipednav_test(NAME sim_model_look_test SOURCES model_look_test.cpp
   DEPS bipednav_sim_world bipednav_sim_sensors bipednav_sim_render LABELS sim)
 bipednav_test(NAME sim_ray_backends_test SOURCES ray_backends_test.cpp
   DEPS bipednav_sim_sensors LABELS sim)
-bipednav_test(NAME sim_parallel_for_test SOURCES parallel_for_test.cpp
+bipednav_test(NAME sim_parallel_for_test SOURCES parallel_for_test.cpp background_task_test.cpp
   DEPS bipednav_sim_sensors LABELS unit)

@@ -329,9 +329,10 @@ Command AddRunCommand(CLI::App& parent, const CommandIo& io) {
   app->add_option("--set", o->set, "Override one parameter after the scenario's nav:/sensors: sections, e.g. "
                                  "--set nav.max_vel_x=0.4 (repeatable; `bipednav config` lists every key)")
       ->type_name("KEY=VALUE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app->add_option("--threads", o->threads, "Threads of the sensor ray casting, LOAM and TEB (default 0: every core; "
-                                         "any count gives the same run; the sweep gives each of its runs a share of "
-                                         "the cores)")
+  app->add_option("--threads", o->threads, "Threads of the sensor ray casting, LOAM and TEB; above 1, LOAM's match "
+                                         "also runs beside the next sweep's simulation (default 0: every core; any "
+                                         "count gives the same run; the sweep gives each of its runs a share of the "
+                                         "cores)")
       ->check(CLI::Range(0, 256))->type_name("N");
   app->add_flag("--pipelined", o->pipelined, "Navigate on sim step k while sim step k+1 runs, side by side on the "
                                              "--threads threads; the command takes effect one sim step later "
