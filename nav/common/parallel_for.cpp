@@ -20,8 +20,12 @@ bool ParallelFor::SpinUntil(const Ready& ready) {
   }
 }
 
+int ParallelFor::ThreadCount(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 ParallelFor::ParallelFor(int num_threads) {
-  if (num_threads <= 0) num_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  num_threads = ThreadCount(num_threads);
   for (int i = 1; i < num_threads; ++i) workers_.emplace_back([this] { WorkerLoop(); });
 }
 

@@ -29,8 +29,10 @@ namespace bipednav {
 
 class ParallelFor {
  public:
-  /// num_threads <= 0 means std::thread::hardware_concurrency().
+  /// num_threads <= 0 means std::thread::hardware_concurrency() (ThreadCount).
   explicit ParallelFor(int num_threads);
+  /// The threads a pool of `requested` threads runs: requested, or every core when <= 0.
+  static int ThreadCount(int requested);
   ~ParallelFor();
   ParallelFor(const ParallelFor&) = delete;
   ParallelFor& operator=(const ParallelFor&) = delete;

@@ -1,20 +1,12 @@
 #include "nav/localization/localizer.hpp"
 
 #include <algorithm>
-#include <thread>
 
+#include "nav/common/parallel_for.hpp"
 #include "nav/common/planar_motion.hpp"
 #include "nav/perception/moving_point_filter.hpp"
 
 namespace bipednav::localization {
-namespace {
-
-int LoamThreads(const odometry::LidarOdometryConfig& c) {
-  return c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-}  // namespace
-
 Result<void> Validate(const LocalizerConfig& config) {
   if (!(std::isfinite(config.mover_margin) && config.mover_margin >= 0.0))
     return MakeError("localizer: mover_margin must be finite and >= 0");
@@ -36,7 +28,7 @@ Localizer::Localizer(const LocalizerConfig& c, PlanarPoseFilter filter, odometry
       filter_(std::move(filter)),
       matching_(std::make_unique<Matching>(std::move(loam))),
       // A thread only pays when the match overlaps the next sweep's simulation on another core.
-      task_(std::make_unique<BackgroundTask>(c.deferred_fixes && LoamThreads(c.loam) > 1)),
+      task_(std::make_unique<BackgroundTask>(c.deferred_fixes && ParallelFor::ThreadCount(c.loam.threads) > 1)),
       track_(start, t) {
   RollPitchOf(start.linear(), &last_reading_.roll, &last_reading_.pitch);
   last_reading_.height = start.translation().z();

@@ -153,18 +153,21 @@ void World::SetRobotPose(const Eigen::Isometry3d& base, const std::vector<std::p
 }
 
 void World::Forward() {
-  const int all_geoms = model_->ngeom, all_bodies = model_->nbody;
-  model_->ngeom = moving_geoms_;  // the static bodies and geoms keep the poses of construction
-  model_->nbody = moving_bodies_;
-  try {
+  {
+    // The static bodies and geoms keep the poses of construction; the counts come back however
+    // mj_kinematics leaves.
+    struct Restore {
+      mjModel* m;
+      int ngeom, nbody;
+      ~Restore() {
+        m->ngeom = ngeom;
+        m->nbody = nbody;
+      }
+    } restore{model_, model_->ngeom, model_->nbody};
+    model_->ngeom = moving_geoms_;
+    model_->nbody = moving_bodies_;
     mj_kinematics(model_, data_);
-  } catch (...) {
-    model_->ngeom = all_geoms;
-    model_->nbody = all_bodies;
-    throw;
   }
-  model_->ngeom = all_geoms;
-  model_->nbody = all_bodies;
   // With no world collider near, no contact is possible (when only world colliders can touch
   // the robot): MuJoCo's pass over every geom pair, which grows with the world, is skipped.
   if (EnableNearColliders() || !only_world_touches_robot_) {

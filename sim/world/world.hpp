@@ -76,9 +76,9 @@ class World {
   std::vector<int> obstacle_body_;   // per scenario obstacle: its mocap body, or -1
   std::vector<char> body_absent_;               // per body: 1 for an absent obstacle's (parked) body
   std::vector<ObstacleState> obstacle_states_;  // per scenario obstacle
+  int moving_geoms_ = 0;   // geoms [0, moving_geoms_) are posed each Forward(); the rest, the
+                           // static bodies' (world_xml.hpp), once at construction
   int moving_bodies_ = 0;  // bodies [0, moving_bodies_) likewise (the static bodies are the last)
-  int moving_geoms_ = 0;  // geoms [0, moving_geoms_) are posed each Forward(); the rest, the
-                          // static world body's (world_xml.hpp), once at construction
   struct Collider {
     int geom;
     int contype, conaffinity;  // as compiled
