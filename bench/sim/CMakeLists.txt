@@ -1,1 +1,1 @@
-bipednav_benchmark(NAME sim_bench SOURCES sim_bench.cpp DEPS bipednav_sim_core bipednav_sim_scenario)
+bipednav_benchmark(NAME sim_bench SOURCES sim_bench.cpp DEPS bipednav_sim_core bipednav_sim_scenario bipednav_closed_loop_bench_lib)

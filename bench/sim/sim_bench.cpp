@@ -1,10 +1,15 @@
 // Simulator benchmarks (issue #2): rays per second of the sensor backend against a plain
 // single-thread mj_ray loop over the same rays, in the same run; and the wall time one sim second
 // costs with all sensors, at the default and at the native (VLP-16 0.2 deg, D430 848x480 @ 30 Hz)
-// settings, in the paper_sim_static world. Run from the repository root.
+// settings, in the paper_sim_static world; the ray casting alone in the closed-loop benchmark's
+// forest of 10 and 600 trees. Run from the repository root.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "bench/closed_loop/forest_scenario.hpp"
 #include "sim/core/simulation.hpp"
 #include "sim/sensors/culled_ray_caster.hpp"
 #include "sim/sensors/embree_ray_caster.hpp"
@@ -15,8 +20,9 @@
 namespace bipednav::sim {
 namespace {
 
-std::unique_ptr<Simulation> MakeSim(const SensorSuiteConfig& sensors) {
-  auto scenario = LoadScenario("scenarios/paper_sim_static.yaml");
+std::unique_ptr<Simulation> MakeSim(const SensorSuiteConfig& sensors,
+                                    const std::string& path = "scenarios/paper_sim_static.yaml") {
+  auto scenario = LoadScenario(path);
   if (!scenario) throw std::runtime_error(scenario.error());
   auto walker = StandInWalker::Create(StandInWalkerConfig{}, scenario->robot.start, 0.0);
   SimulationConfig c;
@@ -91,6 +97,37 @@ void BM_LidarSweep_Backend(benchmark::State& s) { auto sim = MakeSim({}); Backen
 void BM_DepthFrame_PlainMjRay(benchmark::State& s) { auto sim = MakeSim({}); PlainLoop(s, *sim, DepthRays(*sim)); }
 void BM_DepthFrame_Backend(benchmark::State& s) { auto sim = MakeSim({}); Backend(s, *sim, DepthRays(*sim)); }
 
+// The closed-loop benchmark's forest (bench/closed_loop/forest_scenario.hpp) of n trees: one full
+// LiDAR sweep (ring by ring, as LidarSim casts a block of columns) and one depth frame from the
+// robot's start, with the Embree backend on all cores. The 600 / 10 ratio is issue 14's scale
+// figure for the ray casting alone.
+std::unique_ptr<Simulation> MakeForest(int trees) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("bipednav_sim_bench_forest_" + std::to_string(trees) + ".yaml")).string();
+  std::ofstream(path) << bench::ForestScenarioYaml(trees, 14, 40.0);
+  return MakeSim({}, path);
+}
+
+void BM_ForestLidarSweep_Embree(benchmark::State& s) {
+  auto sim = MakeForest(static_cast<int>(s.range(0)));
+  const std::vector<Ray> by_column = LidarRays(*sim);
+  std::vector<Ray> by_ring;
+  const int rings = 16, columns = static_cast<int>(by_column.size()) / rings;
+  for (int r = 0; r < rings; ++r) {
+    for (int c = 0; c < columns; ++c) by_ring.push_back(by_column[c * rings + r]);
+  }
+  Embree(s, *sim, by_ring);
+}
+// The same sweep column by column (each packet one column's 16 rings), as LidarSim cast before.
+void BM_ForestLidarByColumn_Embree(benchmark::State& s) {
+  auto sim = MakeForest(static_cast<int>(s.range(0)));
+  Embree(s, *sim, LidarRays(*sim));
+}
+void BM_ForestDepthFrame_Embree(benchmark::State& s) {
+  auto sim = MakeForest(static_cast<int>(s.range(0)));
+  Embree(s, *sim, DepthRays(*sim));
+}
+
 void SimSecond(benchmark::State& state, const SensorSuiteConfig& sensors) {
   auto sim = MakeSim(sensors);
   const int steps = static_cast<int>(std::lround(1.0 / sim->step_size()));
@@ -124,6 +161,9 @@ BENCHMARK(BM_DepthFrame_PlainMjRay)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthFrame_Culled)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthFrame_Embree)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthFrame_Backend)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForestLidarSweep_Embree)->Arg(10)->Arg(600)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForestLidarByColumn_Embree)->Arg(10)->Arg(600)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForestDepthFrame_Embree)->Arg(10)->Arg(600)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimSecond_NoSensors)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimSecond_DefaultSensors)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimSecond_NativeSensors)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -53,7 +53,7 @@ void EmbreeRayCaster::CastPacket(const Ray* rays, int count, double max_range, d
   }
   CastContext context;
   rtcInitIntersectContext(&context.embree);
-  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   context.rays = rays;
   context.inverse_directions = inverse;
   context.best = best;

@@ -3,12 +3,16 @@
 // instances re-posed each call), cast in packets of 16 rays (rtcIntersect16).
 //
 // Rays are packed in call order, 16 consecutive rays per packet, so callers that order rays
-// coherently get coherent packets: the LiDAR passes each column's 16 rings together (one packet
-// per column), a depth camera passes row by row (packets of 16 pixels along a row; CastFan makes
-// each packet's rays on the fly). Each ray first meets the static planes (the floor) analytically,
-// which bounds its traversal. Packets are split across the thread pool in contiguous chunks; every
-// ray's range is the exact minimum over the primitives it meets, so results do not depend on
-// thread count or timing.
+// coherently get coherent packets: the LiDAR passes a block of columns ring by ring (a packet is
+// 16 neighbouring azimuths of one ring: sim_bench's full sweep in the 600-tree forest takes about
+// 0.41 ms against 0.63 ms with one packet per column, whose rings fan over 30 degrees), a depth
+// camera passes row by row (packets of 16 pixels along a row; CastFan makes each packet's rays on
+// the fly). Packets are traversed as incoherent (RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT): on this
+// workload that took about 15 % less time per closed-loop sensor step than the coherent flag.
+// Each ray first meets the static planes (the floor) analytically, which bounds its traversal.
+// Packets are split across the thread pool in contiguous chunks; every ray's range is the exact
+// minimum over the primitives it meets, so results do not depend on thread count, timing or how
+// rays are grouped into packets.
 // Ranges equal mj_ray's up to double rounding (|difference| < 1e-9 m for ranges up to 1 km).
 #pragma once
 

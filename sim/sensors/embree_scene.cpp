@@ -14,7 +14,9 @@ struct EmbreeGeomSet {
   std::vector<RTCBounds> bounds;      // padded, in the frame of the set's scene (the BVH's)
   std::vector<Eigen::Vector3d> lower, upper;  // padded world boxes (the callback's first test)
   std::vector<Eigen::Vector3d> half_extents;  // in each geom's own frame
+  std::vector<char> upright;                  // IsUprightCylinder, per primitive, as placed
   void PlaceInWorld(std::size_t i) {
+    upright[i] = IsUprightCylinder(primitives[i]);
     PrimitiveWorldBox(half_extents[i], primitives[i].pos, primitives[i].mat, lower[i], upper[i]);
     lower[i].array() -= EmbreeScene::kBoundsPadding;
     upper[i].array() += EmbreeScene::kBoundsPadding;
@@ -88,12 +90,18 @@ void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
   const Eigen::Vector3d& hi = set.upper[args->primID];
   const auto* ctx = reinterpret_cast<const CastContext*>(args->context);
   RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  const bool upright = set.upright[args->primID] != 0;
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     const unsigned id = RTCRayN_id(rays, args->N, i);
     const Ray& r = ctx->rays[id];
-    if (!EntersBox(r, ctx->inverse_directions[id], lo, hi, ctx->best[id])) continue;
-    const double t = IntersectPrimitive(g, r.origin.data(), r.direction.data());
+    double t;
+    if (upright) {
+      t = IntersectUprightCylinder(g, r.origin.data(), r.direction.data());
+    } else {
+      if (!EntersBox(r, ctx->inverse_directions[id], lo, hi, ctx->best[id])) continue;
+      t = IntersectPrimitive(g, r.origin.data(), r.direction.data());
+    }
     if (t < 0.0 || !(t < ctx->best[id])) continue;
     ctx->best[id] = t;
     RTCRayN_tfar(rays, args->N, i) = RoundUpToFloat(t);
@@ -203,6 +211,7 @@ void EmbreeScene::Build(const mjData* d) {
     st.half_extents.push_back(PrimitiveHalfExtents(p.type, p.size, unbounded));
     st.lower.emplace_back();
     st.upper.emplace_back();
+    st.upright.push_back(0);
     st.PlaceInWorld(i);
     st.bounds.push_back(Padded(st.lower[i], st.upper[i], 0.0));
   }
@@ -226,6 +235,7 @@ void EmbreeScene::Build(const mjData* d) {
       CopyPose(d, g, p);
       set.lower.emplace_back();
       set.upper.emplace_back();
+      set.upright.push_back(0);
       set.PlaceInWorld(i);
     }
     b.scene = MakeScene(set);

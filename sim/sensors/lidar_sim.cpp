@@ -76,7 +76,7 @@ std::optional<LidarSweep> LidarSim::Advance(double t0, const Eigen::Isometry3d& 
         const double tf = sweep_start + c * column_dt;
         const double s = t1 > t0 ? std::clamp((tf - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
         const Eigen::Isometry3d pose = InterpolatePose(pose0, pose1, s);
-        for (int r = 0; r < rings; ++r) rays_[j * rings + r] = Ray{pose.translation(), pose.linear() * BeamDirection(r, c)};
+        for (int r = 0; r < rings; ++r) rays_[r * count + j] = Ray{pose.translation(), pose.linear() * BeamDirection(r, c)};
       }
     });
     caster.Cast(rays_, config_.max_range, ranges_);
@@ -91,7 +91,7 @@ std::optional<LidarSweep> LidarSim::Advance(double t0, const Eigen::Isometry3d& 
         const float tin = static_cast<float>(c * column_dt);
         int n = 0;
         for (int r = 0; r < rings; ++r) {
-          const double hit = ranges_[j * rings + r];
+          const double hit = ranges_[r * count + j];
           if (hit == kNoHit) continue;
           const double range = hit + (config_.range_noise_stddev > 0.0 ? config_.range_noise_stddev * unit(rng) : 0.0);
           if (range < config_.min_range || range > config_.max_range) continue;

@@ -9,7 +9,9 @@
 // instant (so the sweep is skewed exactly as a real one). Range noise: Gaussian, stddev
 // range_noise_stddev (VLP-16 accuracy +-3 cm), each column of each sweep drawing from its own
 // stream (noise_stream.hpp), so columns are processed on the ray caster's threads and the same
-// seed gives the same sweep. Returns under min_range or beyond max_range are dropped.
+// seed gives the same sweep. Returns under min_range or beyond max_range are dropped. The rays of a
+// block of columns are cast ring by ring (neighbouring azimuths of one ring next to each other),
+// so a ray packet holds nearly parallel rays that meet the same obstacles.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -64,7 +66,7 @@ class LidarSim {
   LidarSweep sweep_;
   long sweep_index_ = 0;  // sweeps start at sweep_index_ * period
   int next_column_ = 0;
-  std::vector<Ray> rays_;           // per column of this call, rings consecutive (scratch)
+  std::vector<Ray> rays_;           // per ring, this call's columns consecutive (scratch)
   std::vector<double> ranges_;
   std::vector<LidarPoint> points_;  // per column: its kept points first
   std::vector<int> kept_;

@@ -132,6 +132,29 @@ double IntersectPrimitive(const Primitive& g, const double origin[3], const doub
   return kNoHit;
 }
 
+bool IsUprightCylinder(const Primitive& g) {
+  static constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return g.type == PrimitiveType::kCylinder && std::equal(g.mat, g.mat + 9, kIdentity);
+}
+
+double IntersectUprightCylinder(const Primitive& g, const double origin[3], const double direction[3]) {
+  const Eigen::Vector3d p(origin[0] - g.pos[0], origin[1] - g.pos[1], origin[2] - g.pos[2]);
+  const Eigen::Vector3d v(direction[0], direction[1], direction[2]);
+  const double r = g.size[0], h = g.size[1];
+  // The two common cases answered early, with Cylinder's own arithmetic: a ray that misses the
+  // infinite tube misses the caps too (they lie inside it), and a ray that enters the tube's side
+  // ahead of it within the height meets nothing nearer (before entering it is outside the tube).
+  const double a = v.x() * v.x() + v.y() * v.y();
+  if (a >= kTiny) {
+    const double b = p.x() * v.x() + p.y() * v.y(), c = p.x() * p.x() + p.y() * p.y() - r * r;
+    const double det = b * b - a * c;
+    if (det < 0.0) return kNoHit;
+    const double t0 = (-b - std::sqrt(det)) / a;
+    if (t0 >= 0.0 && std::abs(p.z() + t0 * v.z()) <= h) return t0;
+  }
+  return Cylinder(g.size, p, v);
+}
+
 Eigen::Vector3d PrimitiveHalfExtents(PrimitiveType type, const double size[3], double unbounded_extent) {
   switch (type) {
     case PrimitiveType::kPlane:

@@ -35,6 +35,13 @@ struct Primitive {
 /// Smallest t >= 0 where the ray meets the primitive's surface, or kNoHit (-1).
 double IntersectPrimitive(const Primitive& primitive, const double origin[3], const double direction[3]);
 
+/// Whether the primitive is a cylinder whose axis is the world's z axis (its rotation is exactly
+/// the identity, as for MuJoCo's default orientation): IntersectUprightCylinder applies.
+bool IsUprightCylinder(const Primitive& primitive);
+/// IntersectPrimitive for an upright cylinder (IsUprightCylinder), bit for bit, without the
+/// rotation into the geom frame (multiplying by an identity is exact, so skipping it is too).
+double IntersectUprightCylinder(const Primitive& primitive, const double origin[3], const double direction[3]);
+
 /// Half extents (m) of the primitive's axis-aligned box in its own geom frame; an unbounded
 /// plane extends `unbounded_extent` in x and y.
 Eigen::Vector3d PrimitiveHalfExtents(PrimitiveType type, const double size[3], double unbounded_extent);

@@ -101,6 +101,59 @@ TEST(RayPrimitivesTest, FirstSurfaceCrossingMatchesMarchingReference) {
   }
 }
 
+// The upright cylinder's early answers (a miss of the infinite tube, a side entry within the
+// height) give exactly what the general intersection gives: rays from outside, from inside, from
+// above and below, vertical, horizontal and grazing the rim.
+TEST(RayPrimitivesTest, UprightCylinderEqualsTheGeneralIntersection) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.1, 1.0);
+  int hits = 0, side_entries = 0, caps = 0, rays = 0;
+  for (int shape = 0; shape < 40; ++shape) {
+    Primitive g;
+    g.type = PrimitiveType::kCylinder;
+    g.size[0] = pos(rng);
+    g.size[1] = pos(rng);
+    for (double& c : g.pos) c = 3.0 * u(rng);
+    ASSERT_TRUE(IsUprightCylinder(g));
+    const Eigen::Map<const Eigen::Vector3d> c(g.pos);
+    for (int k = 0; k < 2000; ++k, ++rays) {
+      Eigen::Vector3d o = c + 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      Eigen::Vector3d d = (c + 1.2 * Eigen::Vector3d(g.size[0] * u(rng), g.size[0] * u(rng), g.size[1] * u(rng)) - o);
+      switch (k % 5) {
+        case 0: d.z() = 0.0; break;                      // horizontal
+        case 1: d.x() = d.y() = 0.0; break;              // vertical
+        case 2: o = c + 0.5 * Eigen::Vector3d(g.size[0] * u(rng), g.size[0] * u(rng), g.size[1] * u(rng)); break;  // inside
+        default: break;
+      }
+      if (d.norm() < 1e-9) continue;
+      d.normalize();
+      const double general = IntersectPrimitive(g, o.data(), d.data());
+      const double upright = IntersectUprightCylinder(g, o.data(), d.data());
+      ASSERT_EQ(general, upright) << "shape " << shape << " ray " << k;
+      if (general < 0.0) continue;
+      ++hits;
+      const double z = o.z() + general * d.z() - g.pos[2];
+      (std::abs(std::abs(z) - g.size[1]) < 1e-12 ? caps : side_entries)++;
+    }
+  }
+  EXPECT_GT(hits, rays / 3);
+  EXPECT_GT(caps, rays / 50);
+  EXPECT_GT(side_entries, rays / 5);
+  // Rim-grazing rays: tangent to the side, and through the cap's edge.
+  Primitive g;
+  g.type = PrimitiveType::kCylinder;
+  g.size[0] = 0.25;
+  g.size[1] = 0.5;
+  for (const double offset : {0.25, 0.25 - 1e-12, 0.25 + 1e-12}) {
+    const double o[3] = {-2.0, offset, 0.1}, d[3] = {1.0, 0.0, 0.0};
+    EXPECT_EQ(IntersectPrimitive(g, o, d), IntersectUprightCylinder(g, o, d)) << offset;
+    const double o2[3] = {-2.0, 0.0, 0.5 + 0.5 * offset - 0.125}, d2[3] = {1.0, 0.0, -0.25};
+    EXPECT_EQ(IntersectPrimitive(g, o2, d2), IntersectUprightCylinder(g, o2, d2)) << offset;
+  }
+  g.mat[1] = 1e-17;  // not exactly the identity: the general path
+  EXPECT_FALSE(IsUprightCylinder(g));
+}
+
 // ---- every MuJoCo primitive, embree and culled against mj_ray -----------------------------------
 
 constexpr const char* kPrimitiveWorld = R"(
@@ -112,6 +165,7 @@ constexpr const char* kPrimitiveWorld = R"(
     <geom name="capsule" type="capsule" size="0.2 0.5" pos="-1.5 1.5 0.7" euler="0.7 0.2 0"/>
     <geom name="ellipsoid" type="ellipsoid" size="0.5 0.3 0.2" pos="-2 -1 0.6" euler="0.1 0.5 1.0"/>
     <geom name="cylinder" type="cylinder" size="0.3 0.6" pos="0 2.5 0.8" euler="0.5 0 0.3"/>
+    <geom name="upright_cylinder" type="cylinder" size="0.2 0.7" pos="-2.5 1.5 0.7"/>
     <geom name="box" type="box" size="0.4 0.2 0.5" pos="0 -2.5 0.5" euler="0.2 0.3 0.9"/>
     <geom name="robot_part" type="box" size="0.5 0.5 0.5" pos="3 3 0.5" group="1"/>
     <geom name="invisible" type="sphere" size="0.5" pos="-3 3 0.5" rgba="1 1 1 0"/>
