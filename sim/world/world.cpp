@@ -21,6 +21,22 @@ Result<std::string> ReadFile(const std::string& path) {
   return s.str();
 }
 
+constexpr double kNearPadding = 1e-6;  // m, added to every reach of EnableNearColliders
+
+// Half extents (m) of a geom's box in its own frame; other types than these primitives: their
+// bounding sphere.
+Eigen::Vector3d GeomHalfExtents(const mjModel* m, int g) {
+  const double* s = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return Eigen::Vector3d::Constant(s[0]);
+    case mjGEOM_CAPSULE: return Eigen::Vector3d(s[0], s[0], s[0] + s[1]);
+    case mjGEOM_CYLINDER: return Eigen::Vector3d(s[0], s[0], s[1]);
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID: return Eigen::Vector3d(s[0], s[1], s[2]);
+    default: return Eigen::Vector3d::Constant(m->geom_rbound[g]);
+  }
+}
+
 }  // namespace
 
 Result<std::unique_ptr<World>> World::Create(const Scenario& scenario, const std::string& robot_mjcf_path) {
@@ -68,7 +84,8 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
     if (m->geom_group[g] != kWorldGeomGroup) {
       robot_colliders_.push_back(g);
     } else if (m->geom_type[g] != mjGEOM_PLANE) {
-      world_colliders_.push_back(Collider{g, m->geom_contype[g], m->geom_conaffinity[g]});
+      world_colliders_.push_back(
+          Collider{g, m->geom_contype[g], m->geom_conaffinity[g], GeomHalfExtents(m, g), Eigen::Vector3d::Zero()});
     }
   }
   // Whether a robot collider's bits match those of any geom other than the world colliders
@@ -103,6 +120,14 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
     }
   }
   mj_kinematics(m, d);
+  for (Collider& c : world_colliders_) {
+    if (c.geom >= moving_geoms_) c.extent = WorldHalfExtents(c);
+  }
+}
+
+Eigen::Vector3d World::WorldHalfExtents(const Collider& c) const {
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->geom_xmat + 9 * c.geom);
+  return R.cwiseAbs() * c.half;
 }
 
 World::~World() {
@@ -179,7 +204,7 @@ void World::Forward() {
 
 bool World::EnableNearColliders() {
   if (robot_colliders_.empty()) return !world_colliders_.empty();
-  // Box around the robot geoms' bounding spheres (with margins), then the sphere around the box.
+  // Box around the robot geoms' bounding spheres; the largest robot margin.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   double margin = 0.0;
   for (int g : robot_colliders_) {
@@ -189,12 +214,13 @@ bool World::EnableNearColliders() {
     margin = std::max(margin, model_->geom_margin[g]);
   }
   bool any_near = false;
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  const double radius = 0.5 * (hi - lo).norm() + margin;
+  const Eigen::Vector3d centre = 0.5 * (lo + hi), robot_half = 0.5 * (hi - lo);
   for (const Collider& c : world_colliders_) {
+    // The geom's world box: centre +- |R| half (kNearPadding guards rounding).
     const Eigen::Map<const Eigen::Vector3d> p(data_->geom_xpos + 3 * c.geom);
-    const double reach = radius + model_->geom_rbound[c.geom] + model_->geom_margin[c.geom];
-    const bool near = (p - centre).squaredNorm() <= reach * reach;
+    const Eigen::Vector3d reach = robot_half + (c.geom >= moving_geoms_ ? c.extent : WorldHalfExtents(c)) +
+                                  Eigen::Vector3d::Constant(margin + model_->geom_margin[c.geom] + kNearPadding);
+    const bool near = ((p - centre).cwiseAbs() - reach).maxCoeff() <= 0.0;
     model_->geom_contype[c.geom] = near ? c.contype : 0;
     model_->geom_conaffinity[c.geom] = near ? c.conaffinity : 0;
     any_near = any_near || near;

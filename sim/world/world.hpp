@@ -6,10 +6,12 @@
 // Absent obstacles (before `appear` or after `vanish`) are parked far below the floor, where no
 // sensor ray and no robot geom can reach them.
 // Forward() keeps kinematics and collision detection flat in the number of static obstacles: the
-// static world body's geoms are posed once, and before mj_collision, every
-// world geom whose bounding sphere cannot reach the sphere enclosing the robot's collision geoms
-// has its collision bits cleared for that call (restored when it comes near). MuJoCo discards such
-// pairs by the same bounding-sphere test, so the contacts are exactly those of the full model.
+// static bodies' geoms are posed once, and before mj_collision, every world geom whose
+// axis-aligned box, grown by both margins, does not overlap the box around the robot's collision
+// geoms (their bounding spheres) has its collision bits cleared for that call (restored when it
+// comes near); with none near, mj_collision is skipped. Such a geom is farther than the margin
+// from every robot geom, where MuJoCo makes no contact, so the contacts are exactly those of the
+// full model (tests/sim/world_test.cpp compares them).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -82,12 +84,16 @@ class World {
   struct Collider {
     int geom;
     int contype, conaffinity;  // as compiled
+    Eigen::Vector3d half;      // half extents of the geom's box in its own frame (m)
+    Eigen::Vector3d extent;    // half extents of its world box, for static geoms (posed once)
   };
   std::vector<Collider> world_colliders_;  // group-0 geoms (not planes) that can touch the robot
   std::vector<int> robot_colliders_;       // geoms of other groups with collision bits
   bool only_world_touches_robot_ = true;   // no robot collider matches a geom outside world_colliders_
   /// Enables the collision bits of the world colliders near the robot only; whether any is.
   bool EnableNearColliders();
+  /// Half extents (m) of a collider's world box, from its pose in data_.
+  Eigen::Vector3d WorldHalfExtents(const Collider& c) const;
   int base_qpos_ = 0;                // qpos address of the base free joint
 };
 

@@ -227,6 +227,50 @@ TEST_F(WorldTest, FarObstaclesChangeNeitherContactsNorClearance) {
   EXPECT_GT(compared, 100);
 }
 
+// Grazing approaches: the robot walks up to a cylinder, a turned box and a wall in 5 mm steps, at
+// several headings, and at every step Forward()'s contacts (far geoms' bits cleared by their
+// boxes) are MuJoCo's full pass's, through the first touch and beyond it.
+TEST_F(WorldTest, ContactsMatchTheFullPassThroughEveryFirstTouch) {
+  const std::string yaml =
+      "name: graze\nduration: 10\nworld:\n  walls: [[-6, -6], [6, 6]]\n  obstacles:\n"
+      "    - {shape: cylinder, xy: [2.0, 0.0], radius: 0.15, height: 1.8}\n"
+      "    - {shape: box, xy: [-2.0, 2.5], size: [0.6, 0.3], yaw: 0.7, height: 0.8}\n"
+      "robot: {start: [0.0, 0.0, 0.0]}\ngoals: [{time: 0, pose: [1.0, 0.0, 0.0]}]\n";
+  auto world = World::Create(ScenarioFromYaml(yaml), kModelPath);
+  ASSERT_TRUE(world.ok()) << world.error();
+  World& w = **world;
+  mjModel* full = mj_copyModel(nullptr, w.model());
+  mjData* ref = mj_makeData(full);
+  const Eigen::Vector2d targets[] = {{2.0, 0.0}, {-2.0, 2.5}, {0.0, 6.0}};
+  int first_touches = 0;
+  for (const Eigen::Vector2d& target : targets) {
+    for (const double heading : {0.0, 0.8, 1.6, 2.9}) {
+      bool touched = false;
+      for (double d = 2.0; d > 0.1; d -= 0.005) {
+        const Eigen::Vector2d at = target - d * (target.normalized());
+        Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+        base.translation() = Eigen::Vector3d(at.x(), at.y(), 1.0);
+        base.linear() = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        w.SetObstacleTime(0.0);
+        w.SetRobotPose(base, {});
+        w.Forward();
+        mj_copyData(ref, full, w.data());
+        mj_collision(full, ref);
+        ASSERT_EQ(w.RobotContacts(), ref->ncon) << "target " << target.transpose() << " heading " << heading << " d " << d;
+        for (int c = 0; c < ref->ncon; ++c) {
+          ASSERT_EQ(w.data()->contact[c].geom1, ref->contact[c].geom1);
+          ASSERT_EQ(w.data()->contact[c].geom2, ref->contact[c].geom2);
+        }
+        if (!touched && ref->ncon > 0) ++first_touches;
+        touched = touched || ref->ncon > 0;
+      }
+    }
+  }
+  mj_deleteData(ref);
+  mj_deleteModel(full);
+  EXPECT_EQ(first_touches, 12);  // every approach reached its obstacle
+}
+
 // The walls and static obstacles are tiled into static bodies (world_xml.hpp): each body holds
 // the geoms whose centre lies in one kStaticTileSize square, no square is split over two bodies,
 // every static geom is in one, moving obstacles are in none, and the static bodies (welded to the
