@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "sim/safety/planar_distance.hpp"
+#include "sim/safety/point_grid.hpp"
 #include "sim/safety/social_metrics.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/world/collision_bits.hpp"
@@ -71,6 +72,12 @@ SafetyMonitor::SafetyMonitor(const World& world) {
     const double bound = o.shape == ObstacleShape::kCylinder ? o.radius : 0.5 * o.size.norm();
     (fixed ? fixed_ : scheduled_).push_back(Candidate{i, bound, o.height, StateAt(o, 0.0), 0.0});
   }
+  std::vector<Eigen::Vector2d> centres;
+  for (const Candidate& c : fixed_) {
+    centres.emplace_back(c.state.x, c.state.y);
+    max_fixed_bound_ = std::max(max_fixed_bound_, c.bound);
+  }
+  fixed_grid_ = PointGrid(centres, kFixedGridCell);
 }
 
 // Exact minimum over (robot geom, obstacle) pairs, evaluated only for obstacles that can hold it:
@@ -106,7 +113,8 @@ double SafetyMonitor::Clearance(const World& world) {
     c.gap_sq = z_min > c.height ? INFINITY : (Eigen::Vector2d(c.state.x, c.state.y) - centre).squaredNorm();
     nearest_sq = std::min(nearest_sq, c.gap_sq);
   };
-  for (Candidate& c : fixed_) gap_sq(c);
+  // The fixed obstacles through their grid: the nearest centre, exactly as a pass over all.
+  nearest_sq = fixed_grid_.NearestSquaredDistance(centre, [&](int i) { return z_min <= fixed_[i].height; });
   for (Candidate& c : scheduled_) {
     c.state = world.obstacle_states()[c.index];
     if (c.state.present) {
@@ -118,12 +126,18 @@ double SafetyMonitor::Clearance(const World& world) {
   // Pass 2: exact distances where the lower bound gap - reach - r_o can reach the upper bound.
   const double upper = std::sqrt(nearest_sq) + reach;
   candidates_.clear();
-  for (const std::vector<Candidate>* list : {&fixed_, &scheduled_}) {
-    for (const Candidate& c : *list) {
-      const double within = upper + reach + c.bound;
-      if (c.gap_sq <= within * within) candidates_.push_back(c);
-    }
+  auto consider = [&](const Candidate& c) {
+    const double within = upper + reach + c.bound;
+    if (c.gap_sq <= within * within) candidates_.push_back(c);
+  };
+  if (std::isfinite(nearest_sq)) {
+    const Eigen::Vector2d half = Eigen::Vector2d::Constant(upper + reach + max_fixed_bound_);
+    fixed_grid_.ForEachInBox(centre - half, centre + half, [&](int i) {
+      gap_sq(fixed_[i]);
+      consider(fixed_[i]);
+    });
   }
+  for (const Candidate& c : scheduled_) consider(c);
   for (const Candidate& cand : candidates_) {
     const Obstacle& o = s.obstacles[cand.index];
     const Eigen::Vector2d center(cand.state.x, cand.state.y);

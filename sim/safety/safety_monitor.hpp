@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "nav/common/pose2d.hpp"
+#include "sim/safety/point_grid.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/world/world.hpp"
 
@@ -49,7 +50,10 @@ class SafetyMonitor {
     double gap_sq;        // squared planar distance of its centre from the robot's (m^2)
   };
   std::vector<int> robot_geoms_;
+  static constexpr double kFixedGridCell = 2.0;  // m
   std::vector<Candidate> fixed_;       // obstacles that never move, appear or vanish
+  PointGrid fixed_grid_{{}, kFixedGridCell};  // their centres
+  double max_fixed_bound_ = 0.0;       // their largest bounding radius (m)
   std::vector<Candidate> scheduled_;   // the others (state from their schedule each sample)
   std::vector<Candidate> candidates_;  // scratch of Clearance()
   int collisions_ = 0;
