@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "sim/safety/planar_distance.hpp"
-#include "sim/safety/point_grid.hpp"
+#include "sim/world/point_grid.hpp"
 #include "sim/safety/social_metrics.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/world/collision_bits.hpp"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "nav/common/pose2d.hpp"
-#include "sim/safety/point_grid.hpp"
+#include "sim/world/point_grid.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/world/world.hpp"
 

@@ -120,9 +120,25 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
     }
   }
   mj_kinematics(m, d);
-  for (Collider& c : world_colliders_) {
-    if (c.geom >= moving_geoms_) c.extent = WorldHalfExtents(c);
+  std::vector<Eigen::Vector2d> centres;
+  for (std::size_t i = 0; i < world_colliders_.size(); ++i) {
+    Collider& c = world_colliders_[i];
+    if (c.geom < moving_geoms_) {
+      moving_colliders_.push_back(static_cast<int>(i));
+      continue;
+    }
+    c.extent = WorldHalfExtents(c);
+    static_reach_ = std::max(static_reach_, c.extent.head<2>().maxCoeff() + m->geom_margin[c.geom]);
+    static_colliders_.push_back(static_cast<int>(i));
+    centres.emplace_back(d->geom_xpos[3 * c.geom], d->geom_xpos[3 * c.geom + 1]);
   }
+  static_grid_ = PointGrid(centres, kStaticGridCell);
+  static_near_.assign(static_colliders_.size(), 0);
+}
+
+void World::SetColliderBits(const Collider& c, bool on) {
+  model_->geom_contype[c.geom] = on ? c.contype : 0;
+  model_->geom_conaffinity[c.geom] = on ? c.conaffinity : 0;
 }
 
 Eigen::Vector3d World::WorldHalfExtents(const Collider& c) const {
@@ -213,19 +229,47 @@ bool World::EnableNearColliders() {
     hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(model_->geom_rbound[g]));
     margin = std::max(margin, model_->geom_margin[g]);
   }
-  bool any_near = false;
   const Eigen::Vector3d centre = 0.5 * (lo + hi), robot_half = 0.5 * (hi - lo);
-  for (const Collider& c : world_colliders_) {
-    // The geom's world box: centre +- |R| half (kNearPadding guards rounding).
+  // Whether a collider's world box (centre +- half extents), grown by both margins and
+  // kNearPadding (rounding), overlaps the robot's box.
+  auto near = [&](const Collider& c, const Eigen::Vector3d& extent) {
     const Eigen::Map<const Eigen::Vector3d> p(data_->geom_xpos + 3 * c.geom);
-    const Eigen::Vector3d reach = robot_half + (c.geom >= moving_geoms_ ? c.extent : WorldHalfExtents(c)) +
-                                  Eigen::Vector3d::Constant(margin + model_->geom_margin[c.geom] + kNearPadding);
-    const bool near = ((p - centre).cwiseAbs() - reach).maxCoeff() <= 0.0;
-    model_->geom_contype[c.geom] = near ? c.contype : 0;
-    model_->geom_conaffinity[c.geom] = near ? c.conaffinity : 0;
-    any_near = any_near || near;
+    const Eigen::Vector3d reach =
+        robot_half + extent + Eigen::Vector3d::Constant(margin + model_->geom_margin[c.geom] + kNearPadding);
+    return ((p - centre).cwiseAbs() - reach).maxCoeff() <= 0.0;
+  };
+  bool any_near = false;
+  for (int i : moving_colliders_) {
+    const Collider& c = world_colliders_[i];
+    const bool on = near(c, WorldHalfExtents(c));
+    SetColliderBits(c, on);
+    any_near = any_near || on;
   }
-  return any_near;
+  // Static colliders: only those of the grid cells around the robot's box can be near; the bits
+  // of the others are off already (all of them are set on the first call).
+  if (!static_bits_known_) {
+    for (const int i : static_colliders_) SetColliderBits(world_colliders_[i], false);
+    static_enabled_.clear();
+    static_bits_known_ = true;
+  }
+  const Eigen::Vector2d pad = Eigen::Vector2d::Constant(static_reach_ + margin + kNearPadding);
+  const Eigen::Vector2d box_lo = lo.head<2>() - pad, box_hi = hi.head<2>() + pad;
+  std::vector<int> enabled;
+  static_grid_.ForEachInBox(box_lo, box_hi, [&](int k) {
+    const Collider& c = world_colliders_[static_colliders_[k]];
+    if (!near(c, c.extent)) return;
+    static_near_[k] = 1;
+    enabled.push_back(k);
+  });
+  for (const int k : static_enabled_) {
+    if (!static_near_[k]) SetColliderBits(world_colliders_[static_colliders_[k]], false);
+  }
+  for (const int k : enabled) {
+    SetColliderBits(world_colliders_[static_colliders_[k]], true);
+    static_near_[k] = 0;
+  }
+  static_enabled_ = std::move(enabled);
+  return any_near || !static_enabled_.empty();
 }
 
 bool World::BodyPresent(int body) const {

@@ -25,6 +25,7 @@
 #include "nav/common/result.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/world/point_grid.hpp"
 
 namespace bipednav::sim {
 
@@ -88,12 +89,24 @@ class World {
     Eigen::Vector3d extent;    // half extents of its world box, for static geoms (posed once)
   };
   std::vector<Collider> world_colliders_;  // group-0 geoms (not planes) that can touch the robot
+  // Of those, the static bodies' (posed once): their centres in a grid, the largest half extent
+  // of their world boxes, which of them have their bits on, and whether those bits are known
+  // (set by EnableNearColliders; until its first call they are as compiled).
+  static constexpr double kStaticGridCell = 2.0;          // m
+  std::vector<int> moving_colliders_, static_colliders_;  // indices into world_colliders_
+  PointGrid static_grid_{{}, kStaticGridCell};           // indexed like static_colliders_
+  double static_reach_ = 0.0;                             // m
+  std::vector<int> static_enabled_;                       // indices into static_colliders_
+  std::vector<char> static_near_;                         // per static collider, scratch
+  bool static_bits_known_ = false;
   std::vector<int> robot_colliders_;       // geoms of other groups with collision bits
   bool only_world_touches_robot_ = true;   // no robot collider matches a geom outside world_colliders_
   /// Enables the collision bits of the world colliders near the robot only; whether any is.
   bool EnableNearColliders();
   /// Half extents (m) of a collider's world box, from its pose in data_.
   Eigen::Vector3d WorldHalfExtents(const Collider& c) const;
+  /// Sets a collider's bits on (as compiled) or off.
+  void SetColliderBits(const Collider& c, bool on);
   int base_qpos_ = 0;                // qpos address of the base free joint
 };
 

@@ -15,4 +15,4 @@ bipednav_test(NAME sim_ray_backends_test SOURCES ray_backends_test.cpp
 bipednav_test(NAME sim_parallel_for_test SOURCES parallel_for_test.cpp background_task_test.cpp
   DEPS bipednav_sim_sensors LABELS unit)
 bipednav_test(NAME sim_point_grid_test SOURCES point_grid_test.cpp
-  DEPS bipednav_sim_safety LABELS unit)
+  DEPS bipednav_sim_world LABELS unit)

@@ -1,8 +1,8 @@
-// The safety monitor's grid of obstacle centres (sim/safety/point_grid.hpp) against brute force:
+// The safety monitor's grid of obstacle centres (sim/world/point_grid.hpp) against brute force:
 // the nearest accepted point from queries inside, around and far outside the grid, with filters
 // that accept all, some or none of the points, over clustered and spread-out point sets; and
 // boxes that visit every point inside them, each once.
-#include "sim/safety/point_grid.hpp"
+#include "sim/world/point_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/safety/point_grid.hpp"
+#include "sim/world/point_grid.hpp"
 
 namespace bipednav::sim {
 
