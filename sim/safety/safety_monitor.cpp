@@ -5,10 +5,10 @@
 #include <optional>
 
 #include "sim/safety/planar_distance.hpp"
-#include "sim/world/point_grid.hpp"
 #include "sim/safety/social_metrics.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
 #include "sim/world/collision_bits.hpp"
+#include "sim/world/point_grid.hpp"
 #include "sim/world/world_xml.hpp"
 
 namespace bipednav::sim {
@@ -84,8 +84,10 @@ SafetyMonitor::SafetyMonitor(const World& world) {
 // with c and R the circle around the robot's footprints, an obstacle (centre c_o, bounding radius
 // r_o) is at least |c_o - c| - R - r_o away and, when some robot geom spans its height, at most
 // |c_o - c| + R (a geom's centre lies within R of c). Obstacles whose lower bound exceeds the
-// smallest upper bound are skipped: the result is the same as over all pairs, at a cost that does
-// not grow with far obstacles.
+// smallest upper bound are skipped: the result is the same as over all pairs. The fixed
+// obstacles are found through a grid of their centres (point_grid.hpp: the exact nearest centre,
+// then the cells within reach), the scheduled ones by a pass over them, so the cost does not grow
+// with far fixed obstacles.
 double SafetyMonitor::Clearance(const World& world) {
   const mjModel* m = world.model();
   const mjData* d = world.data();

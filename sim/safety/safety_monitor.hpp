@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "nav/common/pose2d.hpp"
-#include "sim/world/point_grid.hpp"
 #include "sim/scenario/obstacle_motion.hpp"
+#include "sim/world/point_grid.hpp"
 #include "sim/world/world.hpp"
 
 namespace bipednav::sim {

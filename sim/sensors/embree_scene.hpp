@@ -18,7 +18,7 @@
 // BVH leaf, which holds several primitives: each ray is first tested against the primitive's own
 // padded world box (slabs, double precision, within the best hit so far), and only rays that
 // enter it pay for the exact intersection. Upright cylinders (IsUprightCylinder: tree trunks,
-// posts, pedestrians) skip that test, since their exact test rejects a miss about as fast
+// posts) skip that test, since their exact test rejects a miss about as fast
 // (IntersectUprightCylinder). Unbounded planes extend kPlaneExtent (m).
 #pragma once
 

@@ -128,6 +128,10 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
       continue;
     }
     c.extent = WorldHalfExtents(c);
+    if (c.extent.head<2>().maxCoeff() > kStaticGridCell) {
+      large_static_colliders_.push_back(static_cast<int>(i));  // a wall: tested every step
+      continue;
+    }
     static_reach_ = std::max(static_reach_, c.extent.head<2>().maxCoeff() + m->geom_margin[c.geom]);
     static_colliders_.push_back(static_cast<int>(i));
     centres.emplace_back(d->geom_xpos[3 * c.geom], d->geom_xpos[3 * c.geom + 1]);
@@ -242,6 +246,12 @@ bool World::EnableNearColliders() {
   for (int i : moving_colliders_) {
     const Collider& c = world_colliders_[i];
     const bool on = near(c, WorldHalfExtents(c));
+    SetColliderBits(c, on);
+    any_near = any_near || on;
+  }
+  for (int i : large_static_colliders_) {
+    const Collider& c = world_colliders_[i];
+    const bool on = near(c, c.extent);
     SetColliderBits(c, on);
     any_near = any_near || on;
   }

@@ -89,11 +89,13 @@ class World {
     Eigen::Vector3d extent;    // half extents of its world box, for static geoms (posed once)
   };
   std::vector<Collider> world_colliders_;  // group-0 geoms (not planes) that can touch the robot
-  // Of those, the static bodies' (posed once): their centres in a grid, the largest half extent
-  // of their world boxes, which of them have their bits on, and whether those bits are known
-  // (set by EnableNearColliders; until its first call they are as compiled).
+  // Of those, the static bodies' (posed once) up to kStaticGridCell in half extent: their centres
+  // in a grid, the largest half extent of their world boxes (plus margin), which of them have
+  // their bits on, and whether those bits are known (set by EnableNearColliders; until its first
+  // call they are as compiled). Larger static ones (walls) are tested every step.
   static constexpr double kStaticGridCell = 2.0;          // m
   std::vector<int> moving_colliders_, static_colliders_;  // indices into world_colliders_
+  std::vector<int> large_static_colliders_;               // likewise
   PointGrid static_grid_{{}, kStaticGridCell};           // indexed like static_colliders_
   double static_reach_ = 0.0;                             // m
   std::vector<int> static_enabled_;                       // indices into static_colliders_
