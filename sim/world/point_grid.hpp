@@ -2,9 +2,9 @@
 // for per-step queries near the robot (the safety monitor's clearance, World's near colliders),
 // so that they visit the points near it instead of all of them: the nearest accepted point
 // (exact, by rings of cells outwards) and every point in a box (a superset: all points of the
-// cells the box overlaps). The grid spans the points' bounding
-// box with square cells of at least `cell` metres, at most kMaxCellsPerAxis per axis (wider cells
-// for a wider spread); queries may lie anywhere, inside or outside it.
+// cells the box overlaps). The grid spans the points' bounding box with square cells of at least
+// `cell` metres, at most kMaxCellsPerAxis per axis (wider cells for a wider spread); queries may
+// lie anywhere, inside or outside it.
 #pragma once
 
 #include <Eigen/Core>

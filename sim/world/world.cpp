@@ -138,6 +138,8 @@ World::World(const Scenario& s, mjModel* m, mjData* d) : scenario_(s), model_(m)
   }
   static_grid_ = PointGrid(centres, kStaticGridCell);
   static_near_.assign(static_colliders_.size(), 0);
+  // Their bits are as compiled, on, until EnableNearColliders turns off those not near.
+  for (std::size_t k = 0; k < static_colliders_.size(); ++k) static_enabled_.push_back(static_cast<int>(k));
 }
 
 void World::SetColliderBits(const Collider& c, bool on) {
@@ -242,26 +244,17 @@ bool World::EnableNearColliders() {
         robot_half + extent + Eigen::Vector3d::Constant(margin + model_->geom_margin[c.geom] + kNearPadding);
     return ((p - centre).cwiseAbs() - reach).maxCoeff() <= 0.0;
   };
+  // Moving colliders (posed each step) and large static ones: tested every step.
   bool any_near = false;
-  for (int i : moving_colliders_) {
-    const Collider& c = world_colliders_[i];
-    const bool on = near(c, WorldHalfExtents(c));
+  auto set_by_test = [&](const Collider& c, const Eigen::Vector3d& extent) {
+    const bool on = near(c, extent);
     SetColliderBits(c, on);
     any_near = any_near || on;
-  }
-  for (int i : large_static_colliders_) {
-    const Collider& c = world_colliders_[i];
-    const bool on = near(c, c.extent);
-    SetColliderBits(c, on);
-    any_near = any_near || on;
-  }
-  // Static colliders: only those of the grid cells around the robot's box can be near; the bits
-  // of the others are off already (all of them are set on the first call).
-  if (!static_bits_known_) {
-    for (const int i : static_colliders_) SetColliderBits(world_colliders_[i], false);
-    static_enabled_.clear();
-    static_bits_known_ = true;
-  }
+  };
+  for (const int i : moving_colliders_) set_by_test(world_colliders_[i], WorldHalfExtents(world_colliders_[i]));
+  for (const int i : large_static_colliders_) set_by_test(world_colliders_[i], world_colliders_[i].extent);
+  // The other static colliders: only those of the grid cells around the robot's box can be near;
+  // of the rest, only those enabled last time have their bits on, and are turned off.
   const Eigen::Vector2d pad = Eigen::Vector2d::Constant(static_reach_ + margin + kNearPadding);
   const Eigen::Vector2d box_lo = lo.head<2>() - pad, box_hi = hi.head<2>() + pad;
   std::vector<int> enabled;

@@ -90,9 +90,9 @@ class World {
   };
   std::vector<Collider> world_colliders_;  // group-0 geoms (not planes) that can touch the robot
   // Of those, the static bodies' (posed once) up to kStaticGridCell in half extent: their centres
-  // in a grid, the largest half extent of their world boxes (plus margin), which of them have
-  // their bits on, and whether those bits are known (set by EnableNearColliders; until its first
-  // call they are as compiled). Larger static ones (walls) are tested every step.
+  // in a grid, the largest half extent of their world boxes (plus margin) and which of them have
+  // their bits on (all, as compiled, until the first EnableNearColliders). Larger static ones
+  // (walls) are tested every step.
   static constexpr double kStaticGridCell = 2.0;          // m
   std::vector<int> moving_colliders_, static_colliders_;  // indices into world_colliders_
   std::vector<int> large_static_colliders_;               // likewise
@@ -100,7 +100,6 @@ class World {
   double static_reach_ = 0.0;                             // m
   std::vector<int> static_enabled_;                       // indices into static_colliders_
   std::vector<char> static_near_;                         // per static collider, scratch
-  bool static_bits_known_ = false;
   std::vector<int> robot_colliders_;       // geoms of other groups with collision bits
   bool only_world_touches_robot_ = true;   // no robot collider matches a geom outside world_colliders_
   /// Enables the collision bits of the world colliders near the robot only; whether any is.
