@@ -13,6 +13,7 @@ metrics to OUT/<planner>/<scenario>_<seed>.json and the tables to OUT/summary.md
 
 Usage: scripts/measure-pedestrians.py [--bipednav build/tools/bipednav] [--seeds 1-5]
                                       [--jobs 2] [--out build/pedestrian_measure] [--reuse-empty]
+                                      [--scenarios DIR] [--set KEY=VALUE ...]
 """
 import argparse
 import concurrent.futures as futures
@@ -50,7 +51,7 @@ def variant(doc, planner):
     return doc
 
 
-def run_one(bipednav, doc, planner, seed, out_dir, reuse, threads):
+def run_one(bipednav, doc, planner, seed, out_dir, reuse, threads, sets):
     name = doc["name"]
     path = os.path.join(out_dir, planner, f"{name}_{seed}.json")
     if reuse and os.path.exists(path):
@@ -61,7 +62,7 @@ def run_one(bipednav, doc, planner, seed, out_dir, reuse, threads):
         scenario = f.name
     try:
         subprocess.run([bipednav, "run", scenario, "--seed", str(seed), "--metrics", path, "--no-progress",
-                        "--threads", str(threads)],
+                        "--threads", str(threads)] + [a for s in sets for a in ("--set", s)],
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
     finally:
         os.unlink(scenario)
@@ -102,6 +103,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=os.path.join(ROOT, "build/pedestrian_measure"))
     ap.add_argument("--scenarios", default=os.path.join(ROOT, "scenarios/pedestrians"))
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="passed to every run as `bipednav run --set KEY=VALUE` (repeatable), after the planner's own switch, "
+                         "e.g. --set nav.max_vel_theta=0.5 to measure other defaults")
     ap.add_argument("--reuse-empty", action="store_true",
                     help="keep the runs without pedestrians already in OUT/empty (the passing switch does not act there)")
     args = ap.parse_args()
@@ -119,7 +123,7 @@ def main():
     # Each run gets its share of the cores (any thread count gives the same run).
     threads = max(1, (os.cpu_count() or 1) // args.jobs)
     with futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        pending = [pool.submit(run_one, args.bipednav, d, p, s, args.out, args.reuse_empty and p == "empty", threads)
+        pending = [pool.submit(run_one, args.bipednav, d, p, s, args.out, args.reuse_empty and p == "empty", threads, args.set)
                    for d, p, s in jobs]
         for fut in futures.as_completed(pending):
             planner, _, _, metrics = fut.result()

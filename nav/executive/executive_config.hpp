@@ -27,7 +27,7 @@ struct ExecutiveConfig {
   // false: keep calling the local planner (it must then handle the final orientation).
   bool rotate_in_place_at_goal = true;
   double rotate_gain = 1.0;       // 1/s
-  double max_vel_theta = 0.5;     // rad/s, the robot's yaw-rate limit: TEB's max_vel_theta (nav.max_vel_theta sets both)
+  double max_vel_theta = 1.0;     // rad/s, the robot's yaw-rate limit: TEB's max_vel_theta (nav.max_vel_theta sets both)
   double min_rotate_vel = 0.1;    // rad/s, so the last few degrees do not stall
   // Closer to the goal than this (m) but outside the xy tolerance, and with the straight line to
   // the goal free for the footprint (FreeSpaceOracle), the executive drives there itself: turn

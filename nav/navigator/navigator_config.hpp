@@ -64,8 +64,9 @@ struct NavigatorConfig {
   NavigatorConfig WithFootprintRadius(double r) const;
 };
 
-/// A value several modules keep a copy of: the robot's footprint radius, and TEB's limits that
-/// time-aware passing and the executive count on. `key` names it (the parameter table's key,
+/// A value several modules keep a copy of: the robot's footprint radius, TEB's limits that
+/// time-aware passing and the executive count on, and the reaction time and braking that stop in
+/// time and the evasion both count on. `key` names it (the parameter table's key,
 /// nav. omitted), `value` is where it lives, `copies` where its copies do. This one list is what
 /// sets them together (SetShared: WithFootprintRadius, the parameter table's entries) and what
 /// Navigator::Create checks (it refuses copies that disagree, naming them).
@@ -101,6 +102,12 @@ inline const std::vector<SharedValue>& SharedValues() {
        [](NavigatorConfig& c) -> double& { return c.local_planner.max_vel_theta; },
        {{"executive.max_vel_theta", [](NavigatorConfig& c) -> double& { return c.executive.max_vel_theta; }},
         {"passing.bounded.turn_rate", [](NavigatorConfig& c) -> double& { return c.passing.bounded.turn_rate; }}}},
+      {"passing.reaction_time",
+       [](NavigatorConfig& c) -> double& { return c.passing.stop.reaction_time; },
+       {{"passing.evade.reaction_time", [](NavigatorConfig& c) -> double& { return c.passing.evade.reaction_time; }}}},
+      {"passing.brake_decel",
+       [](NavigatorConfig& c) -> double& { return c.passing.stop.brake_decel; },
+       {{"passing.evade.accel", [](NavigatorConfig& c) -> double& { return c.passing.evade.accel; }}}},
   };
   return kShared;
 }

@@ -11,8 +11,8 @@ Parameter<NavigatorConfig> Localization() {
       [](NavigatorConfig& c) -> auto& { return c.localization; });
 }
 
-// A TEB limit another module holds a copy of (SharedValues: the passing decision's cruise speed and
-// acceleration, the executive's rotate-in-place limit): one value, set in both
+// A value other modules hold a copy of (SharedValues: TEB's limits in the passing decision and the
+// executive, stop in time's reaction time and braking in the evasion): one value, set in all
 // (Navigator::Create refuses copies that disagree).
 Parameter<NavigatorConfig> SharedLimit(const char* key, const char* unit, const char* meaning, double lo, double hi) {
   const SharedValue* shared = FindSharedValue(key);
@@ -66,8 +66,10 @@ const std::vector<Parameter<NavigatorConfig>>& NavigatorParameters() {
       NumberParameter<NavigatorConfig>("passing.social_margin", "m", "added to every tracked mover's radius for the local planner's obstacle terms, with time-aware passing", 0.0, 1.0, [](NavigatorConfig& c) -> auto& { return c.passing.decision.social_margin; }),
       NumberParameter<NavigatorConfig>("passing.head_on_clearance", "m", "gap between the footprint and a head-on mover's surface when the route is shifted to pass it", 0.0, 2.0, [](NavigatorConfig& c) -> auto& { return c.passing.head_on.clearance; }),
       NumberParameter<NavigatorConfig>("passing.min_gap", "m", "the robot slows so that it can stop this far from a tracked mover", 0.0, 2.0, [](NavigatorConfig& c) -> auto& { return c.passing.stop.min_gap; }),
-      NumberParameter<NavigatorConfig>("passing.reaction_time", "s", "delay before braking starts, counted by the stop-in-time limit", 0.0, 2.0, [](NavigatorConfig& c) -> auto& { return c.passing.stop.reaction_time; }),
-      NumberParameter<NavigatorConfig>("passing.brake_decel", "m/s^2", "braking counted on by the stop-in-time limit", 0.05, 5.0, [](NavigatorConfig& c) -> auto& { return c.passing.stop.brake_decel; }),
+      SharedLimit("passing.reaction_time", "s", "delay before a new command takes effect: before braking starts (stop in time), before an escape starts (evasion)", 0.0, 2.0),
+      SharedLimit("passing.brake_decel", "m/s^2", "speed change counted on: braking (stop in time), an escape's acceleration (evasion)", 0.05, 5.0),
+      FlagParameter<NavigatorConfig>("passing.evasion", "step out of the way of a walking mover whose track reaches the robot where it stands, when the command would not (false: stop in time is the last word)", [](NavigatorConfig& c) -> auto& { return c.passing.evasion; }),
+      NumberParameter<NavigatorConfig>("passing.evasion_horizon", "s", "how far ahead the evasion predicts movers and escape commands", 0.5, 10.0, [](NavigatorConfig& c) -> auto& { return c.passing.evade.horizon; }),
       NumberParameter<NavigatorConfig>("global_map_mover_margin", "m", "margin around tracked movers kept out of the global map (negative: off)", -1.0, 2.0, [](NavigatorConfig& c) -> auto& { return c.mapping.global_map_mover_margin; }),
       NumberParameter<NavigatorConfig>("weight_dynamic_obstacle", "", "TEB weight of the moving-obstacle separation", 0.0, 10000.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.weight_dynamic_obstacle; }),
       NumberParameter<NavigatorConfig>("min_obstacle_dist", "m", "TEB minimum separation from obstacles (rho_min)", 0.0, 2.0, [](NavigatorConfig& c) -> auto& { return c.local_planner.min_obstacle_dist; }),

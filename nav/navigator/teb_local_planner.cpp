@@ -28,10 +28,12 @@ Result<std::shared_ptr<TebLocalPlanner>> TebLocalPlanner::Create(const planning:
   if (!stop) return MakeError("passing: " + stop.error());
   auto bounded = planning::BoundedCrossing::Create(passing.bounded);
   if (!bounded) return MakeError("passing: " + bounded.error());
+  auto evasion = planning::Evasion::Create(passing.evade);
+  if (!evasion) return MakeError("passing: " + evasion.error());
   if (auto valid = Validate(passing.mask); !valid) return MakeError(valid.error());
   return std::shared_ptr<TebLocalPlanner>(new TebLocalPlanner(std::move(*planner), std::move(*extractor),
                                                               std::move(*decider), std::move(*head_on), *stop,
-                                                              std::move(*bounded), passing));
+                                                              std::move(*bounded), *evasion, passing));
 }
 
 LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, const std::vector<Pose2D>& global_path,
@@ -47,6 +49,8 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
   last_passing_ = planning::PassingResult{};
   last_head_on_ = planning::HeadOnShift{};
   last_bounded_ = planning::BoundedCrossingPlan{};
+  const bool evading_before = last_evasion_.evading;
+  last_evasion_ = planning::EvasionResult{};
   const CostGrid* grid = world.local_costmap;
   if (config_.enabled) {
     bool is_final = false;
@@ -54,9 +58,11 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
         planning::LookaheadPath(in.global_path, pose, goal, config_.decision.lookahead, &is_final);
     const double speed = std::hypot(velocity.vx, velocity.vy);
     // A pacer's wall-to-wall track across the route: a lane beside it, and through behind it.
-    if (config_.bounded_crossing && world.local_costmap) {
+    if ((config_.bounded_crossing || config_.evasion) && world.local_costmap) {
       walls_ = *world.local_costmap;
       ClearMovers(walls_, movers, config_.mask);
+    }
+    if (config_.bounded_crossing && world.local_costmap) {
       last_bounded_ = bounded_.Plan(route, pose.yaw, speed, movers, walls_, world.stamp);
       if (last_bounded_.active) route = last_bounded_.route;
     }
@@ -139,6 +145,18 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
     for (const planning::Mover& m : movers)
       if (!(last_bounded_.committed && m.id == last_bounded_.mover_id)) limiting.push_back(m);
     out.command = stop_.Limit(pose, velocity, out.command, limiting).command;
+    // Out of the way of a mover that would walk into the robot.
+    if (config_.evasion) {
+      const planning::TebConfig& t = teb_.config();
+      const planning::EvasionLimits limits{t.footprint_radius, t.max_vel_x, t.max_vel_x_backwards, t.max_vel_y,
+                                           t.max_vel_theta};
+      last_evasion_ = evasion_.Filter(pose, velocity, out.command, limiting, limits,
+                                      world.local_costmap ? &walls_ : nullptr, evading_before);
+      if (last_evasion_.evading && out.status != LocalPlanStatus::kGoalReached) {
+        out.command = last_evasion_.command;
+        out.status = LocalPlanStatus::kOk;
+      }
+    }
   }
   return out;
 }

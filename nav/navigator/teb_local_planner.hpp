@@ -18,8 +18,11 @@
 // robot holds and not at all once it goes (the go check cleared the run against its to-and-fro
 // walk, which a straight-line prediction cannot represent), at the hold point the robot stands
 // and turns along the lane instead of running a band, and once committed the pacer does not
-// limit the command (braking would leave the robot in its track). Last, the command is limited
-// so that the robot can always stop before a tracked mover (stop_in_time.hpp). Off, the planner
+// limit the command (braking would leave the robot in its track). Then the command is limited
+// so that the robot can always stop before a tracked mover (stop_in_time.hpp). Last, when a
+// walking mover's track reaches the robot where it stands and the command does not get it out
+// of the way, an escape command replaces it (evasion.hpp, `evasion`); a band that was infeasible
+// is then answered with the escape, not with a failure. Off, the planner
 // behaves as before this decision existed (movers also in the costmap, no speed limit).
 // Frame: odometry; command: body frame.
 #pragma once
@@ -29,6 +32,7 @@
 #include "nav/executive/planner_interfaces.hpp"
 #include "nav/navigator/mover_mask.hpp"
 #include "nav/planning/passing/bounded_crossing.hpp"
+#include "nav/planning/passing/evasion.hpp"
 #include "nav/planning/passing/head_on_offset.hpp"
 #include "nav/planning/passing/passing_decision.hpp"
 #include "nav/planning/passing/stop_in_time.hpp"
@@ -45,6 +49,8 @@ struct TimeAwarePassingConfig {
   planning::StopInTimeConfig stop;     // closing-speed limit near movers (braking, reaction time, gap)
   bool bounded_crossing = true;        // cross a pacer's wall-to-wall track behind it (bounded_crossing.hpp)
   planning::BoundedCrossingConfig bounded;
+  bool evasion = true;                 // step out of a walking mover's way (evasion.hpp)
+  planning::EvasionConfig evade;
 };
 
 class TebLocalPlanner final : public LocalPlanner {
@@ -62,6 +68,7 @@ class TebLocalPlanner final : public LocalPlanner {
     passing_.Reset();
     head_on_.Reset();
     bounded_.Reset();
+    last_evasion_ = planning::EvasionResult{};
   }
 
   const planning::TebPlan& last_plan() const { return last_; }
@@ -72,19 +79,22 @@ class TebLocalPlanner final : public LocalPlanner {
   const planning::HeadOnShift& last_head_on() const { return last_head_on_; }
   /// The bounded crossing of the last Compute() (inactive when there was none).
   const planning::BoundedCrossingPlan& last_bounded() const { return last_bounded_; }
+  /// The evasion filter's result of the last Compute() (not threatened when there was none).
+  const planning::EvasionResult& last_evasion() const { return last_evasion_; }
 
  private:
   TebLocalPlanner(planning::TebPlanner teb, planning::CostGridObstacleExtractor extractor,
                   planning::PassingDecider passing, planning::HeadOnOffset head_on, planning::StopInTime stop,
-                  planning::BoundedCrossing bounded, const TimeAwarePassingConfig& config)
+                  planning::BoundedCrossing bounded, planning::Evasion evasion, const TimeAwarePassingConfig& config)
       : teb_(std::move(teb)), extractor_(std::move(extractor)), passing_(std::move(passing)),
-        head_on_(std::move(head_on)), stop_(stop), bounded_(std::move(bounded)), config_(config) {}
+        head_on_(std::move(head_on)), stop_(stop), bounded_(std::move(bounded)), evasion_(evasion), config_(config) {}
   planning::TebPlanner teb_;
   planning::CostGridObstacleExtractor extractor_;
   planning::PassingDecider passing_;
   planning::HeadOnOffset head_on_;
   planning::StopInTime stop_;
   planning::BoundedCrossing bounded_;
+  planning::Evasion evasion_;
   TimeAwarePassingConfig config_;
   CostGrid masked_;  // the costmap without the movers (time-aware passing), reused buffer
   CostGrid walls_;   // the costmap without any mover: where bounded tracks end
@@ -92,6 +102,7 @@ class TebLocalPlanner final : public LocalPlanner {
   planning::PassingResult last_passing_;
   planning::HeadOnShift last_head_on_;
   planning::BoundedCrossingPlan last_bounded_;
+  planning::EvasionResult last_evasion_;
 };
 
 }  // namespace bipednav::nav

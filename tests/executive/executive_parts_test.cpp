@@ -71,7 +71,7 @@ TEST(ExecutiveConfig, RejectsBadValues) {
   bad([](ExecutiveConfig& c) { c.controller_patience = 0.0; }, "controller_patience");
   bad([](ExecutiveConfig& c) { c.xy_goal_tolerance = 0.0; }, "xy_goal_tolerance");
   bad([](ExecutiveConfig& c) { c.recovery_backoff_speed = 0.0; }, "recovery_backoff_speed");
-  bad([](ExecutiveConfig& c) { c.min_rotate_vel = 1.0; }, "min_rotate_vel");
+  bad([](ExecutiveConfig& c) { c.min_rotate_vel = c.max_vel_theta + 0.5; }, "min_rotate_vel");
   bad([](ExecutiveConfig& c) { c.recovery_stop_duration = -0.1; }, "recovery_stop_duration");
 }
 

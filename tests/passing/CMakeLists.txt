@@ -2,3 +2,4 @@ bipednav_test(NAME test_passing_decision SOURCES test_passing_decision.cpp DEPS 
 bipednav_test(NAME test_stop_in_time SOURCES test_stop_in_time.cpp DEPS bipednav_nav_planning_passing LABELS unit)
 bipednav_test(NAME test_head_on_offset SOURCES test_head_on_offset.cpp DEPS bipednav_nav_planning_passing LABELS unit)
 bipednav_test(NAME test_bounded_crossing SOURCES test_bounded_crossing.cpp DEPS bipednav_nav_planning_passing LABELS unit)
+bipednav_test(NAME test_evasion SOURCES test_evasion.cpp DEPS bipednav_nav_planning_passing LABELS unit)

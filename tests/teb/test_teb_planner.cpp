@@ -186,8 +186,12 @@ TEST(TebPlanner, OmnidirectionalUsesLateralMotionDifferentialNever) {
   TebInputs in;
   in.goal = {0.0, 0.8, 0.0};
   in.global_path = StraightPath({0, 0}, {0, 0.8});
+  // A turn at 0.5 rad/s and 0.5 rad/s² (the defaults until session 11) makes the sidestep the
+  // time-optimal answer for an omnidirectional band; at 1 rad/s turning and walking is as quick.
   TebConfig diff;
-  TebConfig omni;
+  diff.max_vel_theta = 0.5;
+  diff.acc_lim_theta = 0.5;
+  TebConfig omni = diff;
   omni.max_vel_y = 0.2;  // omnidirectional (DriveModeOf)
   omni.weight_kinematics_nh = 1.0;  // teb_local_planner's advice for holonomic robots
   TebPlanner pd = MakePlanner(diff), po = MakePlanner(omni);

@@ -55,7 +55,7 @@ struct BoundedCrossingConfig {
   double robot_radius = 0.3;       // m, footprint circle
   double max_speed = 0.5;          // m/s, the robot's cruise speed (TEB max_vel_x)
   double accel_limit = 0.3;        // m/s², the robot's acceleration (TEB acc_lim_x)
-  double turn_rate = 0.5;          // rad/s, the robot's turn rate (TEB max_vel_theta)
+  double turn_rate = 1.0;          // rad/s, the robot's turn rate (TEB max_vel_theta)
   double min_speed = 0.15;         // m/s; slower movers are left to the other rules
   double max_track_length = 4.5;   // m wall to wall; wider crossings: passing_decision's rules
   double wall_clearance = 0.25;    // m between the footprint and the wall on the lane

@@ -3,9 +3,13 @@
 // rad; velocities in the robot body frame (x forward, y left). Defaults are chosen for Digit:
 //  - Digit walks about 0.5–1 m/s in navigation use and the paper's sim-1 run covers ~6 m in ~30 s
 //    of motion, so a conservative max_vel_x = 0.5 m/s; walking backwards is slow and blind-ish
-//    (rear camera only): 0.2 m/s. Turning in place while stepping: ~0.5 rad/s.
-//  - A walking biped changes speed over several steps (~0.4 s each): acc_lim_x = 0.3 m/s²,
-//    acc_lim_theta = 0.5 rad/s².
+//    (rear camera only): 0.2 m/s. Digit turns in place at up to ~1 rad/s (the stand-in
+//    walker's and the Digit link's yaw-rate limit): max_vel_theta = 1 rad/s. Until session 11
+//    it was 0.5 rad/s; among people that was too slow to get out of the way (a robot turning
+//    0.9 rad to a waiting spot took ~3 s while a walker came up behind it; docs/pedestrians.md,
+//    item 10).
+//  - A walking biped changes speed over several steps (~0.4 s each): acc_lim_x = 0.3 m/s²;
+//    its turn rate changes faster (the walker allows 1.5 rad/s²): acc_lim_theta = 1 rad/s².
 //  - Digit's footprint circle (arms tucked, feet) is ~0.3 m radius; min_obstacle_dist = 0.35 m
 //    from the robot centre keeps ~5 cm of margin beyond the footprint; inflation_dist = 0.6 m
 //    makes the band prefer a wider berth without forbidding narrow passages.
@@ -28,10 +32,10 @@ struct TebConfig {
   // m/s lateral. As in teb_local_planner, > 0 makes the band omnidirectional (DriveModeOf); 0 is
   // the paper's differential walker.
   double max_vel_y = 0.0;
-  double max_vel_theta = 0.5;        // rad/s
+  double max_vel_theta = 1.0;        // rad/s
   double acc_lim_x = 0.3;            // m/s²
   double acc_lim_y = 0.2;            // m/s², omnidirectional mode only
-  double acc_lim_theta = 0.5;        // rad/s²
+  double acc_lim_theta = 1.0;        // rad/s²
   double footprint_radius = 0.3;     // m, circle used for collision (feasibility) checks
 
   // --- Goal ---
