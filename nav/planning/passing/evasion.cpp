@@ -186,11 +186,14 @@ EvasionResult Evasion::Filter(const Pose2D& pose, const Twist2D& measured, const
     }
   }
   // An escape that walks into a mover is never taken; one that does not replaces a command that
-  // does, or one that touches or comes within safe_gap of a mover sooner.
+  // does, or one that touches or comes within safe_gap of a mover sooner (by min_gain).
+  const auto later = [&](double escape, double planned) {
+    return std::isfinite(planned) && escape >= planned + c.min_gain;  // +infinity is later than any finite time
+  };
   const bool gains = best_rollout.valid && best_rollout.robot_closing < c.blame_speed &&
                      (!r.planned.valid || r.planned.robot_closing >= c.blame_speed ||
-                      best_rollout.touch_time >= r.planned.touch_time + c.min_gain ||
-                      best_rollout.contact_time >= r.planned.contact_time + c.min_gain);
+                      later(best_rollout.touch_time, r.planned.touch_time) ||
+                      later(best_rollout.contact_time, r.planned.contact_time));
   if (!gains) return r;
   r.command = best;
   r.chosen = best_rollout;
