@@ -18,7 +18,7 @@ Mover Person(double x, double y, double vx, double vy, int id = 1) {
   return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25};
 }
 
-const EvasionLimits kLimits{};  // r 0.3, 0.5 m/s forward, 0.2 back, 0.5 rad/s
+const EvasionLimits kLimits{0.3, 0.5, 0.2, 0.0, 1.0};  // r, forward, back, sideways (none), yaw rate: TEB's defaults
 
 TEST(Evasion, ValidateNamesTheBadField) {
   EvasionConfig c;

@@ -4,8 +4,8 @@
 // filter runs after it, on the command that will be sent.
 //
 // Threat. A mover walking at least `min_mover_speed` threatens the robot when its straight track
-// (constant velocity, o + v t, 0 ≤ t ≤ min(threat_time, horizon)) comes within r + r_m + safe_gap of where the
-// robot stands now: standing still would get it walked into.
+// (constant velocity, o + v t, 0 ≤ t ≤ min(threat_time, horizon)) comes within r + r_m +
+// safe_gap of where the robot stands now: standing still would get it walked into.
 //
 // Prediction. A command u = (vx, vy, wz) (body frame) is rolled out over the horizon in steps of
 // `step`: for `reaction_time` the robot keeps its measured velocity, then each axis moves towards
@@ -57,9 +57,9 @@ struct EvasionConfig {
   double accel = 0.6;            // m/s², speed change counted on (a copy of stop in time's braking: nav.passing.brake_decel)
   double accel_theta = 1.0;      // rad/s², turn-rate change counted on
   double blame_gap = 0.5;        // m; this near a mover the robot may not move towards it
-  double blame_speed = 0.02;     // m/s; a robot closing faster at a touch walks into the mover (as the metrics judge fault)
+  double blame_speed = 0.02;     // m/s; closing faster within blame_gap walks into the mover (the metrics' fault threshold)
   double standing_speed = 0.1;   // m/s; a robot walking faster (and not already escaping) is left to stop in time
-  double min_gain = 0.2;         // s an escape must delay (or shorten) the contact by to replace the command
+  double min_gain = 0.2;         // s an escape must delay the touch or the approach within safe_gap by to replace the command
 };
 
 /// Ok, or an error naming the first bad field (what Create checks).
@@ -71,14 +71,14 @@ struct EvasionLimits {
   double max_vel_x = 0.5;            // m/s forward
   double max_vel_x_backwards = 0.2;  // m/s backwards (positive)
   double max_vel_y = 0.0;            // m/s sideways; 0: no sidestep candidates
-  double max_vel_theta = 0.5;        // rad/s
+  double max_vel_theta = 1.0;        // rad/s
 };
 
 /// One command's rollout (header comment, Prediction).
 struct EvasionRollout {
   double touch_time = 0.0;    // s, first gap < 0; +infinity when none within the horizon (the rollout ends there)
   double contact_time = 0.0;  // s, first gap < safe_gap; +infinity when none
-  double min_gap = 0.0;       // m, smallest gap over the horizon (may be negative)
+  double min_gap = 0.0;       // m, smallest gap until the rollout ends (may be negative)
   double robot_closing = 0.0; // m/s, largest speed towards the nearest mover within blame_gap after reaction_time (0 if never near)
   bool valid = true;          // false: it enters a wall or static obstacle
 };
