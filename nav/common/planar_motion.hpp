@@ -19,6 +19,12 @@
 
 namespace bipednav {
 
+/// A heading-frame velocity (vx, vy) in the world frame, for heading yaw.
+inline Eigen::Vector2d HeadingToWorld(double yaw, double vx, double vy) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return Eigen::Vector2d(c * vx - s * vy, s * vx + c * vy);
+}
+
 /// The pose after moving with heading-frame twist v for dt seconds from p.
 inline Pose2D IntegratePlanarTwist(const Pose2D& p, const Twist2D& v, double dt) {
   const double mid = p.yaw + 0.5 * v.wz * dt;

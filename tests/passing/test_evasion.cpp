@@ -102,7 +102,7 @@ TEST(Evasion, AWallBehindRulesOutBacking) {
   CostGrid grid(g, cost::kFree);
   for (int j = 0; j < g.height; ++j) {
     for (int i = 0; i < g.width; ++i) {
-      const double x = g.origin_x + (i + 0.5) * g.resolution;
+      const double x = g.CellCenterX(i);
       if (x > -0.5 && x < -0.4) grid.At(Cell{i, j}) = cost::kLethal;
     }
   }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "nav/common/cost_values.hpp"
+#include "nav/common/planar_motion.hpp"
 
 namespace bipednav::planning {
 namespace {
@@ -24,7 +25,7 @@ int LethalWithin(const CostGrid* grid, const Eigen::Vector2d& p, double radius) 
       const Cell cell{i, j};
       if (!g.Contains(cell) || grid->At(cell) != cost::kLethal) continue;  // beyond the map: assumed free
       // Nearest point of the cell to p.
-      const double cx = g.origin_x + (i + 0.5) * g.resolution, cy = g.origin_y + (j + 0.5) * g.resolution;
+      const double cx = g.CellCenterX(i), cy = g.CellCenterY(j);
       const double dx = std::max(0.0, std::abs(p.x() - cx) - half), dy = std::max(0.0, std::abs(p.y() - cy) - half);
       if (dx * dx + dy * dy < r2) ++n;
     }
@@ -78,8 +79,9 @@ EvasionRollout Evasion::Rollout(const Pose2D& pose, const Twist2D& measured, con
     }
     return g;
   };
+  Pose2D robot = pose;
   Eigen::Vector2d p(pose.x, pose.y);
-  double yaw = pose.yaw, vx = measured.vx, vy = measured.vy, wz = measured.wz;
+  double vx = measured.vx, vy = measured.vy, wz = measured.wz;
   const int start_lethal = LethalWithin(costmap, p, robot_radius);
   // Returns false once the robot touches a mover: the rollout ends there (the straight-line
   // prediction would carry the mover through the robot).
@@ -89,7 +91,7 @@ EvasionRollout Evasion::Rollout(const Pose2D& pose, const Twist2D& measured, con
     if (g < c.safe_gap && out.contact_time == kInfinity) out.contact_time = t;
     if (g < c.blame_gap && t >= c.reaction_time) {  // near a mover, with the command in effect
       const Eigen::Vector2d to = nearest - p;
-      const Eigen::Vector2d u(std::cos(yaw) * vx - std::sin(yaw) * vy, std::sin(yaw) * vx + std::cos(yaw) * vy);
+      const Eigen::Vector2d u = HeadingToWorld(robot.yaw, vx, vy);
       if (to.norm() > 1e-9) out.robot_closing = std::max(out.robot_closing, u.dot(to.normalized()));
     }
     if (g < 0.0) {
@@ -107,9 +109,8 @@ EvasionRollout Evasion::Rollout(const Pose2D& pose, const Twist2D& measured, con
       vy = Toward(vy, command.vy, c.accel * c.step);
       wz = Toward(wz, command.wz, c.accel_theta * c.step);
     }
-    const double mid = yaw + 0.5 * wz * c.step;
-    p += c.step * Eigen::Vector2d(std::cos(mid) * vx - std::sin(mid) * vy, std::sin(mid) * vx + std::cos(mid) * vy);
-    yaw += wz * c.step;
+    robot = IntegratePlanarTwist(robot, Twist2D{vx, vy, wz}, c.step);
+    p = Eigen::Vector2d(robot.x, robot.y);
     if (out.valid && LethalWithin(costmap, p, robot_radius) > start_lethal) out.valid = false;
     if (!record(t)) break;
   }
@@ -126,15 +127,12 @@ EvasionResult Evasion::Filter(const Pose2D& pose, const Twist2D& measured, const
   const Eigen::Vector2d p(pose.x, pose.y);
   double earliest = kInfinity;
   for (const Mover& m : movers) {
-    const double vv = m.velocity.squaredNorm();
-    if (std::sqrt(vv) < c.min_mover_speed) continue;
-    const Eigen::Vector2d d = p - m.position;
-    const double t_closest = d.dot(m.velocity) / vv;
-    if (t_closest <= 0.0) continue;  // walking away
-    const double t = std::min({t_closest, c.threat_time, c.horizon});
-    if ((m.position + t * m.velocity - p).norm() >= limits.robot_radius + m.radius + c.safe_gap) continue;
-    if (t < earliest) {
-      earliest = t;
+    if (m.velocity.norm() < c.min_mover_speed) continue;
+    const TrackApproach a = ClosestApproach(m, p, std::min(c.threat_time, c.horizon));
+    if (a.time <= 0.0) continue;  // walking away
+    if (a.distance >= limits.robot_radius + m.radius + c.safe_gap) continue;
+    if (a.time < earliest) {
+      earliest = a.time;
       r.threat_mover = m.id;
     }
   }

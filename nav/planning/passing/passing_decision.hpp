@@ -32,6 +32,8 @@
 // choice (kPassFront).
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Core>
 #include <map>
 #include <vector>
@@ -66,6 +68,19 @@ struct Mover {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
   double radius = 0.0;                                 // m
 };
+
+/// Where a mover's straight track o + v t, 0 ≤ t ≤ t_max, comes closest to the point p: the time
+/// (s; 0 for a mover that stands or walks away from p) and the distance between centre and p (m).
+struct TrackApproach {
+  double time = 0.0;
+  double distance = 0.0;
+};
+inline TrackApproach ClosestApproach(const Mover& m, const Eigen::Vector2d& p, double t_max) {
+  const Eigen::Vector2d d = m.position - p;
+  const double vv = m.velocity.squaredNorm();
+  const double t = vv > 1e-12 ? std::clamp(-d.dot(m.velocity) / vv, 0.0, t_max) : 0.0;
+  return TrackApproach{t, (d + t * m.velocity).norm()};
+}
 
 enum class PassingMode {
   kClear,       // no conflict within the route and ttc_threshold

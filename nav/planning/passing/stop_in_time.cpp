@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "nav/common/planar_motion.hpp"
 
 namespace bipednav::planning {
 
@@ -32,11 +35,8 @@ StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& measured, 
                                    const std::vector<Mover>& movers) const {
   StopInTimeResult r;
   r.command = command;
-  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
-  const auto world = [&](const Twist2D& t) {
-    return Eigen::Vector2d(cy * t.vx - sy * t.vy, sy * t.vx + cy * t.vy);
-  };
-  const Eigen::Vector2d u = world(command), u_now = world(measured);
+  const Eigen::Vector2d u = HeadingToWorld(pose.yaw, command.vx, command.vy);
+  const Eigen::Vector2d u_now = HeadingToWorld(pose.yaw, measured.vx, measured.vy);
   const Eigen::Vector2d p(pose.x, pose.y);
   for (const Mover& m : movers) {
     const Eigen::Vector2d d = m.position - p;
@@ -47,9 +47,8 @@ StopInTimeResult StopInTime::Limit(const Pose2D& pose, const Twist2D& measured, 
     if (c <= 0.0) continue;
     const double gap = dist - config_.robot_radius - m.radius;
     // Does the mover's track reach a robot standing at p? (closest approach of o + v t, t >= 0)
+    const double miss = ClosestApproach(m, p, std::numeric_limits<double>::infinity()).distance;
     const double vv = m.velocity.squaredNorm();
-    const double t_min = vv > 1e-12 ? std::max(0.0, -d.dot(m.velocity) / vv) : 0.0;
-    const double miss = (d + t_min * m.velocity).norm();
     // Only a mover coming against the robot's direction of motion counts its approach: stopping
     // then shortens the meeting; one crossing the robot's way is escaped by walking on, and a
     // robot braking for it would stand in its lane.
