@@ -12,23 +12,45 @@ Result<void> Validate(const MoverMaskConfig& c) {
   return {};
 }
 
-void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config) {
+namespace {
+
+// Clears the lethal and inscribed cells of the box [lo, hi] whose centre `inside` accepts.
+template <typename Inside>
+void ClearCells(CostGrid& grid, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Inside& inside) {
   const GridGeometry& g = grid.geometry;
+  const Cell c0 = g.WorldToCellUnchecked(lo.x(), lo.y());
+  const Cell c1 = g.WorldToCellUnchecked(hi.x(), hi.y());
+  for (int j = std::max(c0.j, 0); j <= std::min(c1.j, g.height - 1); ++j) {
+    for (int i = std::max(c0.i, 0); i <= std::min(c1.i, g.width - 1); ++i) {
+      std::uint8_t& cell = grid.At(Cell{i, j});
+      if (cost::IsLethal(cell) && inside(Eigen::Vector2d(g.CellCenterX(i), g.CellCenterY(j)))) cell = cost::kFree;
+    }
+  }
+}
+
+}  // namespace
+
+void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config) {
   for (const planning::Mover& m : movers) {
     const Eigen::Vector2d head = m.position, tail = m.position - config.trail * m.velocity;
     const double r = m.radius + config.margin;
-    const Eigen::Vector2d lo = head.cwiseMin(tail) - Eigen::Vector2d::Constant(r);
-    const Eigen::Vector2d hi = head.cwiseMax(tail) + Eigen::Vector2d::Constant(r);
-    const Cell c0 = g.WorldToCellUnchecked(lo.x(), lo.y());
-    const Cell c1 = g.WorldToCellUnchecked(hi.x(), hi.y());
-    for (int j = std::max(c0.j, 0); j <= std::min(c1.j, g.height - 1); ++j) {
-      for (int i = std::max(c0.i, 0); i <= std::min(c1.i, g.width - 1); ++i) {
-        std::uint8_t& cell = grid.At(Cell{i, j});
-        if (!cost::IsLethal(cell)) continue;
-        if (PointSegmentDistance(Eigen::Vector2d(g.CellCenterX(i), g.CellCenterY(j)), tail, head) <= r) cell = cost::kFree;
-      }
-    }
+    ClearCells(grid, head.cwiseMin(tail) - Eigen::Vector2d::Constant(r), head.cwiseMax(tail) + Eigen::Vector2d::Constant(r),
+               [&](const Eigen::Vector2d& p) { return PointSegmentDistance(p, tail, head) <= r; });
   }
+}
+
+void ClearTrack(CostGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
+                const MoverMaskConfig& config) {
+  const double length = (b - a).norm();
+  if (!(length > 1e-9)) return;
+  const Eigen::Vector2d axis = (b - a) / length;
+  const double half_width = radius + config.margin;
+  const Eigen::Vector2d reach = Eigen::Vector2d::Constant(radius + half_width);
+  ClearCells(grid, a.cwiseMin(b) - reach, a.cwiseMax(b) + reach, [&](const Eigen::Vector2d& c) {
+    const Eigen::Vector2d p = c - a;
+    const double along = p.dot(axis), across = std::abs(p.x() * axis.y() - p.y() * axis.x());
+    return along >= -radius && along <= length + radius && across <= half_width;
+  });
 }
 
 }  // namespace bipednav::nav

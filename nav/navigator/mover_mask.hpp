@@ -26,4 +26,13 @@ Result<void> Validate(const MoverMaskConfig& config);
 /// `grid` with the movers' cells cleared (see the header comment).
 void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config);
 
+/// `grid` with a pacer's whole track cleared (bounded_crossing.hpp): the lethal and inscribed
+/// cells whose centre lies within `radius` + margin of the line through a and b and whose
+/// projection onto it lies within `radius` beyond a or b. The sensors leave marks where a pacer
+/// stood to turn by a wall, which stay until something sees through them and block the lane
+/// beside that wall; the crossing predicts the pacer over all of its track. Flat ends: a and b
+/// lie the pacer's radius and half a cell short of the walls, whose marks are kept.
+void ClearTrack(CostGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
+                const MoverMaskConfig& config);
+
 }  // namespace bipednav::nav

@@ -83,6 +83,8 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
     if (world.local_costmap) {
       masked_ = *world.local_costmap;
       ClearMovers(masked_, crossing, config_.mask);
+      if (last_bounded_.active)
+        ClearTrack(masked_, last_bounded_.track.a, last_bounded_.track.b, last_bounded_.mover_radius, config_.mask);
       grid = &masked_;
     }
     // Head-on movers: follow the route shifted to the side kept for the nearest one.

@@ -16,7 +16,9 @@
 // `bounded_crossing`): its passing decision is void, the route becomes the lane beside the
 // pacer's track (through, or ending at the hold point), TEB sees the pacer standing while the
 // robot holds and not at all once it goes (the go check cleared the run against its to-and-fro
-// walk, which a straight-line prediction cannot represent), at the hold point the robot stands
+// walk, which a straight-line prediction cannot represent), the costmap TEB plans on has the
+// whole track cleared (mover_mask.hpp ClearTrack: the marks left where the pacer turned by a
+// wall would block the lane), at the hold point the robot stands
 // and turns along the lane instead of running a band, and once committed the pacer does not
 // limit the command (braking would leave the robot in its track). Then the command is limited
 // so that the robot can always stop before a tracked mover (stop_in_time.hpp). Last, when a

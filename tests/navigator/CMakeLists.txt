@@ -6,3 +6,6 @@ bipednav_test(NAME bipednav_navigator_adapters_test
 bipednav_test(NAME bipednav_navigator_test
   SOURCES navigator_test.cpp
   DEPS bipednav_nav_navigator LABELS unit)
+bipednav_test(NAME bipednav_mover_mask_test
+  SOURCES mover_mask_test.cpp
+  DEPS bipednav_nav_navigator LABELS unit)

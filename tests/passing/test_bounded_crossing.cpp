@@ -65,6 +65,20 @@ TEST(BoundedCrossing, FindsTheTrackBetweenTheWallsOfACorridor) {
   EXPECT_NEAR(track->b.x(), 5.0, 1e-12);
 }
 
+TEST(BoundedCrossing, FindsTheWallWithinThePacersOwnInflation) {
+  // 0.4 m from the top wall and walking towards it, the pacer has the wall's marks within its
+  // own inflated radius (0.25 + 0.3 m): the track still ends at that wall, not beyond it.
+  const CostGrid grid = Corridor(2.4);
+  for (const double vy : {0.6, -0.6}) {
+    const auto track = FindBoundedTrack(grid, Person(5.0, 2.0, 0.0, vy), 0.15, 4.5, kInflation);
+    ASSERT_TRUE(track.has_value());
+    const Eigen::Vector2d top = vy > 0.0 ? track->wall_b : track->wall_a;
+    const Eigen::Vector2d bottom = vy > 0.0 ? track->wall_a : track->wall_b;
+    EXPECT_NEAR(top.y(), 2.4, 2.0 * kResolution);
+    EXPECT_NEAR(bottom.y(), 0.0, 2.0 * kResolution);
+  }
+}
+
 TEST(BoundedCrossing, NoTrackWhenTheLineIsOpenTooLongOrTheMoverSlow) {
   EXPECT_FALSE(FindBoundedTrack(Corridor(2.4, /*top_wall=*/false), Person(5.0, 1.2, 0.0, 0.6), 0.15, 4.5, kInflation));
   EXPECT_FALSE(FindBoundedTrack(Corridor(2.4), Person(5.0, 1.2, 0.0, 0.6), 0.15, 2.0, kInflation));  // 2.4 m wall to wall
@@ -105,13 +119,13 @@ TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
   still.track = Segment(Eigen::Vector2d(2.5, 2.0), Eigen::Vector2d(2.5, 2.0));
   still.position = still.track.a;
   still.radius = 0.25;
-  const RunThrough r = CheckRunThrough(run, still, 0.01, 30.0);
+  const RunThrough r = CheckRunThrough(run, still, {}, 0.01, 30.0);
   EXPECT_TRUE(r.through);
   EXPECT_NEAR(r.min_gap, 2.0 - 0.55, 1e-3);
   // Not through within a horizon shorter than the run: from rest, 5 m at 0.3 m/s² and 0.5 m/s
   // take 0.5/0.3 + (5 − 0.5²/0.6)/0.5 = 10.83 s.
-  EXPECT_FALSE(CheckRunThrough(run, still, 0.01, 10.7).through);
-  EXPECT_TRUE(CheckRunThrough(run, still, 0.01, 10.95).through);
+  EXPECT_FALSE(CheckRunThrough(run, still, {}, 0.01, 10.7).through);
+  EXPECT_TRUE(CheckRunThrough(run, still, {}, 0.01, 10.95).through);
   // A pacer crossing the run at x = 2.5: the gap against an independent evaluation of both
   // motions in closed form at every 1 ms.
   PacerPrediction pacer;
@@ -121,7 +135,7 @@ TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
   pacer.speed = 0.4;
   pacer.radius = 0.25;
   run.start_delay = 1.0;
-  const RunThrough crossing = CheckRunThrough(run, pacer, 0.001, 30.0);
+  const RunThrough crossing = CheckRunThrough(run, pacer, {}, 0.001, 30.0);
   double brute = INFINITY;
   for (double t = 0.0; t <= 30.0; t += 0.001) {
     const double moving = std::max(0.0, t - 1.0);
@@ -132,6 +146,39 @@ TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
     if (s >= 5.0) break;
   }
   EXPECT_NEAR(crossing.min_gap, brute, 5e-3);
+  // Someone else walking towards the robot 0.4 m beside its run, straight on at 0.5 m/s: the
+  // gap counts them too, against the same closed-form run.
+  const Mover walker{2, Eigen::Vector2d(9.0, 0.4), Eigen::Vector2d(-0.5, 0.0), 0.25};
+  const RunThrough both = CheckRunThrough(run, still, {walker}, 0.001, 30.0);
+  double brute_walker = INFINITY;
+  for (double t = 0.0; t <= 30.0; t += 0.001) {
+    const double moving = std::max(0.0, t - 1.0);
+    const double s = moving < 0.5 / 0.3 ? 0.15 * moving * moving : 0.5 * 0.5 / 0.6 + 0.5 * (moving - 0.5 / 0.3);
+    brute_walker = std::min(brute_walker, std::hypot(s - (9.0 - 0.5 * t), 0.4) - 0.55);
+    if (s >= 5.0) break;
+  }
+  EXPECT_LT(brute_walker, 2.0 - 0.55);  // the walker, not the standing pacer, sets the gap
+  EXPECT_NEAR(both.min_gap, brute_walker, 5e-3);
+}
+
+TEST(BoundedCrossing, DoesNotGoWhenSomeoneElseIsAboutToCrossTheLane) {
+  // A 3.6 m corridor where the robot would go at once (see the point-robot test below) and a
+  // walker coming down the corridor along the lane towards the robot: it holds instead.
+  const CostGrid grid = Corridor(3.6);
+  const std::vector<Eigen::Vector2d> route{Eigen::Vector2d(2.0, 1.8), Eigen::Vector2d(9.0, 1.8)};
+  const Mover pacer = Person(5.0, 1.0, 0.0, 0.4, 1);
+  BoundedCrossing alone = Crossing();
+  const BoundedCrossingPlan free_lane = alone.Plan(route, 0.0, 0.5, {pacer}, grid, 0.0);
+  ASSERT_TRUE(free_lane.active);
+  ASSERT_TRUE(free_lane.go);
+  // The lane lies along the wall the pacer walks away from (y = 0): the walker comes along it.
+  const Eigen::Vector2d lane_point = free_lane.route[1];
+  BoundedCrossing crowded = Crossing();
+  const Mover walker = Person(8.0, lane_point.y(), -0.5, 0.0, 2);
+  const BoundedCrossingPlan blocked = crowded.Plan(route, 0.0, 0.5, {pacer, walker}, grid, 0.0);
+  ASSERT_TRUE(blocked.active);
+  EXPECT_FALSE(blocked.go);
+  EXPECT_LT(blocked.min_gap, free_lane.min_gap);
 }
 
 // A point robot that does what each cycle's plan says (walk its route at up to 0.5 m/s,
@@ -163,8 +210,8 @@ Outcome FollowPlans(double width, double pacer_speed, double seconds) {
     const BoundedCrossingPlan plan = crossing.Plan(route, 0.0, v, {Person(5.0, py, 0.0, vy)}, grid, t);
     const std::vector<Eigen::Vector2d>& path = plan.active ? plan.route : route;
     out.holds += plan.active && !plan.go ? 1 : 0;
-    // Holding at the hold point (or past it) the robot stands, as TebLocalPlanner makes it;
-    // otherwise it walks 0.1 s along the path, braking so as to stop at its end.
+    // Holding at the hold point the robot stands, as TebLocalPlanner makes it; otherwise (past
+    // it, the route leads back to it) it walks 0.1 s along the path, braking to stop at its end.
     if (plan.active && !plan.go && plan.wait_s < 0.1) {
       v = 0.0;
       continue;
@@ -186,8 +233,8 @@ Outcome FollowPlans(double width, double pacer_speed, double seconds) {
 }
 
 TEST(BoundedCrossing, APointRobotFollowingThePlanPassesAPacerWithoutContact) {
-  // 3.6 m corridor, 0.4 m/s pacer: a window exists; the robot waits, then crosses.
-  const Outcome wide = FollowPlans(3.6, 0.4, 60.0);
+  // 3.0 m corridor, 0.5 m/s pacer: a window exists; the robot waits, then crosses.
+  const Outcome wide = FollowPlans(3.0, 0.5, 60.0);
   EXPECT_TRUE(wide.passed);
   EXPECT_GT(wide.holds, 0);
   EXPECT_GT(wide.min_distance, 0.55);

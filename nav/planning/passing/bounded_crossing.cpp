@@ -18,12 +18,22 @@ constexpr double kSameLane = 1.0;          // m; a new track with an end this cl
 constexpr double kWallExtent = 0.7;        // m to each side of a track's end where a wall has marks too
 constexpr int kFaceLines = 2;              // cells to either side of a march searched for a wall's face
 constexpr double kWallDepth = 0.2;         // m beyond the hit those cells may lie (an oblique or rough wall)
-constexpr double kMinCrossingSine = 0.3;   // a route more parallel to the track counts as this steep
 constexpr double kAlignedHeading = 0.2;    // rad; a smaller heading error is walked out, not turned first
 constexpr double kStanding = 0.05;         // m/s; slower, the robot turns in place before it walks
 constexpr double kStationAhead = 0.05;     // m; a lane point no further ahead of the robot is dropped
 constexpr double kHoldRunUp = 0.3;         // m of the held route's last leg along the lane (its heading)
 constexpr double kMinHoldRunUp = 0.05;     // m, that leg at least
+constexpr std::size_t kHistory = 40;       // observations of a pacer's speed and radius kept
+
+// Appends `value` to `history` (dropping the oldest beyond kHistory) and returns its median.
+double PushMedian(std::vector<double>& history, double value) {
+  history.push_back(value);
+  if (history.size() > kHistory) history.erase(history.begin());
+  std::vector<double> sorted = history;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
 
 // Index of the first point within `reach` of the track's segment, or −1.
 long FirstWithin(const std::vector<Eigen::Vector2d>& points, const BoundedTrack& t, double reach) {
@@ -32,13 +42,35 @@ long FirstWithin(const std::vector<Eigen::Vector2d>& points, const BoundedTrack&
   return -1;
 }
 
+// Whether the obstacle hit at `hit` (marching along u) is part of a wall: lethal or inscribed
+// cells (the marks of a wall seen at a slant have gaps, its inflation has none) also kWallExtent
+// to both sides across u, within kWallDepth beyond the hit, or those points beyond the map. A
+// standing person or a post is narrower (0.25 m + the inscribed 0.3 m < kWallExtent); a track
+// ending at one is not bounded by walls. (People standing side by side, their inflation merged,
+// pass for a wall. Marks to one side only were tried: in the paper's pillar field that took a
+// walker's line between two rows of posts for a track between walls.)
+bool IsWall(const CostGrid& grid, const Eigen::Vector2d& hit, const Eigen::Vector2d& u) {
+  const Eigen::Vector2d n = LeftNormal(u);
+  const auto marked_near = [&](const Eigen::Vector2d& p) {
+    for (double depth = 0.0; depth <= kWallDepth + 1e-9; depth += grid.geometry.resolution) {
+      const Eigen::Vector2d q = p + depth * u;
+      const auto cell = grid.geometry.WorldToCell(q.x(), q.y());
+      if (!cell || cost::IsLethal(grid.At(*cell))) return true;  // (beyond the map: cannot tell)
+    }
+    return false;
+  };
+  return marked_near(hit + kWallExtent * n) && marked_near(hit - kWallExtent * n);
+}
+
 // Metres from `from` along `dir` to the obstacle it meets, or none when the line leaves the grid
 // or runs longer than `max_length` first. The marks of a wall seen at a slant have gaps a line
-// can slip through; its inflation has none: the line stops at the first lethal or inscribed
-// cell, and the obstacle is the first lethal cell within `inflation` + a cell beyond that, or
-// `inflation` beyond it.
+// can slip through; its inflation has none: from `start` on, the line stops at the first lethal
+// or inscribed cell, and the obstacle is the first lethal cell within `inflation` + a cell beyond
+// that, or `inflation` beyond it. Between `body` and `start` (the mover's own inflated marks,
+// which are not a wall) only a lethal cell of a wall (IsWall) stops it: a pacer by a wall has the
+// wall's marks within its own inflation, and a line started beyond them would miss that wall.
 std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
-                                      double start, double max_length, double inflation) {
+                                      double body, double start, double max_length, double inflation) {
   const double step = 0.5 * grid.geometry.resolution;
   const auto cost_at = [&](double d) -> std::optional<std::uint8_t> {
     const Eigen::Vector2d p = from + d * dir;
@@ -46,6 +78,11 @@ std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2
     if (!cell) return std::nullopt;
     return grid.At(*cell);
   };
+  for (double d = body; d < start && d <= max_length; d += step) {
+    const auto cost = cost_at(d);
+    if (!cost) return std::nullopt;
+    if (*cost == cost::kLethal && IsWall(grid, from + d * dir, dir)) return d;
+  }
   for (double d = start; d <= max_length; d += step) {
     const auto cost = cost_at(d);
     if (!cost) return std::nullopt;
@@ -63,25 +100,6 @@ std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2
     return d + inflation;
   }
   return std::nullopt;
-}
-
-// Whether the obstacle hit at `hit` (marching along u) is part of a wall: lethal or inscribed
-// cells (the marks of a wall seen at a slant have gaps, its inflation has none) also kWallExtent
-// to both sides across u, within kWallDepth beyond the hit, or those points beyond the map. A
-// standing person or a post is narrower (0.25 m + the inscribed 0.3 m < kWallExtent); a track
-// ending at one is not bounded by walls. (People standing side by side, their inflation merged,
-// pass for a wall.)
-bool IsWall(const CostGrid& grid, const Eigen::Vector2d& hit, const Eigen::Vector2d& u) {
-  const Eigen::Vector2d n = LeftNormal(u);
-  const auto marked_near = [&](const Eigen::Vector2d& p) {
-    for (double depth = 0.0; depth <= kWallDepth + 1e-9; depth += grid.geometry.resolution) {
-      const Eigen::Vector2d q = p + depth * u;
-      const auto cell = grid.geometry.WorldToCell(q.x(), q.y());
-      if (!cell || cost::IsLethal(grid.At(*cell))) return true;  // (beyond the map: cannot tell)
-    }
-    return false;
-  };
-  return marked_near(hit + kWallExtent * n) && marked_near(hit - kWallExtent * n);
 }
 
 }  // namespace
@@ -115,9 +133,10 @@ std::optional<BoundedTrack> FindBoundedTrack(const CostGrid& grid, const Mover& 
   if (!(speed >= min_speed) || grid.geometry.size() == 0) return std::nullopt;
   const Eigen::Vector2d u = mover.velocity / speed;
   const double start = mover.radius + inflation + kSurfaceStart;  // beyond the mover's own marks
-  const auto ahead = MarchToObstacle(grid, mover.position, u, start, max_track_length, inflation);
+  const double body = mover.radius + grid.geometry.resolution;     // beyond its body
+  const auto ahead = MarchToObstacle(grid, mover.position, u, body, start, max_track_length, inflation);
   if (!ahead || !IsWall(grid, mover.position + *ahead * u, u)) return std::nullopt;
-  const auto behind = MarchToObstacle(grid, mover.position, -u, start, max_track_length - *ahead, inflation);
+  const auto behind = MarchToObstacle(grid, mover.position, -u, body, start, max_track_length - *ahead, inflation);
   if (!behind || !IsWall(grid, mover.position - *behind * u, -u)) return std::nullopt;
   const double pull = mover.radius + 0.5 * grid.geometry.resolution;
   return BoundedTrack{mover.position - std::max(0.0, *behind - pull) * u, mover.position + std::max(0.0, *ahead - pull) * u,
@@ -135,7 +154,8 @@ Eigen::Vector2d PingPong(const BoundedTrack& track, const Eigen::Vector2d& p, bo
   return track.a + (phase <= len ? phase : 2.0 * len - phase) * u;
 }
 
-RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, double dt, double horizon) {
+RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, const std::vector<Mover>& others,
+                           double dt, double horizon) {
   RunThrough out;
   out.min_gap = std::numeric_limits<double>::infinity();
   if (run.path.empty()) return out;
@@ -150,6 +170,8 @@ RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, do
             : path.points.back();
     const Eigen::Vector2d q = PingPong(pacer.track, pacer.position, pacer.towards_b, pacer.speed, pacer.elapsed + t);
     out.min_gap = std::min(out.min_gap, (p - q).norm() - run.radius - pacer.radius);
+    for (const Mover& m : others)
+      out.min_gap = std::min(out.min_gap, (p - (m.position + t * m.velocity)).norm() - run.radius - m.radius);
     if (s >= run.s_exit) {
       out.through = true;
       return out;
@@ -161,21 +183,34 @@ RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, do
   return out;
 }
 
+namespace {
+
+// Whether `m` walks on `track` (header comment: within 0.35 m of it and moving along it, within
+// 0.6 rad, or too slowly to tell): the pacer, whatever the tracker calls it.
+bool WalksOnTrack(const Mover& m, const BoundedTrack& track, double min_speed) {
+  const double length = (track.b - track.a).norm();
+  const Eigen::Vector2d axis = length > 1e-9 ? Eigen::Vector2d((track.b - track.a) / length) : Eigen::Vector2d::UnitX();
+  const double along = (m.position - track.a).dot(axis);
+  const double across = std::abs((m.position - track.a).dot(LeftNormal(axis)));
+  if (across > kOnTrack || along < -kOnTrack || along > length + kOnTrack) return false;
+  const double speed = m.velocity.norm();
+  return !(speed >= min_speed && std::abs(m.velocity.dot(axis)) < speed * std::cos(kAlongTrack));
+}
+
+}  // namespace
+
 void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid& grid, double stamp) {
   const BoundedCrossingConfig& c = config_;
   State& st = *state_;
   const double length = (st.track.b - st.track.a).norm();
   const Eigen::Vector2d axis = length > 1e-9 ? Eigen::Vector2d((st.track.b - st.track.a) / length) : Eigen::Vector2d::UnitX();
   for (const Mover& m : movers) {
-    const double along = (m.position - st.track.a).dot(axis);
-    const double across = std::abs((m.position - st.track.a).dot(LeftNormal(axis)));
-    if (across > kOnTrack || along < -kOnTrack || along > length + kOnTrack) continue;
+    if (!WalksOnTrack(m, st.track, c.min_speed)) continue;
     const double speed = m.velocity.norm();
-    if (speed >= c.min_speed && std::abs(m.velocity.dot(axis)) < speed * std::cos(kAlongTrack)) continue;
     st.position = m.position;
     if (speed >= c.min_speed) {
       st.towards_b = m.velocity.dot(axis) > 0.0;
-      st.speed = std::max(st.speed, speed);
+      st.speed = PushMedian(st.speeds, speed);
       // The longest bounded track of this line (a short one ends at cells the mask left).
       if (const auto t = FindBoundedTrack(grid, m, c.min_speed, c.max_track_length, c.robot_radius)) {
         const bool same_way = (t->b - t->a).dot(axis) > 0.0;
@@ -190,7 +225,7 @@ void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid&
         }
       }
     }
-    st.radius = std::max(st.radius, m.radius);
+    st.radius = PushMedian(st.radii, m.radius);
     st.seen = stamp;
     st.id = m.id;
     break;
@@ -220,8 +255,8 @@ void BoundedCrossing::Start(const std::vector<Eigen::Vector2d>& route_points, co
   s.track = first_track;
   s.position = first->position;
   s.towards_b = first->velocity.dot(first_track.b - first_track.a) > 0.0;
-  s.speed = first->velocity.norm();
-  s.radius = first->radius;
+  s.speed = PushMedian(s.speeds, first->velocity.norm());
+  s.radius = PushMedian(s.radii, first->radius);
   s.seen = stamp;
   s.id = first->id;
   s.lane_end = s.towards_b ? first_track.a : first_track.b;  // behind the mover
@@ -269,16 +304,19 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
       meet_distance = distance;
     }
   }
-  const Eigen::Vector2d d = samples.tangent[k_meet];
-  const double sin_theta = std::max(kMinCrossingSine, std::abs(d.x() * u.y() - d.y() * u.x()));
-  const double wait_at = -reach / sin_theta, hold_at = wait_at - c.run_up;
-  const double leave_at = (c.robot_radius + st.radius + c.go_gap) / sin_theta;
+  // Straight across the track, the way the route crosses it (the route's own tangent there
+  // follows the robot: from a robot standing by one wall it slants towards the goal and would
+  // put the hold point into that wall's inflation).
+  const Eigen::Vector2d across = LeftNormal(u);
+  const Eigen::Vector2d d = samples.tangent[k_meet].dot(across) >= 0.0 ? across : Eigen::Vector2d(-across);
+  const double wait_at = -reach, hold_at = wait_at - c.run_up;
+  const double leave_at = c.robot_radius + st.radius + c.go_gap;
   out.lateral = std::clamp((lane - samples.points[k_meet]).dot(LeftNormal(d)), -c.max_shift, c.max_shift);
   const Eigen::Vector2d lane_point = samples.points[k_meet] + out.lateral * LeftNormal(d);
   const Eigen::Vector2d robot = route.front();
   const double robot_at = (robot - lane_point).dot(d);
   const bool before_wait = robot_at < wait_at, before_hold = robot_at < hold_at;
-  out.wait_s = std::max(0.0, (before_hold ? hold_at : wait_at) - robot_at);
+  out.wait_s = std::abs(hold_at - robot_at);
 
   // The run through: the stations ahead of the robot, then back onto the route.
   RobotRun run;
@@ -316,7 +354,10 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   pacer.speed = c.speed_margin * st.speed;
   pacer.radius = st.radius;
   pacer.elapsed = stamp - st.seen;
-  const RunThrough check = CheckRunThrough(run, pacer, c.dt, c.horizon);
+  std::vector<Mover> others;
+  for (const Mover& m : movers)
+    if (m.id != st.id && !WalksOnTrack(m, st.track, c.min_speed)) others.push_back(m);
+  const RunThrough check = CheckRunThrough(run, pacer, others, c.dt, c.horizon);
 
   out.min_gap = check.min_gap;
   const double needed = st.going ? c.go_gap - c.hysteresis_gap : c.go_gap;
@@ -327,6 +368,7 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   out.lane_heading = heading;
   out.mover_id = st.id;
   out.track = st.track;
+  out.mover_radius = st.radius;
   if (out.go) {
     out.route = std::move(run.path);
   } else if (before_hold) {
@@ -334,7 +376,7 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
     const double leg = std::clamp((hold - robot).dot(d) - kMinHoldRunUp, kMinHoldRunUp, kHoldRunUp);
     out.route = {robot, hold - leg * d, hold};
   } else {
-    out.route = {robot, robot + 0.01 * d};  // in the run-up or within reach already: stand
+    out.route = {robot, lane_point + hold_at * d};  // past it, not going: back to it, out of reach
   }
   return out;
 }

@@ -8,37 +8,45 @@
 // Bounded track: a mover of speed ≥ min_speed whose line through its centre along its velocity
 // meets an obstacle of the grid (the costmap without the movers) on both sides, within
 // max_track_length wall to wall, marching outwards every half cell from beyond its own inflated
-// marks; the line stops at the first lethal or inscribed cell (a slanted wall's marks have gaps,
-// its inflation has none) and the obstacle is the first lethal cell within the inscribed radius
-// (r) beyond it on that line or on one within two cells beside it, else r beyond it. A line that
-// leaves the grid first is not bounded, nor one that ends at something narrower than a wall (no
-// lethal or inscribed cells 0.7 m to both sides of the hit, within 0.2 m beyond it: someone
-// standing, a post; people standing side by side do pass for a wall). Its centre turns at A and
-// B, the hits W_A, W_B pulled back by its radius plus half a cell. A track is taken up when the
-// route, ahead of the robot and not at it, comes within reach = r + r_m + wait_gap of segment AB
-// (r_m the mover's radius); the first such along the route. A mover within 0.35 m of the
-// remembered track and moving along it (within 0.6 rad, or too slowly to tell) continues it
-// whatever its id (the tracker loses people near walls and at their turns); the track grows to
-// the longest seen, speed and radius keep their largest values; unseen for `memory` s, the track
-// is dropped, and so it is once the route no longer comes within reach of it (the robot is past).
-// Lane: d is the route's direction where it meets the track, E the track's end the mover walked
-// away from when the track was taken up (the robot passes behind it; kept while the robot has
-// not passed, across re-detections within 1 m), u the unit vector from the far end towards E,
-// L = W_E − (r + wall_clearance) u the lane point, and the lane the line through L along d
-// (L's offset from the route, |offset| ≤ max_shift). Along it, from L (sin θ = |d × u|, at least
-// 0.3): the wait point at −reach / sin θ, the hold point run_up before it, the leave point at
-// pass / sin θ (pass = r + r_m + go_gap) and the lane's end `ramp` beyond; the route rejoins
-// 2 ramp beyond the leave point.
+// marks (within them, from just beyond its body, only a wall's lethal cell ends the line: a pacer
+// by a wall has that wall's marks inside its own inflation); the line stops at the first lethal or
+// inscribed cell (a slanted wall's marks have gaps, its inflation has none) and the obstacle is the
+// first lethal cell within the inscribed radius (r) beyond it on that line or on one within two
+// cells beside it, else r beyond it. A line that leaves the grid first is not bounded, nor one that
+// ends at something narrower than a wall (no lethal or inscribed cells 0.7 m to both sides of the
+// hit, within 0.2 m beyond it: someone standing, a post; people standing side by side do pass for a
+// wall). Its centre turns at A and B, the hits W_A, W_B pulled back by its radius plus half a cell.
+// A track is taken up when the route, ahead of the robot and not at it, comes within reach = r +
+// r_m + wait_gap of segment AB (r_m the mover's radius); the first such along the route. A mover
+// within 0.35 m of the remembered track and moving along it (within 0.6 rad, or too slowly to tell)
+// continues it whatever its id (the tracker loses people near walls and at their turns); the track
+// grows to the longest seen; speed and radius are the medians of the last 40 sightings (walking
+// speeds only: the tracker's radius covers its cells, ~0.1 m over a person's, and its speed jumps
+// near walls, so their largest values had predicted the pacer ~0.15 m wider and ~15 % faster than
+// it is); unseen for `memory` s, the track is dropped, and so it is once the route no longer comes
+// within reach of it (the robot is past).
+// Lane: E is the track's end the mover walked away from when the track was taken up (the robot
+// passes behind it; kept while the robot has not passed, across re-detections within 1 m), u the
+// unit vector from the far end towards E, d the direction straight across the track (normal to
+// u) the way the route crosses it, L = W_E − (r + wall_clearance) u the lane point, and the lane
+// the line through L along d (L's offset from the route, |offset| ≤ max_shift). Along it, from L:
+// the wait point at −reach, the hold point run_up before it, the leave point at pass
+// (pass = r + r_m + go_gap) and the lane's end `ramp` beyond; the route rejoins 2 ramp beyond the
+// leave point. (Not the route's own direction: the route starts at the robot, so from a robot by
+// one wall it slants towards the goal and tilts the hold point into that wall's inflation.)
 // Prediction: the mover walks to and fro between A and B shortened by turn_margin at each end
-// (people turn short of walls) at speed_margin · its largest speed, from its last position.
+// (people turn short of walls) at speed_margin · its median speed, from its last position.
 // Go check (CheckRunThrough): the robot walks the lane from where it is, first turning onto d in
-// place at turn_rate if it stands facing more than 0.2 rad away, then accelerating at
-// accel_factor · accel_limit (the band turns, the walker lags) to max_speed, sampled every dt
-// until past the leave point; its footprint must keep go_gap (go_gap − hysteresis_gap once going)
-// from the predicted mover. Go: the route is the lane (robot, stations ahead, rejoin). Hold: the
-// route ends at the hold point, facing along d (the local planner's goal is there). A robot past
-// the wait point that was going is committed (it goes on: standing in the track is the worst
-// choice); one past the hold point that is not going stands.
+// place at turn_rate if it stands facing more than 0.2 rad away, then accelerating at accel_factor
+// · accel_limit (the band turns, the walker lags) to max_speed, sampled every dt until past the
+// leave point; its footprint must keep go_gap (go_gap − hysteresis_gap once going) from the
+// predicted mover and from every other tracked mover walking straight on (a robot that goes with
+// someone else about to cross the lane would stop inside the pacer's track). Go: the route is the
+// lane (robot, stations ahead, rejoin). Hold: the route ends at the hold point, facing along d (the
+// local planner's goal is there). A robot past the wait point that was going is committed (it goes
+// on: standing in the track is the worst choice); one past the hold point that is not going (a go
+// revoked in the run-up, a track found late) walks back to the hold point rather than stand where
+// the pacer passes a hand's breadth away.
 #pragma once
 
 #include <Eigen/Core>
@@ -58,14 +66,15 @@ struct BoundedCrossingConfig {
   double turn_rate = 1.0;          // rad/s, the robot's turn rate (TEB max_vel_theta)
   double min_speed = 0.15;         // m/s; slower movers are left to the other rules
   double max_track_length = 4.5;   // m wall to wall; wider crossings: passing_decision's rules
-  double wall_clearance = 0.25;    // m between the footprint and the wall on the lane
+  double wall_clearance = 0.4;     // m, footprint to the wall's first marks on the lane (TEB's
+                                   // inflation_dist keeps the band ~0.3 m off a wall's face)
   double max_shift = 1.5;          // m, the largest sideways offset of the lane from the route
   double ramp = 1.0;               // m the lane runs on beyond the leave point
   double wait_gap = 0.0;           // m between the footprint and the track at the wait point
-  double run_up = 0.5;             // m before the wait point where the robot holds (to go at speed)
+  double run_up = 0.8;             // m before the wait point where the robot holds (to go at speed)
   double go_gap = 0.25;            // m kept from the predicted mover on the run through
   double hysteresis_gap = 0.15;    // m less required once going
-  double speed_margin = 1.15;      // factor on the mover's largest measured speed
+  double speed_margin = 1.05;      // factor on the mover's median measured speed
   double turn_margin = 0.15;       // m short of the walls where the prediction turns the mover
   double accel_factor = 0.5;       // fraction of accel_limit the go check counts on
   double memory = 3.0;             // s a lost mover's track is still predicted
@@ -120,11 +129,13 @@ struct RobotRun {
 
 struct RunThrough {
   bool through = false;  // the run reached s_exit within the horizon
-  double min_gap = 0.0;  // m, the smallest footprint-to-mover gap on the way
+  double min_gap = 0.0;  // m, the smallest footprint-to-mover gap on the way (pacer and others)
 };
 
-/// The go check's run sampled every dt up to `horizon` s.
-RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, double dt, double horizon);
+/// The go check's run sampled every dt up to `horizon` s, against the pacer's to-and-fro walk and
+/// `others` (the other movers) walking straight on at their velocities.
+RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, const std::vector<Mover>& others,
+                           double dt, double horizon);
 
 struct BoundedCrossingPlan {
   bool active = false;         // a bounded crossing ahead is being handled
@@ -132,8 +143,9 @@ struct BoundedCrossingPlan {
   bool committed = false;      // going and past the wait point: the go check alone judges the mover
   int mover_id = -1;           // the mover last seen on the track (its passing decision is void)
   BoundedTrack track;
+  double mover_radius = 0.0;   // m, the pacer's median radius (the go check's)
   double lateral = 0.0;        // m, the lane's offset from the route (left positive)
-  double wait_s = 0.0;         // m to the hold point (0 there or beyond it)
+  double wait_s = 0.0;         // m to the hold point, before or past it
   double lane_heading = 0.0;   // rad, d (world frame)
   double min_gap = -1.0;       // m, the go check's smallest gap (−1 when not run)
   std::vector<Eigen::Vector2d> route;  // the lane while going; ends at the hold point while holding
@@ -161,8 +173,10 @@ class BoundedCrossing {
     Eigen::Vector2d lane_end = Eigen::Vector2d::Zero();  // E: a or b
     Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the mover when last seen
     bool towards_b = true;
-    double speed = 0.0;   // m/s, largest seen
-    double radius = 0.0;  // m, largest seen
+    std::vector<double> speeds;  // m/s, the last walking speeds seen (at most kHistory)
+    std::vector<double> radii;   // m, the last radii seen (at most kHistory)
+    double speed = 0.0;   // m/s, median of speeds
+    double radius = 0.0;  // m, median of radii
     double seen = 0.0;    // s
     int id = -1;
     bool going = false;
