@@ -25,10 +25,14 @@ constexpr double kHoldRunUp = 0.3;         // m of the held route's last leg alo
 constexpr double kMinHoldRunUp = 0.05;     // m, that leg at least
 constexpr std::size_t kHistory = 40;       // observations of a pacer's speed and radius kept
 
-// Appends `value` to `history` (dropping the oldest beyond kHistory) and returns its median.
-double PushMedian(std::vector<double>& history, double value) {
+// Appends `value` to `history`, dropping the oldest beyond kHistory.
+void Remember(std::vector<double>& history, double value) {
   history.push_back(value);
   if (history.size() > kHistory) history.erase(history.begin());
+}
+
+// The median of a non-empty `history`.
+double Median(const std::vector<double>& history) {
   std::vector<double> sorted = history;
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
@@ -210,7 +214,7 @@ void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid&
     st.position = m.position;
     if (speed >= c.min_speed) {
       st.towards_b = m.velocity.dot(axis) > 0.0;
-      st.speed = PushMedian(st.speeds, speed);
+      Remember(st.speeds, speed);
       // The longest bounded track of this line (a short one ends at cells the mask left).
       if (const auto t = FindBoundedTrack(grid, m, c.min_speed, c.max_track_length, c.robot_radius)) {
         const bool same_way = (t->b - t->a).dot(axis) > 0.0;
@@ -225,7 +229,7 @@ void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid&
         }
       }
     }
-    st.radius = PushMedian(st.radii, m.radius);
+    Remember(st.radii, m.radius);
     st.seen = stamp;
     st.id = m.id;
     break;
@@ -255,8 +259,8 @@ void BoundedCrossing::Start(const std::vector<Eigen::Vector2d>& route_points, co
   s.track = first_track;
   s.position = first->position;
   s.towards_b = first->velocity.dot(first_track.b - first_track.a) > 0.0;
-  s.speed = PushMedian(s.speeds, first->velocity.norm());
-  s.radius = PushMedian(s.radii, first->radius);
+  Remember(s.speeds, first->velocity.norm());
+  Remember(s.radii, first->radius);
   s.seen = stamp;
   s.id = first->id;
   s.lane_end = s.towards_b ? first_track.a : first_track.b;  // behind the mover
@@ -281,7 +285,8 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   if (!state_) Start(samples.points, movers, grid, stamp);
   if (!state_) return out;
   State& st = *state_;
-  const double reach = c.robot_radius + st.radius + c.wait_gap;
+  const double pacer_radius = Median(st.radii), pacer_speed = Median(st.speeds);
+  const double reach = c.robot_radius + pacer_radius + c.wait_gap;
   const long k_reach = FirstWithin(samples.points, st.track, reach);
   if (k_reach < 0) {  // the robot is past the track (or the route no longer meets it)
     Reset();
@@ -310,7 +315,7 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   const Eigen::Vector2d across = LeftNormal(u);
   const Eigen::Vector2d d = samples.tangent[k_meet].dot(across) >= 0.0 ? across : Eigen::Vector2d(-across);
   const double wait_at = -reach, hold_at = wait_at - c.run_up;
-  const double leave_at = c.robot_radius + st.radius + c.go_gap;
+  const double leave_at = c.robot_radius + pacer_radius + c.go_gap;
   out.lateral = std::clamp((lane - samples.points[k_meet]).dot(LeftNormal(d)), -c.max_shift, c.max_shift);
   const Eigen::Vector2d lane_point = samples.points[k_meet] + out.lateral * LeftNormal(d);
   const Eigen::Vector2d robot = route.front();
@@ -351,8 +356,8 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   pacer.track.b = st.track.b - cut * ab;
   pacer.position = st.position;
   pacer.towards_b = st.towards_b;
-  pacer.speed = c.speed_margin * st.speed;
-  pacer.radius = st.radius;
+  pacer.speed = c.speed_margin * pacer_speed;
+  pacer.radius = pacer_radius;
   pacer.elapsed = stamp - st.seen;
   std::vector<Mover> others;
   for (const Mover& m : movers)
@@ -368,15 +373,15 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   out.lane_heading = heading;
   out.mover_id = st.id;
   out.track = st.track;
-  out.mover_radius = st.radius;
+  out.mover_radius = pacer_radius;
+  const Eigen::Vector2d hold = lane_point + hold_at * d;
   if (out.go) {
     out.route = std::move(run.path);
   } else if (before_hold) {
-    const Eigen::Vector2d hold = lane_point + hold_at * d;
     const double leg = std::clamp((hold - robot).dot(d) - kMinHoldRunUp, kMinHoldRunUp, kHoldRunUp);
     out.route = {robot, hold - leg * d, hold};
   } else {
-    out.route = {robot, lane_point + hold_at * d};  // past it, not going: back to it, out of reach
+    out.route = {robot, hold};  // past it, not going: back to it, out of reach
   }
   return out;
 }

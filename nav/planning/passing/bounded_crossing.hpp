@@ -173,10 +173,8 @@ class BoundedCrossing {
     Eigen::Vector2d lane_end = Eigen::Vector2d::Zero();  // E: a or b
     Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the mover when last seen
     bool towards_b = true;
-    std::vector<double> speeds;  // m/s, the last walking speeds seen (at most kHistory)
-    std::vector<double> radii;   // m, the last radii seen (at most kHistory)
-    double speed = 0.0;   // m/s, median of speeds
-    double radius = 0.0;  // m, median of radii
+    std::vector<double> speeds;  // m/s, the last walking speeds seen (at most 40; Plan takes the median)
+    std::vector<double> radii;   // m, the last radii seen (at most 40; Plan takes the median)
     double seen = 0.0;    // s
     int id = -1;
     bool going = false;
