@@ -26,13 +26,16 @@ Result<void> Validate(const MoverMaskConfig& config);
 /// `grid` with the movers' cells cleared (see the header comment).
 void ClearMovers(CostGrid& grid, const std::vector<planning::Mover>& movers, const MoverMaskConfig& config);
 
-/// `grid` with a pacer's whole track cleared (bounded_crossing.hpp): the lethal and inscribed
-/// cells whose centre lies within `radius` + margin of the line through a and b and whose
+/// `grid` with a pacer's whole track cleared (bounded_crossing.hpp): the lethal cells whose centre
+/// lies within `radius` + margin of the line through a and b, and the inscribed cells within
+/// `radius` + margin + `footprint` (the footprint's radius: the halo the inflation put around
+/// those marks, whose centre cells the local planner's feasibility check refuses), whose
 /// projection onto it lies within `radius` beyond a or b. The sensors leave marks where a pacer
 /// stood to turn by a wall, which stay until something sees through them and block the lane
 /// beside that wall; the crossing predicts the pacer over all of its track. Flat ends: a and b
-/// lie the pacer's radius and half a cell short of the walls, whose marks are kept.
-void ClearTrack(CostGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius,
+/// lie the pacer's radius and half a cell short of the walls, whose marks are kept (the footprint
+/// check still meets them: clearing their inscribed cells lets nothing through).
+void ClearTrack(CostGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius, double footprint,
                 const MoverMaskConfig& config);
 
 }  // namespace bipednav::nav

@@ -108,7 +108,7 @@ ExecutiveOutput Navigator::Step(const NavigatorInputs& in) {
   world.local_costmap = &maps_.local_map().grid();
   for (const perception::TrackedObstacle& t : maps_.moving_obstacles()) {
     world.movers.push_back(
-        planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius});
+        planning::Mover{t.id, t.position + t.velocity * std::max(0.0, now - t.stamp), t.velocity, t.radius, t.body_radius});
   }
   world.timings = &timings_;  // the planners time themselves ("global_planner", "local_planner")
   world.stamp = now;

@@ -84,7 +84,8 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       masked_ = *world.local_costmap;
       ClearMovers(masked_, crossing, config_.mask);
       if (last_bounded_.active)
-        ClearTrack(masked_, last_bounded_.track.a, last_bounded_.track.b, last_bounded_.mover_radius, config_.mask);
+        ClearTrack(masked_, last_bounded_.track.a, last_bounded_.track.b, last_bounded_.mover_radius,
+                   teb_.config().footprint_radius, config_.mask);
       grid = &masked_;
     }
     // Head-on movers: follow the route shifted to the side kept for the nearest one.
@@ -141,11 +142,17 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       const double f = last_passing_.speed_limit / speed;
       out.command = Twist2D{f * out.command.vx, f * out.command.vy, f * out.command.wz};
     }
+    // Crossing a pacer's track: no faster than the go check's run (the turn onto the lane stays).
+    const double walk = std::hypot(out.command.vx, out.command.vy);
+    if (last_bounded_.go && walk > last_bounded_.speed_limit) {
+      const double f = last_bounded_.speed_limit / walk;
+      out.command = Twist2D{f * out.command.vx, f * out.command.vy, out.command.wz};
+    }
     // Committed to a pacer's crossing, braking for it would leave the robot standing in its
     // track: the go check judged it.
     std::vector<planning::Mover> limiting;
     for (const planning::Mover& m : movers)
-      if (!(last_bounded_.committed && m.id == last_bounded_.mover_id)) limiting.push_back(m);
+      if (!(last_bounded_.go && m.id == last_bounded_.mover_id)) limiting.push_back(m);
     out.command = stop_.Limit(pose, velocity, out.command, limiting).command;
     // Out of the way of a mover that would walk into the robot.
     if (config_.evasion) {

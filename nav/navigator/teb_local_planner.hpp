@@ -18,9 +18,11 @@
 // robot holds and not at all once it goes (the go check cleared the run against its to-and-fro
 // walk, which a straight-line prediction cannot represent), the costmap TEB plans on has the
 // whole track cleared (mover_mask.hpp ClearTrack: the marks left where the pacer turned by a
-// wall would block the lane), at the hold point the robot stands
-// and turns along the lane instead of running a band, and once committed the pacer does not
-// limit the command (braking would leave the robot in its track). Then the command is limited
+// wall would block the lane, their inflation the band's first poses), at the hold point the
+// robot stands and turns along the lane instead of running a band, and going, the command is
+// no faster than the go check's run (the plan's speed_limit; the turn is kept) and the pacer
+// does not limit it below (the go check judges the pacer; stop in time's straight-line
+// prediction walks a pacer heading for its turn into the lane). Then the command is limited
 // so that the robot can always stop before a tracked mover (stop_in_time.hpp). Last, when a
 // walking mover's track reaches the robot where it stands and the command does not get it out
 // of the way, an escape command replaces it (evasion.hpp, `evasion`); a band that was infeasible

@@ -130,6 +130,7 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
     c.radius += 0.5 * config_.cell_size;
     c.mean = c.position;
     c.extent_radius = c.radius;
+    c.body_radius = c.radius;
     clusters.push_back(c);
   }
   if (!config_.fit_circles) return clusters;
@@ -156,7 +157,8 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::ClusterPoints
     }
     if (sensor_origin != nullptr && (circle->centre - *sensor_origin).norm() < (c.mean - *sensor_origin).norm()) continue;
     c.position = circle->centre;
-    c.radius = std::max(circle->radius, std::sqrt(2.0) * c.spread) + 0.5 * config_.cell_size;
+    c.body_radius = std::max(circle->radius, std::sqrt(2.0) * c.spread);
+    c.radius = c.body_radius + 0.5 * config_.cell_size;
     c.fitted = true;
   }
   // The disc about a fitted centre covers the cluster's cells too (the largest distance to a
@@ -255,6 +257,7 @@ void MovingObstacleTracker::UpdateImpl(const PointList& obstacle_points, double 
     while (t.samples.size() > 2 && stamp - t.samples.front().first > config_.history) t.samples.pop_front();
     t.state.stamp = stamp;
     t.state.radius = clusters[p.cluster].radius;
+    t.state.body_radius = clusters[p.cluster].body_radius;
     ++t.state.hits;
     Fit(&t);
   }
@@ -264,6 +267,7 @@ void MovingObstacleTracker::UpdateImpl(const PointList& obstacle_points, double 
     t.state.id = next_id_++;
     t.state.position = t.first_position = clusters[c].position;
     t.state.radius = clusters[c].radius;
+    t.state.body_radius = clusters[c].body_radius;
     t.state.stamp = stamp;
     t.state.hits = 1;
     t.samples.emplace_back(stamp, clusters[c].position);

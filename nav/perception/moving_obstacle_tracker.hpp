@@ -14,10 +14,12 @@
 //      origin) its centre no nearer the sensor than the mean; the cluster's radius is then the
 //      largest of: the fitted radius, sqrt(2) times the points' spread along their principal
 //      axis (no circle is narrower), and the distance to a member cell's centre, each plus half
-//      a cell (the disc covers the cluster's cells as the extent does about the mean). That is
+//      a cell (the disc covers the cluster's cells as the extent does about the mean); its body
+//      radius is the largest of the first two alone (a person's own size: the covering radius
+//      is up to ~0.1 m larger, half a cell and a cell centre's offset from the surface). That is
 //      a person's or a post's visible arc, whose mean lies towards the sensor (2r/π: 0.16 m for
 //      a 0.25 m cylinder seen from the front), which puts a person that much nearer than they
-//      are. Otherwise (a fragment, a flat face) position and radius are the mean and the extent.
+//      are. Otherwise (a fragment, a flat face) position and both radii are the mean and the extent.
 //      Clusters whose extent exceeds max_cluster_radius are structure (walls, large
 //      furniture) and are not tracked,
 //      nor are straight, thin clusters (the standard deviation across their principal axis under
@@ -80,7 +82,8 @@ struct TrackedObstacle {
   int id = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, at `stamp`
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
-  double radius = 0.0;                                 // m, of the newest cluster
+  double radius = 0.0;                                 // m, of the newest cluster (covering its cells)
+  double body_radius = 0.0;                            // m, of the newest cluster's body (≤ radius)
   double stamp = 0.0;                                  // s, of the newest observation
   int hits = 0;
 };
@@ -108,6 +111,7 @@ class MovingObstacleTracker {
   struct Cluster {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m: the fitted circle's centre, else the mean
     double radius = 0.0;                                 // m: covering about the fitted centre, else extent_radius
+    double body_radius = 0.0;  // m: the fitted radius (or sqrt(2) spread, the larger), else extent_radius
     int points = 0;
     double thickness = 0.0;  // m, std-dev of the points across the principal axis (x-y)
     double spread = 0.0;     // m, std-dev of the points along the principal axis

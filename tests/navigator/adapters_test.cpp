@@ -168,7 +168,7 @@ TEST(TebLocalPlanner, PlansOnTheCallsInputsAndTimesEachCall) {
   EXPECT_EQ(timings[0].stage, "local_planner");
   // A pedestrian standing on the path 0.6 m ahead, given only in this call's inputs: the planner
   // sees it (passing decision over one mover) without any setter.
-  world.movers.push_back(planning::Mover{7, Eigen::Vector2d(0.6, 0.0), Eigen::Vector2d::Zero(), 0.25});
+  world.movers.push_back(planning::Mover{7, Eigen::Vector2d(0.6, 0.0), Eigen::Vector2d::Zero(), 0.25, 0.25});
   planner->Compute(Pose2D{}, Twist2D{}, path, path.back(), world);
   ASSERT_EQ(planner->last_passing().decisions.size(), 1u);
   EXPECT_EQ(planner->last_passing().decisions[0].id, 7);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "nav/common/cost_values.hpp"
 #include "nav/planning/passing/bounded_crossing.hpp"
@@ -42,7 +43,7 @@ CostGrid Corridor(double width, bool top_wall = true, double margin = 0.5) {
 }
 
 Mover Person(double x, double y, double vx, double vy, int id = 1, double radius = 0.25) {
-  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), radius};
+  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), radius, radius};
 }
 
 BoundedCrossing Crossing(BoundedCrossingConfig c = {}) { return BoundedCrossing::Create(c).value(); }
@@ -79,6 +80,45 @@ TEST(BoundedCrossing, FindsTheWallWithinThePacersOwnInflation) {
   }
 }
 
+// `grid` with every lethal cell in the box |x - x0| < half_gap, y > y_from removed (what the
+// sensors did not see of a wall), and the inscribed cells recomputed by brute force: every
+// non-lethal cell whose centre lies within kInflation of a lethal cell's centre.
+CostGrid WithHiddenWall(CostGrid grid, double x0, double half_gap, double y_from) {
+  const GridGeometry& g = grid.geometry;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const double x = g.CellCenterX(i), y = g.CellCenterY(j);
+      if (std::abs(x - x0) < half_gap && y > y_from && grid.At(Cell{i, j}) == cost::kLethal) grid.At(Cell{i, j}) = cost::kFree;
+      if (grid.At(Cell{i, j}) == cost::kInscribed) grid.At(Cell{i, j}) = cost::kFree;
+    }
+  const CostGrid marks = grid;
+  const int reach = static_cast<int>(std::ceil(kInflation / kResolution));
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      if (marks.At(Cell{i, j}) == cost::kLethal) continue;
+      for (int dj = -reach; dj <= reach; ++dj)
+        for (int di = -reach; di <= reach; ++di) {
+          const Cell c{i + di, j + dj};
+          if (!g.Contains(c) || marks.At(c) != cost::kLethal) continue;
+          if (std::hypot(di * kResolution, dj * kResolution) <= kInflation) grid.At(Cell{i, j}) = cost::kInscribed;
+        }
+    }
+  return grid;
+}
+
+TEST(BoundedCrossing, FindsAWallWhoseFaceBehindThePacerWasNotSeen) {
+  // The top wall's marks missing for 0.4 m where the pacer's line meets it (the pacer hid it):
+  // the line turns inscribed 0.22 m short of the wall (the marks either side are 0.2 m off it);
+  // the wall's face is the nearest of those marks along the line, at y = 2.4, not 0.3 m beyond
+  // where the line turned inscribed.
+  const CostGrid grid = WithHiddenWall(Corridor(2.4), 5.0, 0.2, 2.4);
+  ASSERT_NE(grid.At(*grid.geometry.WorldToCell(5.0, 2.42)), cost::kLethal);
+  const auto track = FindBoundedTrack(grid, Person(5.0, 1.2, 0.0, 0.6), 0.15, 4.5, kInflation);
+  ASSERT_TRUE(track.has_value());
+  EXPECT_NEAR(track->wall_b.y(), 2.4, kResolution + 1e-9);
+  EXPECT_NEAR(track->wall_a.y(), 0.0, kResolution + 1e-9);
+}
+
 TEST(BoundedCrossing, NoTrackWhenTheLineIsOpenTooLongOrTheMoverSlow) {
   EXPECT_FALSE(FindBoundedTrack(Corridor(2.4, /*top_wall=*/false), Person(5.0, 1.2, 0.0, 0.6), 0.15, 4.5, kInflation));
   EXPECT_FALSE(FindBoundedTrack(Corridor(2.4), Person(5.0, 1.2, 0.0, 0.6), 0.15, 2.0, kInflation));  // 2.4 m wall to wall
@@ -105,6 +145,51 @@ TEST(BoundedCrossing, ToAndFroMatchesASteppedReflection) {
       EXPECT_NEAR(p.x(), 2.0, 1e-12);
     }
   }
+}
+
+TEST(BoundedCrossing, TurnFromExcursionIsTheMidpointOfTheWalkThere) {
+  // Out through s = 1.0 at t = 2 s, back through s = 1.2 at t = 5 s at 0.6 m/s: 1.8 m walked,
+  // turning at (1.0 + 1.2 + 1.8) / 2 = 2.0 (towards the positive end) or 0.2 (towards the start).
+  EXPECT_NEAR(TurnFromExcursion(1.0, 2.0, 1.2, 5.0, 0.6, true), 2.0, 1e-12);
+  EXPECT_NEAR(TurnFromExcursion(1.0, 2.0, 1.2, 5.0, 0.6, false), 0.2, 1e-12);
+}
+
+TEST(BoundedCrossing, TimesThePacersTurnsWhereTheTrackerLosesItByTheWalls) {
+  // A pacer on x = 5 between y = 0.4 and 2.0 at 0.6 m/s in a 2.4 m corridor, unseen within
+  // 0.5 m of either wall (its cells join the wall's); the robot stands far back.
+  const CostGrid grid = Corridor(2.4);
+  BoundedCrossing crossing = Crossing();
+  const BoundedCrossingConfig c;
+  const std::vector<Eigen::Vector2d> route{Eigen::Vector2d(1.0, 1.2), Eigen::Vector2d(9.0, 1.2)};
+  BoundedCrossingPlan plan;
+  bool checked_fallback = false;
+  for (double t = 1.0; t < 16.0; t += 0.1) {  // from y = 1.0, walking up
+    const double phase = std::fmod(0.6 * t, 3.2);
+    const double y = phase <= 1.6 ? 0.4 + phase : 2.0 - (phase - 1.6);
+    const bool up = phase <= 1.6;
+    std::vector<Mover> seen;
+    if (y > 0.5 && y < 1.9) seen.push_back(Person(5.0, y, 0.0, up ? 0.6 : -0.6));
+    plan = crossing.Plan(route, 0.0, 0.0, seen, grid, t);
+    ASSERT_TRUE(plan.active) << "t " << t;
+    if (!checked_fallback) {
+      // Before any turn was timed: at the lane's end the track's own end (the pacer leaves it
+      // late), at the far end turn_margin short of it (it comes back early).
+      checked_fallback = true;
+      const Eigen::Vector2d hold = plan.route.back();  // holding: the hold point, by the lane's end
+      const bool lane_at_a = std::abs(hold.y() - plan.track.a.y()) < std::abs(hold.y() - plan.track.b.y());
+      const Eigen::Vector2d lane_end = lane_at_a ? plan.track.a : plan.track.b;
+      const Eigen::Vector2d far_end = lane_at_a ? plan.track.b : plan.track.a;
+      const Eigen::Vector2d lane_turn = lane_at_a ? plan.turn_a : plan.turn_b;
+      const Eigen::Vector2d far_turn = lane_at_a ? plan.turn_b : plan.turn_a;
+      EXPECT_NEAR((lane_turn - lane_end).norm(), 0.0, 1e-9);
+      EXPECT_NEAR((far_turn - far_end).norm(), c.turn_margin, 1e-9);
+    }
+  }
+  // Timed from the crossings of the midpoint: within a few centimetres of the real turns (the
+  // crossings are interpolated between sightings 0.1 s apart).
+  const double low = std::min(plan.turn_a.y(), plan.turn_b.y()), high = std::max(plan.turn_a.y(), plan.turn_b.y());
+  EXPECT_NEAR(low, 0.4, 0.03);
+  EXPECT_NEAR(high, 2.0, 0.03);
 }
 
 TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
@@ -148,7 +233,7 @@ TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
   EXPECT_NEAR(crossing.min_gap, brute, 5e-3);
   // Someone else walking towards the robot 0.4 m beside its run, straight on at 0.5 m/s: the
   // gap counts them too, against the same closed-form run.
-  const Mover walker{2, Eigen::Vector2d(9.0, 0.4), Eigen::Vector2d(-0.5, 0.0), 0.25};
+  const Mover walker{2, Eigen::Vector2d(9.0, 0.4), Eigen::Vector2d(-0.5, 0.0), 0.25, 0.25};
   const RunThrough both = CheckRunThrough(run, still, {walker}, 0.001, 30.0);
   double brute_walker = INFINITY;
   for (double t = 0.0; t <= 30.0; t += 0.001) {
@@ -162,27 +247,34 @@ TEST(BoundedCrossing, GoCheckGapMatchesTheClosedFormRun) {
 }
 
 TEST(BoundedCrossing, DoesNotGoWhenSomeoneElseIsAboutToCrossTheLane) {
-  // A 3.6 m corridor where the robot would go at once (see the point-robot test below) and a
-  // walker coming down the corridor along the lane towards the robot: it holds instead.
+  // A 3.6 m corridor where the robot, standing at the hold point, would go at once, and a walker
+  // coming down the corridor along the lane towards the robot: it holds instead.
   const CostGrid grid = Corridor(3.6);
-  const std::vector<Eigen::Vector2d> route{Eigen::Vector2d(2.0, 1.8), Eigen::Vector2d(9.0, 1.8)};
   const Mover pacer = Person(5.0, 1.0, 0.0, 0.4, 1);
+  // From the corridor's middle, off the lane, the robot first walks to the hold point.
+  BoundedCrossing probe = Crossing();
+  const BoundedCrossingPlan off_lane =
+      probe.Plan({Eigen::Vector2d(2.0, 1.8), Eigen::Vector2d(9.0, 1.8)}, 0.0, 0.5, {pacer}, grid, 0.0);
+  ASSERT_TRUE(off_lane.active);
+  EXPECT_FALSE(off_lane.go);
+  // The lane lies along the wall the pacer walks away from (y = 0): the walker comes along it.
+  const Eigen::Vector2d hold = off_lane.route.back();
+  EXPECT_LT(hold.y(), 1.0);
+  const std::vector<Eigen::Vector2d> route{hold, Eigen::Vector2d(9.0, 1.8)};
   BoundedCrossing alone = Crossing();
-  const BoundedCrossingPlan free_lane = alone.Plan(route, 0.0, 0.5, {pacer}, grid, 0.0);
+  const BoundedCrossingPlan free_lane = alone.Plan(route, 0.0, 0.0, {pacer}, grid, 0.0);
   ASSERT_TRUE(free_lane.active);
   ASSERT_TRUE(free_lane.go);
-  // The lane lies along the wall the pacer walks away from (y = 0): the walker comes along it.
-  const Eigen::Vector2d lane_point = free_lane.route[1];
   BoundedCrossing crowded = Crossing();
-  const Mover walker = Person(8.0, lane_point.y(), -0.5, 0.0, 2);
-  const BoundedCrossingPlan blocked = crowded.Plan(route, 0.0, 0.5, {pacer, walker}, grid, 0.0);
+  const Mover walker = Person(8.0, hold.y(), -0.5, 0.0, 2);
+  const BoundedCrossingPlan blocked = crowded.Plan(route, 0.0, 0.0, {pacer, walker}, grid, 0.0);
   ASSERT_TRUE(blocked.active);
   EXPECT_FALSE(blocked.go);
   EXPECT_LT(blocked.min_gap, free_lane.min_gap);
 }
 
-// A point robot that does what each cycle's plan says (walk its route at up to 0.5 m/s,
-// accelerating and braking at 0.3 m/s², stop at its end) along a corridor with a scripted pacer
+// A point robot that does what each cycle's plan says (walk its route at up to 0.5 m/s, or the
+// plan's speed limit while going, accelerating and braking at 0.3 m/s², stop at its end) along a corridor with a scripted pacer
 // on x = 5; returns the smallest centre distance and whether it got past x = 6.
 struct Outcome {
   double min_distance = INFINITY;
@@ -218,7 +310,7 @@ Outcome FollowPlans(double width, double pacer_speed, double seconds) {
     }
     double left = 0.0;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) left += (path[k + 1] - path[k]).norm();
-    v = std::min({0.5, v + 0.3 * 0.1, std::sqrt(2.0 * 0.3 * left)});
+    v = std::min({plan.active && plan.go ? plan.speed_limit : 0.5, v + 0.3 * 0.1, std::sqrt(2.0 * 0.3 * left)});
     double step = std::min(v * 0.1, left);
     for (std::size_t k = 0; k + 1 < path.size() && step > 1e-12; ++k) {
       const double seg = (path[k + 1] - path[k]).norm();
@@ -238,6 +330,56 @@ TEST(BoundedCrossing, APointRobotFollowingThePlanPassesAPacerWithoutContact) {
   EXPECT_TRUE(wide.passed);
   EXPECT_GT(wide.holds, 0);
   EXPECT_GT(wide.min_distance, 0.55);
+}
+
+TEST(BoundedCrossing, APointRobotCrossesBehindAPacerInTheIssuesCorridor) {
+  // The corridor issue 17 was filed for: 2.4 m, a pacer at 0.6 m/s. The window is short (the
+  // pacer is out of the lane's reach for about 2 s of every 5.3 s): the robot holds, then walks
+  // the go check's run and passes behind it.
+  const Outcome narrow = FollowPlans(2.4, 0.6, 60.0);
+  EXPECT_TRUE(narrow.passed);
+  EXPECT_GT(narrow.holds, 0);
+  // Centre distance above the two radii (0.55 m) by at least the gap a go may shrink to.
+  const BoundedCrossingConfig c;
+  EXPECT_GT(narrow.min_distance, 0.55 + c.go_gap - c.hysteresis_gap);
+}
+
+TEST(BoundedCrossing, FromTheHoldPointAGoWaitsForAClearlyWiderGap) {
+  // The robot standing at the hold point of a 3.0 m corridor, a pacer walking to and fro between
+  // y = 0.4 and 2.6 at 0.5 m/s, first seen coming down towards the lane's wall: once it has
+  // turned there and walks away, the first go keeps go_gap, but a go a moment later keeps
+  // better_gap more, so the robot waits for it (without the rule, better_within 0, it goes at
+  // the first); it goes later and with a wider gap.
+  const CostGrid grid = Corridor(3.0);
+  const auto pacer_at = [](double t) {
+    const double phase = std::fmod(0.5 * t, 4.4);
+    return phase <= 2.2 ? Person(5.0, 0.4 + phase, 0.0, 0.5) : Person(5.0, 2.6 - (phase - 2.2), 0.0, -0.5);
+  };
+  const double t0 = 7.6;  // y = 1.0, walking down
+  BoundedCrossing probe = Crossing();
+  const Eigen::Vector2d hold =
+      probe.Plan({Eigen::Vector2d(2.0, 1.5), Eigen::Vector2d(9.0, 1.5)}, 0.0, 0.5, {pacer_at(t0)}, grid, t0).route.back();
+  const std::vector<Eigen::Vector2d> route{hold, Eigen::Vector2d(9.0, 1.5)};
+  const auto first_go = [&](BoundedCrossing crossing, double* gap) {
+    for (double t = t0; t < 30.0; t += 0.1) {
+      const BoundedCrossingPlan plan = crossing.Plan(route, 0.0, 0.0, {pacer_at(t)}, grid, t);
+      if (plan.go) {
+        *gap = plan.min_gap;
+        return t;
+      }
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  BoundedCrossingConfig eager_config;
+  eager_config.better_within = 0.0;
+  double eager_gap = 0.0, patient_gap = 0.0;
+  const double eager = first_go(Crossing(eager_config), &eager_gap);
+  const double patient = first_go(Crossing(), &patient_gap);
+  ASSERT_LT(eager, 30.0);
+  ASSERT_LT(patient, 30.0);
+  EXPECT_GE(eager_gap, BoundedCrossingConfig{}.go_gap);
+  EXPECT_GT(patient, eager);
+  EXPECT_GT(patient_gap, eager_gap);
 }
 
 TEST(BoundedCrossing, WithoutAWindowTheRobotWaitsOutOfReach) {
@@ -299,6 +441,9 @@ TEST(BoundedCrossing, ValidateNamesTheBadField) {
   c = {};
   c.accel_factor = 0.0;
   EXPECT_NE(Validate(c).error().find("accel_factor"), std::string::npos);
+  c = {};
+  c.better_step = 0.0;
+  EXPECT_NE(Validate(c).error().find("better_step"), std::string::npos);
   EXPECT_TRUE(Validate(BoundedCrossingConfig{}).ok());
 }
 

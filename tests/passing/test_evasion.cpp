@@ -15,7 +15,7 @@ namespace {
 Evasion Filter() { return Evasion::Create(EvasionConfig{}).value(); }
 
 Mover Person(double x, double y, double vx, double vy, int id = 1) {
-  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25};
+  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25, 0.25};
 }
 
 const EvasionLimits kLimits{0.3, 0.5, 0.2, 0.0, 1.0};  // r, forward, back, sideways (none), yaw rate: TEB's defaults

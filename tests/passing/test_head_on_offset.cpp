@@ -13,7 +13,7 @@ constexpr double kNeeded = 0.8;
 
 std::vector<Eigen::Vector2d> Straight() { return {{0.0, 0.0}, {5.0, 0.0}}; }
 Mover Person(double x, double y, double vx, double vy, int id = 1) {
-  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25};
+  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25, 0.25};
 }
 HeadOnOffset Offset() { return HeadOnOffset::Create(HeadOnOffsetConfig{}).value(); }
 const auto kAllFree = [](const Eigen::Vector2d&) { return true; };

@@ -15,7 +15,7 @@ namespace {
 constexpr double kR = 1.05;  // robot_radius + pedestrian radius + stand_off
 
 Mover Pedestrian(double x, double y, double vx, double vy, int id = 1) {
-  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25};
+  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25, 0.25};
 }
 
 std::vector<Eigen::Vector2d> RouteFrom(double x) { return {Eigen::Vector2d(x, 0.0), Eigen::Vector2d(12.0, 0.0)}; }

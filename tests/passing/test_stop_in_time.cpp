@@ -14,7 +14,7 @@ namespace {
 StopInTime Governor() { return StopInTime::Create(StopInTimeConfig{}).value(); }  // r 0.3, gap 0.1, τ 0.35, a 0.6
 
 Mover Person(double x, double y, double vx, double vy, int id = 1) {
-  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25};
+  return Mover{id, Eigen::Vector2d(x, y), Eigen::Vector2d(vx, vy), 0.25, 0.25};
 }
 
 TEST(StopInTime, AllowedSpeedStopsExactlyAtTheMinimumGap) {

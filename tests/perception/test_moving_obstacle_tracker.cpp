@@ -89,6 +89,8 @@ TEST(MovingObstacleTracker, EstimatesTheVelocityOfAWalkingCylinder) {
   EXPECT_NEAR((moving[0].position - centre).norm(), 0.0, 0.02);
   EXPECT_GE(moving[0].radius, 0.25 + 0.05 - 0.01);
   EXPECT_LE(moving[0].radius, 0.25 + 0.05 + 0.1);
+  // Its body radius is the cylinder's own (the fit, without the covering of its cells).
+  EXPECT_NEAR(moving[0].body_radius, 0.25, 0.02);
 }
 
 TEST(MovingObstacleTracker, ACylindersClusterIsItsCircleAndABoxCornersCircleCoversIt) {
@@ -107,6 +109,9 @@ TEST(MovingObstacleTracker, ACylindersClusterIsItsCircleAndABoxCornersCircleCove
   for (const Eigen::Vector3f& p : arc) {
     EXPECT_LE((Eigen::Vector2d(p.x(), p.y()) - fitted[0].position).norm(), fitted[0].radius + 0.021);
   }
+  // The body radius is the cylinder's (0.25 m): the covering radius lies 0.05-0.15 m beyond it.
+  EXPECT_NEAR(fitted[0].body_radius, 0.25, 0.02);
+  EXPECT_GE(fitted[0].radius - fitted[0].body_radius, 0.05 - 1e-9);
   // The mean and the extent are what the cluster had without the fit: the mean 2r/π towards
   // the viewer, the extent beyond the radius.
   EXPECT_NEAR((fitted[0].mean - (centre + (viewer - centre).normalized() * (2.0 * 0.25 / M_PI))).norm(), 0.0, 0.02);
@@ -118,6 +123,7 @@ TEST(MovingObstacleTracker, ACylindersClusterIsItsCircleAndABoxCornersCircleCove
   EXPECT_FALSE(plain[0].fitted);
   EXPECT_NEAR((plain[0].position - fitted[0].mean).norm(), 0.0, 1e-9);
   EXPECT_NEAR(plain[0].radius, fitted[0].extent_radius, 1e-9);
+  EXPECT_NEAR(plain[0].body_radius, plain[0].radius, 1e-12);  // unfitted: no better size than the extent
 
   // A box's corner seen from the viewer: two 0.4 m faces meeting at (3, 0) towards the viewer.
   // Its circle lies behind the corner, inside the box, and its disc covers the faces' points.

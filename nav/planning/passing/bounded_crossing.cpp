@@ -16,7 +16,6 @@ constexpr double kOnTrack = 0.35;          // m; a mover this close to a remembe
 constexpr double kAlongTrack = 0.6;        // rad; ... and moves this close to its axis
 constexpr double kSameLane = 1.0;          // m; a new track with an end this close keeps the lane there
 constexpr double kWallExtent = 0.7;        // m to each side of a track's end where a wall has marks too
-constexpr int kFaceLines = 2;              // cells to either side of a march searched for a wall's face
 constexpr double kWallDepth = 0.2;         // m beyond the hit those cells may lie (an oblique or rough wall)
 constexpr double kAlignedHeading = 0.2;    // rad; a smaller heading error is walked out, not turned first
 constexpr double kStanding = 0.05;         // m/s; slower, the robot turns in place before it walks
@@ -24,6 +23,12 @@ constexpr double kStationAhead = 0.05;     // m; a lane point no further ahead o
 constexpr double kHoldRunUp = 0.3;         // m of the held route's last leg along the lane (its heading)
 constexpr double kMinHoldRunUp = 0.05;     // m, that leg at least
 constexpr std::size_t kHistory = 40;       // observations of a pacer's speed and radius kept
+constexpr double kCrossingGap = 0.5;       // s; sightings further apart do not time a midpoint crossing
+constexpr double kFarFromWall = 0.8;       // m from both walls where a sighting finds the track afresh (beyond its
+                                           // mask's reach, 0.5 m, and the inscribed radius)
+constexpr double kOnLane = 0.3;            // m beside the lane's line within which a robot may go
+constexpr double kAtHold = 0.2;            // m; a robot holding this near the hold point stands (its gait's
+                                           // sway reads as 0.1-0.3 m/s)
 
 // Appends `value` to `history`, dropping the oldest beyond kHistory.
 void Remember(std::vector<double>& history, double value) {
@@ -37,6 +42,20 @@ double Median(const std::vector<double>& history) {
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
   return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
+
+// Appends `end` to `ends`, dropping the oldest beyond kHistory.
+void RememberEnd(std::vector<TrackEnd>& ends, const TrackEnd& end) {
+  ends.push_back(end);
+  if (ends.size() > kHistory) ends.erase(ends.begin());
+}
+
+// The end of a non-empty `ends` whose wall lies at the median distance along `axis` from `origin`.
+TrackEnd MedianEnd(const std::vector<TrackEnd>& ends, const Eigen::Vector2d& origin, const Eigen::Vector2d& axis) {
+  std::vector<std::pair<double, std::size_t>> along;
+  for (std::size_t k = 0; k < ends.size(); ++k) along.emplace_back((ends[k].wall - origin).dot(axis), k);
+  std::nth_element(along.begin(), along.begin() + along.size() / 2, along.end());
+  return ends[along[along.size() / 2].second];
 }
 
 // Index of the first point within `reach` of the track's segment, or −1.
@@ -91,16 +110,23 @@ std::optional<double> MarchToObstacle(const CostGrid& grid, const Eigen::Vector2
     const auto cost = cost_at(d);
     if (!cost) return std::nullopt;
     if (!cost::IsLethal(*cost)) continue;  // the first inscribed (or lethal) cell: a wall is near
-    // The wall's face: the first lethal cell on this line or on the lines a cell or two to
-    // either side (a gap in the marks lets a single line slip one row deeper).
-    const Eigen::Vector2d across(-dir.y(), dir.x());
-    for (double e = d; e <= d + inflation + grid.geometry.resolution; e += step) {
-      for (int k = -kFaceLines; k <= kFaceLines; ++k) {
-        const Eigen::Vector2d q = from + e * dir + (k * grid.geometry.resolution) * across;
-        const auto cell = grid.geometry.WorldToCell(q.x(), q.y());
-        if (cell && grid.At(*cell) == cost::kLethal) return e;
+    // The wall's face: the nearest lethal cell along the line among those within `inflation` + a
+    // cell of where the line turned inscribed (what made it inscribed). The face right on the
+    // line may be unseen (the mover hid it from the sensors) while its neighbours were seen.
+    const double reach = inflation + grid.geometry.resolution;
+    const Eigen::Vector2d p = from + d * dir;
+    const Cell lo = grid.geometry.WorldToCellUnchecked(p.x() - reach, p.y() - reach);
+    const Cell hi = grid.geometry.WorldToCellUnchecked(p.x() + reach, p.y() + reach);
+    std::optional<double> face;
+    for (int j = lo.j; j <= hi.j; ++j) {
+      for (int i = lo.i; i <= hi.i; ++i) {
+        if (!grid.geometry.Contains(Cell{i, j}) || grid.At(Cell{i, j}) != cost::kLethal) continue;
+        const Eigen::Vector2d q(grid.geometry.CellCenterX(i), grid.geometry.CellCenterY(j));
+        const double along = (q - from).dot(dir) - 0.5 * grid.geometry.resolution;  // the cell's near side
+        if ((q - p).norm() <= reach && along >= d - grid.geometry.resolution && (!face || along < *face)) face = along;
       }
     }
+    if (face) return std::max(d, *face);
     return d + inflation;
   }
   return std::nullopt;
@@ -119,6 +145,8 @@ Result<void> Validate(const BoundedCrossingConfig& c) {
     return MakeError("bounded_crossing: wall_clearance, max_shift, wait_gap, run_up, go_gap and turn_margin must be >= 0");
   if (!(c.hysteresis_gap >= 0.0 && c.hysteresis_gap <= c.go_gap))
     return MakeError("bounded_crossing: hysteresis_gap must be in [0, go_gap]");
+  if (!(c.better_gap >= 0.0) || !(c.better_within >= 0.0) || !(c.better_step > 0.0))
+    return MakeError("bounded_crossing: need better_gap >= 0, better_within >= 0, better_step > 0");
   if (!(c.ramp > 0.0) || !(c.speed_margin >= 1.0) || !(c.accel_factor > 0.0 && c.accel_factor <= 1.0) || !(c.memory >= 0.0))
     return MakeError("bounded_crossing: need ramp > 0, speed_margin >= 1, accel_factor in (0, 1], memory >= 0");
   if (!(c.lookahead > 0.0) || !(c.dt > 0.0) || !(c.horizon > c.dt))
@@ -145,6 +173,11 @@ std::optional<BoundedTrack> FindBoundedTrack(const CostGrid& grid, const Mover& 
   const double pull = mover.radius + 0.5 * grid.geometry.resolution;
   return BoundedTrack{mover.position - std::max(0.0, *behind - pull) * u, mover.position + std::max(0.0, *ahead - pull) * u,
                       mover.position - *behind * u, mover.position + *ahead * u};
+}
+
+double TurnFromExcursion(double s_out, double t_out, double s_back, double t_back, double speed, bool positive_end) {
+  const double half_walk = 0.5 * speed * (t_back - t_out);
+  return 0.5 * (s_out + s_back) + (positive_end ? half_walk : -half_walk);
 }
 
 Eigen::Vector2d PingPong(const BoundedTrack& track, const Eigen::Vector2d& p, bool towards_b, double speed, double t) {
@@ -203,6 +236,21 @@ bool WalksOnTrack(const Mover& m, const BoundedTrack& track, double min_speed) {
 
 }  // namespace
 
+void BoundedCrossing::TimeMidpoint(const Eigen::Vector2d& position, double stamp) {
+  State& st = *state_;
+  const double length = (st.track.b - st.track.a).norm();
+  if (!(length > 1e-9)) return;
+  const Eigen::Vector2d axis = (st.track.b - st.track.a) / length;
+  const double mid = 0.5 * length, before = (st.position - st.track.a).dot(axis), now = (position - st.track.a).dot(axis);
+  if ((before < mid) == (now < mid)) return;
+  const State::Crossing crossing{st.seen + (stamp - st.seen) * (mid - before) / (now - before), st.track.a + mid * axis,
+                                 now > before};
+  // Out through the midpoint one way and back the other: an excursion to the end in between.
+  if (st.midpoint && st.midpoint->towards_b != crossing.towards_b)
+    (st.midpoint->towards_b ? st.excursion_b : st.excursion_a) = State::Excursion{*st.midpoint, crossing};
+  st.midpoint = crossing;
+}
+
 void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid& grid, double stamp) {
   const BoundedCrossingConfig& c = config_;
   State& st = *state_;
@@ -211,25 +259,24 @@ void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid&
   for (const Mover& m : movers) {
     if (!WalksOnTrack(m, st.track, c.min_speed)) continue;
     const double speed = m.velocity.norm();
+    if (stamp - st.seen <= kCrossingGap) TimeMidpoint(m.position, stamp);
     st.position = m.position;
     if (speed >= c.min_speed) {
       st.towards_b = m.velocity.dot(axis) > 0.0;
       Remember(st.speeds, speed);
-      // The longest bounded track of this line (a short one ends at cells the mask left).
+      // Each end is the median of those found from sightings well away from it: near a wall
+      // the mover's mask hides that wall's face (or the pacer did from the sensors) and the line
+      // runs on through the gap; early on, a wall may not have been seen yet; a turn's leftover
+      // marks end the line short.
       if (const auto t = FindBoundedTrack(grid, m, c.min_speed, c.max_track_length, c.robot_radius)) {
-        const bool same_way = (t->b - t->a).dot(axis) > 0.0;
-        const Eigen::Vector2d lo_end = same_way ? t->a : t->b, hi_end = same_way ? t->b : t->a;
-        const Eigen::Vector2d lo_wall = same_way ? t->wall_a : t->wall_b, hi_wall = same_way ? t->wall_b : t->wall_a;
-        const double lo = std::min(0.0, (lo_end - st.track.a).dot(axis));
-        const double hi = std::max(length, (hi_end - st.track.a).dot(axis));
-        if (hi - lo <= c.max_track_length) {
-          const Eigen::Vector2d a0 = st.track.a;
-          st.track = BoundedTrack{a0 + lo * axis, a0 + hi * axis, lo < 0.0 ? lo_wall : st.track.wall_a,
-                                  hi > length ? hi_wall : st.track.wall_b};
-        }
+        const BoundedTrack found = (t->b - t->a).dot(axis) > 0.0 ? *t : BoundedTrack{t->b, t->a, t->wall_b, t->wall_a};
+        if ((found.wall_a - m.position).norm() >= kFarFromWall) RememberEnd(st.ends_a, {found.a, found.wall_a});
+        if ((found.wall_b - m.position).norm() >= kFarFromWall) RememberEnd(st.ends_b, {found.b, found.wall_b});
+        const TrackEnd end_a = MedianEnd(st.ends_a, st.track.a, axis), end_b = MedianEnd(st.ends_b, st.track.a, axis);
+        if ((end_b.turn - end_a.turn).norm() <= c.max_track_length) st.track = BoundedTrack{end_a.turn, end_b.turn, end_a.wall, end_b.wall};
       }
     }
-    Remember(st.radii, m.radius);
+    Remember(st.radii, m.body_radius);
     st.seen = stamp;
     st.id = m.id;
     break;
@@ -260,9 +307,11 @@ void BoundedCrossing::Start(const std::vector<Eigen::Vector2d>& route_points, co
   s.position = first->position;
   s.towards_b = first->velocity.dot(first_track.b - first_track.a) > 0.0;
   Remember(s.speeds, first->velocity.norm());
-  Remember(s.radii, first->radius);
+  Remember(s.radii, first->body_radius);
   s.seen = stamp;
   s.id = first->id;
+  s.ends_a = {TrackEnd{first_track.a, first_track.wall_a}};
+  s.ends_b = {TrackEnd{first_track.b, first_track.wall_b}};
   s.lane_end = s.towards_b ? first_track.a : first_track.b;  // behind the mover
   if (lane_end_) {  // this crossing had a lane already
     if ((*lane_end_ - first_track.a).norm() < kSameLane) s.lane_end = first_track.a;
@@ -322,6 +371,10 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   const double robot_at = (robot - lane_point).dot(d);
   const bool before_wait = robot_at < wait_at, before_hold = robot_at < hold_at;
   out.wait_s = std::abs(hold_at - robot_at);
+  const Eigen::Vector2d hold = lane_point + hold_at * d;
+  // Off the lane the robot first walks to the hold point: the local planner cuts the corner of a
+  // run joining the lane further on, towards the pacer's track, where the go check had it walk.
+  const bool on_lane = std::abs((robot - lane_point).dot(LeftNormal(d))) <= kOnLane;
 
   // The run through: the stations ahead of the robot, then back onto the route.
   RobotRun run;
@@ -339,11 +392,19 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
     if (vertex_s >= rejoin) run.path.push_back(route[k]);
   }
   if (run.path.size() == lane_stations && (route.back() - run.path.back()).norm() > 1e-6) run.path.push_back(route.back());
-  run.speed = robot_speed;
+  // The speed the run starts from. Going: the go's own run's speed by now (the robot is held to
+  // it: out.speed_limit). Not going: the measured speed while walking up to the hold point, else
+  // none (holding, the local planner commands no motion and the gait's sway reads as 0.1-0.3
+  // m/s; past the hold point it walks back).
+  const double accel = c.accel_factor * c.accel_limit;
+  const auto go_run_speed = [&] {
+    return std::min(c.max_speed, st.go_speed + accel * std::max(0.0, stamp - st.go_stamp - st.go_delay));
+  };
+  run.speed = st.going ? go_run_speed() : ((robot - hold).norm() < kAtHold || !before_hold ? 0.0 : robot_speed);
   const double heading = std::atan2(d.y(), d.x());
   const double turn = std::abs(std::remainder(heading - robot_yaw, 2.0 * M_PI));
   run.start_delay = robot_speed < kStanding ? std::max(0.0, turn - kAlignedHeading) / c.turn_rate : 0.0;
-  run.accel = c.accel_factor * c.accel_limit;
+  run.accel = accel;
   run.max_speed = c.max_speed;
   run.radius = c.robot_radius;
 
@@ -351,9 +412,24 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   const Eigen::Vector2d ab = st.track.b - st.track.a;
   const double len = ab.norm();
   const double cut = len > 1e-9 ? std::min(c.turn_margin, 0.25 * len) / len : 0.0;
+  // Each end where the pacer was timed to turn, else (not yet timed) where it turns latest for the
+  // robot: at the lane's end the track's end (it leaves later), at the far end turn_margin short
+  // of the track's end (it comes back sooner).
+  const auto turn_at = [&](const std::optional<State::Excursion>& excursion, const Eigen::Vector2d& fallback) {
+    if (!excursion || len < 1e-9) return fallback;
+    const Eigen::Vector2d axis = ab / len;
+    const double at = TurnFromExcursion((excursion->out.point - st.track.a).dot(axis), excursion->out.stamp,
+                                          (excursion->back.point - st.track.a).dot(axis), excursion->back.stamp,
+                                          pacer_speed, excursion->out.towards_b);
+    // Not nearer a wall than the pacer's radius.
+    const double lo = (st.track.wall_a - st.track.a).dot(axis) + pacer_radius;
+    const double hi = (st.track.wall_b - st.track.a).dot(axis) - pacer_radius;
+    if (!(lo <= hi)) return fallback;
+    return Eigen::Vector2d(st.track.a + std::clamp(at, lo, hi) * axis);
+  };
   pacer.track = st.track;
-  pacer.track.a = st.track.a + cut * ab;
-  pacer.track.b = st.track.b - cut * ab;
+  pacer.track.a = turn_at(st.excursion_a, lane_at_a ? st.track.a : Eigen::Vector2d(st.track.a + cut * ab));
+  pacer.track.b = turn_at(st.excursion_b, lane_at_a ? Eigen::Vector2d(st.track.b - cut * ab) : st.track.b);
   pacer.position = st.position;
   pacer.towards_b = st.towards_b;
   pacer.speed = c.speed_margin * pacer_speed;
@@ -366,15 +442,37 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
 
   out.min_gap = check.min_gap;
   const double needed = st.going ? c.go_gap - c.hysteresis_gap : c.go_gap;
-  st.going = (check.through && check.min_gap >= needed) || (!before_wait && st.going);
+  const bool was_going = st.going;
+  bool go = check.through && check.min_gap >= needed && (on_lane || st.going);
+  // Standing at the hold point, a go waits for a clearly better one a moment later (the window
+  // widens as the pacer walks away): passing behind it closer than need be is no gain.
+  if (go && !st.going && run.speed == 0.0) {
+    RobotRun later = run;
+    for (double delay = c.better_step; delay <= c.better_within + 1e-9; delay += c.better_step) {
+      later.start_delay = run.start_delay + delay;
+      const RunThrough r = CheckRunThrough(later, pacer, others, c.dt, c.horizon);
+      if (r.through && r.min_gap >= check.min_gap + c.better_gap) {
+        go = false;
+        break;
+      }
+    }
+  }
+  st.going = go || (!before_wait && st.going);
+  if (st.going && !was_going) {
+    st.go_stamp = stamp;
+    st.go_delay = run.start_delay;
+    st.go_speed = run.speed;
+  }
+  out.speed_limit = st.going ? go_run_speed() : c.max_speed;
   out.active = true;
   out.go = st.going;
-  out.committed = st.going && !before_wait;
   out.lane_heading = heading;
   out.mover_id = st.id;
   out.track = st.track;
   out.mover_radius = pacer_radius;
-  const Eigen::Vector2d hold = lane_point + hold_at * d;
+  out.mover_speed = pacer_speed;
+  out.turn_a = pacer.track.a;
+  out.turn_b = pacer.track.b;
   if (out.go) {
     out.route = std::move(run.path);
   } else if (before_hold) {

@@ -11,20 +11,23 @@
 // marks (within them, from just beyond its body, only a wall's lethal cell ends the line: a pacer
 // by a wall has that wall's marks inside its own inflation); the line stops at the first lethal or
 // inscribed cell (a slanted wall's marks have gaps, its inflation has none) and the obstacle is the
-// first lethal cell within the inscribed radius (r) beyond it on that line or on one within two
-// cells beside it, else r beyond it. A line that leaves the grid first is not bounded, nor one that
-// ends at something narrower than a wall (no lethal or inscribed cells 0.7 m to both sides of the
-// hit, within 0.2 m beyond it: someone standing, a post; people standing side by side do pass for a
-// wall). Its centre turns at A and B, the hits W_A, W_B pulled back by its radius plus half a cell.
-// A track is taken up when the route, ahead of the robot and not at it, comes within reach = r +
-// r_m + wait_gap of segment AB (r_m the mover's radius); the first such along the route. A mover
-// within 0.35 m of the remembered track and moving along it (within 0.6 rad, or too slowly to tell)
-// continues it whatever its id (the tracker loses people near walls and at their turns); the track
-// grows to the longest seen; speed and radius are the medians of the last 40 sightings (walking
-// speeds only: the tracker's radius covers its cells, ~0.1 m over a person's, and its speed jumps
-// near walls, so their largest values had predicted the pacer ~0.15 m wider and ~15 % faster than
-// it is); unseen for `memory` s, the track is dropped, and so it is once the route no longer comes
-// within reach of it (the robot is past).
+// nearest lethal cell along the line among those within the inscribed radius (r) plus a cell of
+// where it stopped (what made that cell inscribed: the wall's face right on the line may not have
+// been seen, the pacer hid it), else r beyond it. A line that leaves the grid first is not bounded,
+// nor one that ends at something narrower than a wall (no lethal or inscribed cells 0.7 m to both
+// sides of the hit, within 0.2 m beyond it: someone standing, a post; people standing side by side
+// do pass for a wall). Its centre turns at A and B, the hits W_A, W_B pulled back by its radius
+// plus half a cell. A track is taken up when the route, ahead of the robot and not at it, comes
+// within reach = r + r_m + wait_gap of segment AB (r_m the mover's body radius); the first such
+// along the route. A mover within 0.35 m of the remembered track and moving along it (within
+// 0.6 rad, or too slowly to tell) continues it whatever its id (the tracker loses people near
+// walls and at their turns). Each end (A with W_A, B with W_B) is the median of the last 40
+// found from sightings at least 0.8 m from that wall (nearer, the mover's mask or the mover hides
+// the wall's face and the line runs on through the gap; a turn's leftover marks end a line short;
+// early on a wall may not have been seen yet). Speed and body radius are the medians of the last
+// 40 sightings (the tracker's fitted circle: its covering radius is ~0.1 m more); unseen for
+// `memory` s, the track is dropped, and so it is once the route no longer comes within reach of
+// it (the robot is past).
 // Lane: E is the track's end the mover walked away from when the track was taken up (the robot
 // passes behind it; kept while the robot has not passed, across re-detections within 1 m), u the
 // unit vector from the far end towards E, d the direction straight across the track (normal to
@@ -34,19 +37,31 @@
 // (pass = r + r_m + go_gap) and the lane's end `ramp` beyond; the route rejoins 2 ramp beyond the
 // leave point. (Not the route's own direction: the route starts at the robot, so from a robot by
 // one wall it slants towards the goal and tilts the hold point into that wall's inflation.)
-// Prediction: the mover walks to and fro between A and B shortened by turn_margin at each end
-// (people turn short of walls) at speed_margin · its median speed, from its last position.
+// Prediction: the mover walks to and fro between its turns at speed_margin · its median speed,
+// from its last position. Each turn is timed from the mover's last excursion beyond the track's
+// midpoint, out through it and back (TurnFromExcursion: the tracker loses a pacer close to a wall,
+// where its cells join the wall's), at least its radius from the wall; until one is timed, the
+// turn is where it is latest for the robot: at E the track's end (the pacer leaves late), at the
+// far end turn_margin short of it (it comes back early).
 // Go check (CheckRunThrough): the robot walks the lane from where it is, first turning onto d in
 // place at turn_rate if it stands facing more than 0.2 rad away, then accelerating at accel_factor
-// · accel_limit (the band turns, the walker lags) to max_speed, sampled every dt until past the
-// leave point; its footprint must keep go_gap (go_gap − hysteresis_gap once going) from the
-// predicted mover and from every other tracked mover walking straight on (a robot that goes with
-// someone else about to cross the lane would stop inside the pacer's track). Go: the route is the
-// lane (robot, stations ahead, rejoin). Hold: the route ends at the hold point, facing along d (the
-// local planner's goal is there). A robot past the wait point that was going is committed (it goes
-// on: standing in the track is the worst choice); one past the hold point that is not going (a go
-// revoked in the run-up, a track found late) walks back to the hold point rather than stand where
-// the pacer passes a hand's breadth away.
+// · accel_limit to max_speed, sampled every dt until past the leave point; it starts from its
+// measured speed while walking up to the hold point, from rest at the hold point (within 0.2 m:
+// the local planner commands no motion there and the gait's sway reads as 0.1-0.3 m/s) or past
+// it, and, going, from the speed of the go's own run by now (speed_limit holds the robot to that
+// run: ahead of it, it would meet the pacer early). Its footprint must keep go_gap (go_gap −
+// hysteresis_gap once going) from the predicted mover and from every other tracked mover walking
+// straight on (a robot that goes with someone else about to cross the lane would stop inside the
+// pacer's track). A go needs the robot on the lane (within 0.3 m of its line: off it, the robot
+// first walks to the hold point, as the local planner would cut the corner of a run joining the
+// lane further on, towards the track) and, from the hold point, waits while a go up to
+// better_within s later (tried every better_step s) would keep better_gap more (the window widens
+// as the pacer walks away: passing closer than need be gains nothing). Go: the route is the lane
+// (robot, stations ahead, rejoin). Hold: the route ends at the hold point, facing along d (the
+// local planner's goal is there). A robot past the wait point that was going goes on (standing in
+// the track is the worst choice); one past the hold point that is not going (a go revoked in the
+// run-up, a track found late) walks back to the hold point rather than stand where the pacer
+// passes a hand's breadth away.
 #pragma once
 
 #include <Eigen/Core>
@@ -66,7 +81,7 @@ struct BoundedCrossingConfig {
   double turn_rate = 1.0;          // rad/s, the robot's turn rate (TEB max_vel_theta)
   double min_speed = 0.15;         // m/s; slower movers are left to the other rules
   double max_track_length = 4.5;   // m wall to wall; wider crossings: passing_decision's rules
-  double wall_clearance = 0.4;     // m, footprint to the wall's first marks on the lane (TEB's
+  double wall_clearance = 0.3;     // m, footprint to the wall's first marks on the lane (TEB's
                                    // inflation_dist keeps the band ~0.3 m off a wall's face)
   double max_shift = 1.5;          // m, the largest sideways offset of the lane from the route
   double ramp = 1.0;               // m the lane runs on beyond the leave point
@@ -74,6 +89,9 @@ struct BoundedCrossingConfig {
   double run_up = 0.8;             // m before the wait point where the robot holds (to go at speed)
   double go_gap = 0.25;            // m kept from the predicted mover on the run through
   double hysteresis_gap = 0.15;    // m less required once going
+  double better_gap = 0.1;         // m more gap for which a go from the hold point waits ...
+  double better_within = 1.5;      // s ... when a go this much later (or less) would keep it
+  double better_step = 0.5;        // s between the later goes tried
   double speed_margin = 1.05;      // factor on the mover's median measured speed
   double turn_margin = 0.15;       // m short of the walls where the prediction turns the mover
   double accel_factor = 0.5;       // fraction of accel_limit the go check counts on
@@ -99,6 +117,13 @@ struct BoundedTrack {
 /// inscribed radius (m: the robot's footprint radius).
 std::optional<BoundedTrack> FindBoundedTrack(const CostGrid& grid, const Mover& mover, double min_speed,
                                              double max_track_length, double inflation);
+
+/// Where on a track's axis (arc length, m) a mover walking at `speed` turned, when it passed
+/// s_out heading outwards at t_out and s_back heading back at t_back (s):
+/// (s_out + s_back) / 2 ± speed · (t_back − t_out) / 2, + for an excursion towards the axis'
+/// positive end. The tracker loses a pacer close to a wall (its cells join the wall's), so its
+/// turns are timed from its crossings of the track's midpoint, not seen.
+double TurnFromExcursion(double s_out, double t_out, double s_back, double t_back, double speed, bool positive_end);
 
 /// Where a mover walking to and fro on [a, b] at `speed` is after `t` s, starting at `p`
 /// (projected onto the segment) towards b when `towards_b`.
@@ -140,15 +165,25 @@ RunThrough CheckRunThrough(const RobotRun& run, const PacerPrediction& pacer, co
 struct BoundedCrossingPlan {
   bool active = false;         // a bounded crossing ahead is being handled
   bool go = false;             // the robot walks through now (else it holds)
-  bool committed = false;      // going and past the wait point: the go check alone judges the mover
   int mover_id = -1;           // the mover last seen on the track (its passing decision is void)
   BoundedTrack track;
-  double mover_radius = 0.0;   // m, the pacer's median radius (the go check's)
+  double mover_radius = 0.0;   // m, the pacer's median body radius (the go check's)
+  double mover_speed = 0.0;    // m/s, its median walking speed (before speed_margin)
+  Eigen::Vector2d turn_a = Eigen::Vector2d::Zero();  // where the go check turns it near a
+  Eigen::Vector2d turn_b = Eigen::Vector2d::Zero();  // ... and near b
   double lateral = 0.0;        // m, the lane's offset from the route (left positive)
   double wait_s = 0.0;         // m to the hold point, before or past it
   double lane_heading = 0.0;   // rad, d (world frame)
   double min_gap = -1.0;       // m, the go check's smallest gap (−1 when not run)
+  double speed_limit = 0.0;    // m/s: going, the speed of the go's run by now (the robot walks
+                               // that run; ahead of it, it would meet the pacer early), else max_speed
   std::vector<Eigen::Vector2d> route;  // the lane while going; ends at the hold point while holding
+};
+
+/// One end of a track: where the mover's centre turns and the wall hit beyond it.
+struct TrackEnd {
+  Eigen::Vector2d turn = Eigen::Vector2d::Zero();
+  Eigen::Vector2d wall = Eigen::Vector2d::Zero();
 };
 
 class BoundedCrossing {
@@ -178,10 +213,29 @@ class BoundedCrossing {
     double seen = 0.0;    // s
     int id = -1;
     bool going = false;
+    double go_stamp = 0.0;  // s, when the go was given
+    double go_delay = 0.0;  // s the go check let the robot turn before it walks
+    double go_speed = 0.0;  // m/s its run started from
+    // The last crossing of the track's midpoint seen, and the last excursions beyond it towards
+    // a and towards b (out through it and back: TurnFromExcursion times where the pacer turned).
+    struct Crossing {
+      double stamp = 0.0;                               // s
+      Eigen::Vector2d point = Eigen::Vector2d::Zero();  // the midpoint then (the track may change)
+      bool towards_b = true;
+    };
+    struct Excursion {
+      Crossing out, back;
+    };
+    std::optional<Crossing> midpoint;
+    std::optional<Excursion> excursion_a, excursion_b;
+    std::vector<TrackEnd> ends_a, ends_b;  // found from sightings well away from each (at most 40)
   };
   /// Continues the remembered track with a mover on it (header comment); drops it when unseen
   /// for longer than memory.
   void Continue(const std::vector<Mover>& movers, const CostGrid& grid, double stamp);
+  /// Times the pacer's crossing of its track's midpoint between its last sighting and one at
+  /// `position`, `stamp`, and so an excursion beyond it (header comment).
+  void TimeMidpoint(const Eigen::Vector2d& position, double stamp);
   /// Takes up the first bounded track along the route.
   void Start(const std::vector<Eigen::Vector2d>& route_points, const std::vector<Mover>& movers,
              const CostGrid& grid, double stamp);

@@ -66,7 +66,8 @@ struct Mover {
   int id = 0;                                          // stable across cycles (the tracker's id)
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, centre, now
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
-  double radius = 0.0;                                 // m
+  double radius = 0.0;                                 // m, covering what the sensors saw of it
+  double body_radius = 0.0;                            // m, its own (≤ radius: the tracker's fitted circle)
 };
 
 /// Where a mover's straight track o + v t, 0 ≤ t ≤ t_max, comes closest to the point p: the time
