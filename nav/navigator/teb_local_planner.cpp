@@ -148,8 +148,9 @@ LocalPlan TebLocalPlanner::Compute(const Pose2D& pose, const Twist2D& velocity, 
       const double f = last_bounded_.speed_limit / walk;
       out.command = Twist2D{f * out.command.vx, f * out.command.vy, out.command.wz};
     }
-    // Committed to a pacer's crossing, braking for it would leave the robot standing in its
-    // track: the go check judged it.
+    // Going through a pacer's track, the go check judges the pacer: stop in time's (and the
+    // evasion's) straight-line prediction walks a pacer heading for its turn into the lane, and
+    // braking would leave the robot standing in its track.
     std::vector<planning::Mover> limiting;
     for (const planning::Mover& m : movers)
       if (!(last_bounded_.go && m.id == last_bounded_.mover_id)) limiting.push_back(m);

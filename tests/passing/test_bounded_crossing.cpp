@@ -434,6 +434,21 @@ TEST(BoundedCrossing, ATrackTheRobotIsAlreadyAtIsNotTakenUp) {
   EXPECT_FALSE(crossing.Plan(on, 0.0, 0.3, {Person(5.0, 2.2, 0.0, 0.5)}, grid, 0.1).active);
 }
 
+TEST(BoundedCrossing, StaysActiveUntilTheRobotIsPastTheLeavePoint) {
+  // Taken up with the robot before the track (x = 5), then with the robot beyond it: active
+  // while the route comes within the leave distance (footprint + pacer + go gap = 0.8 m) of the
+  // track's line, though out of its reach (0.55 m), inactive beyond.
+  const CostGrid grid = Corridor(3.0);
+  const BoundedCrossingConfig c;
+  const double leave = c.robot_radius + 0.25 + c.go_gap;
+  BoundedCrossing crossing = Crossing();
+  const Mover pacer = Person(5.0, 2.2, 0.0, 0.5);
+  ASSERT_TRUE(crossing.Plan({Eigen::Vector2d(2.0, 1.5), Eigen::Vector2d(9.0, 1.5)}, 0.0, 0.0, {pacer}, grid, 0.0).active);
+  const auto from = [](double x) { return std::vector<Eigen::Vector2d>{Eigen::Vector2d(x, 0.6), Eigen::Vector2d(9.0, 0.6)}; };
+  EXPECT_TRUE(crossing.Plan(from(5.0 + leave - 0.1), 0.0, 0.5, {pacer}, grid, 0.1).active);
+  EXPECT_FALSE(crossing.Plan(from(5.0 + leave + 0.1), 0.0, 0.5, {pacer}, grid, 0.2).active);
+}
+
 TEST(BoundedCrossing, ValidateNamesTheBadField) {
   BoundedCrossingConfig c;
   c.hysteresis_gap = c.go_gap + 0.1;

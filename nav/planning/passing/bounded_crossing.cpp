@@ -24,8 +24,8 @@ constexpr double kHoldRunUp = 0.3;         // m of the held route's last leg alo
 constexpr double kMinHoldRunUp = 0.05;     // m, that leg at least
 constexpr std::size_t kHistory = 40;       // observations of a pacer's speed and radius kept
 constexpr double kCrossingGap = 0.5;       // s; sightings further apart do not time a midpoint crossing
-constexpr double kFarFromWall = 0.8;       // m from both walls where a sighting finds the track afresh (beyond its
-                                           // mask's reach, 0.5 m, and the inscribed radius)
+constexpr double kFarFromWall = 0.8;       // m at least from a wall for a sighting's hit on it to count (beyond
+                                           // the mover's mask, 0.5 m, and the inscribed radius)
 constexpr double kOnLane = 0.3;            // m beside the lane's line within which a robot may go
 constexpr double kAtHold = 0.2;            // m; a robot holding this near the hold point stands (its gait's
                                            // sway reads as 0.1-0.3 m/s)
@@ -336,8 +336,12 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   State& st = *state_;
   const double pacer_radius = Median(st.radii), pacer_speed = Median(st.speeds);
   const double reach = c.robot_radius + pacer_radius + c.wait_gap;
-  const long k_reach = FirstWithin(samples.points, st.track, reach);
-  if (k_reach < 0) {  // the robot is past the track (or the route no longer meets it)
+  const double leave_at = c.robot_radius + pacer_radius + c.go_gap;
+  // Past the leave point (or the route no longer meets the track): the stand-off rules, whose
+  // zone is wider, take over. (Dropped once past the track's reach, the robot had yielded beside
+  // the track's end, where the pacer came back and walked up to it.)
+  const long k_reach = FirstWithin(samples.points, st.track, std::max(reach, leave_at));
+  if (k_reach < 0) {
     Reset();
     return out;
   }
@@ -364,7 +368,6 @@ BoundedCrossingPlan BoundedCrossing::Plan(const std::vector<Eigen::Vector2d>& ro
   const Eigen::Vector2d across = LeftNormal(u);
   const Eigen::Vector2d d = samples.tangent[k_meet].dot(across) >= 0.0 ? across : Eigen::Vector2d(-across);
   const double wait_at = -reach, hold_at = wait_at - c.run_up;
-  const double leave_at = c.robot_radius + pacer_radius + c.go_gap;
   out.lateral = std::clamp((lane - samples.points[k_meet]).dot(LeftNormal(d)), -c.max_shift, c.max_shift);
   const Eigen::Vector2d lane_point = samples.points[k_meet] + out.lateral * LeftNormal(d);
   const Eigen::Vector2d robot = route.front();

@@ -27,7 +27,9 @@
 // early on a wall may not have been seen yet). Speed and body radius are the medians of the last
 // 40 sightings (the tracker's fitted circle: its covering radius is ~0.1 m more); unseen for
 // `memory` s, the track is dropped, and so it is once the route no longer comes within reach of
-// it (the robot is past).
+// it nor within the leave distance pass (below) of it: the robot is past the leave point, where
+// the go check's run ends (dropped any sooner, the stand-off rules' wider zone had the robot
+// yield beside the track's end, where the pacer came back and walked up to it).
 // Lane: E is the track's end the mover walked away from when the track was taken up (the robot
 // passes behind it; kept while the robot has not passed, across re-detections within 1 m), u the
 // unit vector from the far end towards E, d the direction straight across the track (normal to
@@ -93,7 +95,7 @@ struct BoundedCrossingConfig {
   double better_within = 1.5;      // s ... when a go this much later (or less) would keep it
   double better_step = 0.5;        // s between the later goes tried
   double speed_margin = 1.05;      // factor on the mover's median measured speed
-  double turn_margin = 0.15;       // m short of the walls where the prediction turns the mover
+  double turn_margin = 0.15;       // m short of the track's far end where a pacer not yet timed there turns
   double accel_factor = 0.5;       // fraction of accel_limit the go check counts on
   double memory = 3.0;             // s a lost mover's track is still predicted
   double lookahead = 5.0;          // m of route examined
