@@ -31,7 +31,8 @@ constexpr double kAtHold = 0.2;            // m; a robot holding this near the h
                                            // sway reads as 0.1-0.3 m/s)
 
 // Appends `value` to `history`, dropping the oldest beyond kHistory.
-void Remember(std::vector<double>& history, double value) {
+template <typename T>
+void Remember(std::vector<T>& history, const T& value) {
   history.push_back(value);
   if (history.size() > kHistory) history.erase(history.begin());
 }
@@ -42,12 +43,6 @@ double Median(const std::vector<double>& history) {
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
   return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-}
-
-// Appends `end` to `ends`, dropping the oldest beyond kHistory.
-void RememberEnd(std::vector<TrackEnd>& ends, const TrackEnd& end) {
-  ends.push_back(end);
-  if (ends.size() > kHistory) ends.erase(ends.begin());
 }
 
 // The end of a non-empty `ends` whose wall lies at the median distance along `axis` from `origin`.
@@ -236,11 +231,10 @@ bool WalksOnTrack(const Mover& m, const BoundedTrack& track, double min_speed) {
 
 }  // namespace
 
-void BoundedCrossing::TimeMidpoint(const Eigen::Vector2d& position, double stamp) {
+void BoundedCrossing::TimeMidpoint(const Eigen::Vector2d& axis, double length, const Eigen::Vector2d& position,
+                                   double stamp) {
   State& st = *state_;
-  const double length = (st.track.b - st.track.a).norm();
   if (!(length > 1e-9)) return;
-  const Eigen::Vector2d axis = (st.track.b - st.track.a) / length;
   const double mid = 0.5 * length, before = (st.position - st.track.a).dot(axis), now = (position - st.track.a).dot(axis);
   if ((before < mid) == (now < mid)) return;
   const State::Crossing crossing{st.seen + (stamp - st.seen) * (mid - before) / (now - before), st.track.a + mid * axis,
@@ -259,7 +253,7 @@ void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid&
   for (const Mover& m : movers) {
     if (!WalksOnTrack(m, st.track, c.min_speed)) continue;
     const double speed = m.velocity.norm();
-    if (stamp - st.seen <= kCrossingGap) TimeMidpoint(m.position, stamp);
+    if (stamp - st.seen <= kCrossingGap) TimeMidpoint(axis, length, m.position, stamp);
     st.position = m.position;
     if (speed >= c.min_speed) {
       st.towards_b = m.velocity.dot(axis) > 0.0;
@@ -270,8 +264,8 @@ void BoundedCrossing::Continue(const std::vector<Mover>& movers, const CostGrid&
       // marks end the line short.
       if (const auto t = FindBoundedTrack(grid, m, c.min_speed, c.max_track_length, c.robot_radius)) {
         const BoundedTrack found = (t->b - t->a).dot(axis) > 0.0 ? *t : BoundedTrack{t->b, t->a, t->wall_b, t->wall_a};
-        if ((found.wall_a - m.position).norm() >= kFarFromWall) RememberEnd(st.ends_a, {found.a, found.wall_a});
-        if ((found.wall_b - m.position).norm() >= kFarFromWall) RememberEnd(st.ends_b, {found.b, found.wall_b});
+        if ((found.wall_a - m.position).norm() >= kFarFromWall) Remember(st.ends_a, TrackEnd{found.a, found.wall_a});
+        if ((found.wall_b - m.position).norm() >= kFarFromWall) Remember(st.ends_b, TrackEnd{found.b, found.wall_b});
         const TrackEnd end_a = MedianEnd(st.ends_a, st.track.a, axis), end_b = MedianEnd(st.ends_b, st.track.a, axis);
         if ((end_b.turn - end_a.turn).norm() <= c.max_track_length) st.track = BoundedTrack{end_a.turn, end_b.turn, end_a.wall, end_b.wall};
       }

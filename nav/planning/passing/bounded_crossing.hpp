@@ -235,9 +235,10 @@ class BoundedCrossing {
   /// Continues the remembered track with a mover on it (header comment); drops it when unseen
   /// for longer than memory.
   void Continue(const std::vector<Mover>& movers, const CostGrid& grid, double stamp);
-  /// Times the pacer's crossing of its track's midpoint between its last sighting and one at
-  /// `position`, `stamp`, and so an excursion beyond it (header comment).
-  void TimeMidpoint(const Eigen::Vector2d& position, double stamp);
+  /// Times the pacer's crossing of its track's midpoint (the track: `length` m along the unit
+  /// `axis` from a) between its last sighting and one at `position`, `stamp`, and so an
+  /// excursion beyond it (header comment).
+  void TimeMidpoint(const Eigen::Vector2d& axis, double length, const Eigen::Vector2d& position, double stamp);
   /// Takes up the first bounded track along the route.
   void Start(const std::vector<Eigen::Vector2d>& route_points, const std::vector<Mover>& movers,
              const CostGrid& grid, double stamp);
